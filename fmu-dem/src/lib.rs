@@ -1,1 +1,52 @@
-pub fn x(){}
+//! Soil DEM (discrete element method) for soil-engaging seeding tools: spherical particles with
+//! Hertz–Mindlin (no slip) contacts as EDEM documents them (see `/work/shared/FORCE_LAWS.md`),
+//! a uniform cell grid with a Verlet skin for neighbour search, planar walls and a box container,
+//! kinematic tool bodies (boxes and cylinders) whose contact loads are returned time-averaged
+//! over an advance, and semi-implicit Euler time integration.
+//!
+//! The state lives in [`World`]; the step pipeline (`step.rs`: neighbours → contact forces →
+//! accumulation → integration) holds only scratch buffers. All parallel work (rayon) writes into
+//! per-contact or per-particle slots and every sum runs in a fixed sequential order, so results
+//! are bit-identical whatever the thread count.
+//!
+//! Entry points: [`Scenario`] (TOML configuration), [`World::new`], [`World::settle`],
+//! [`World::set_tool_motion`], [`World::advance`], [`World::tool_force`].
+#![warn(missing_docs)]
+// Units are written in brackets, `[m]`, `[Pa]`, `[1]` (project style); they are not links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
+pub mod bed;
+pub mod contact;
+pub mod domain;
+pub mod error;
+#[doc(hidden)]
+pub mod fmi2_exports;
+pub mod fmu;
+mod forces;
+pub mod grid;
+pub mod history;
+mod integrate;
+pub mod material;
+pub mod measure;
+pub mod neighbour;
+pub mod particles;
+pub mod rng;
+pub mod scenario;
+mod step;
+pub mod timers;
+pub mod tool;
+pub mod wall;
+pub mod world;
+
+/// A 3-vector of `f64` (positions [m], velocities [m/s], forces [N], …).
+pub type Vec3 = nalgebra::Vector3<f64>;
+
+pub use bed::{BedReport, SettleReport};
+pub use domain::Aabb;
+pub use error::DemError;
+pub use material::{InteractionPair, Material, MaterialId, MaterialTable, PairCoeffs};
+pub use particles::{ParticleSpec, Particles};
+pub use scenario::{ParamInfo, Scenario};
+pub use tool::{BodyLoads, Tool, ToolLoads, ToolShape};
+pub use wall::Wall;
+pub use world::{AdvanceReport, TimeStep, World, WorldBuilder};

@@ -1,0 +1,88 @@
+//! Throughput of the step pipeline on a settled bed: particle-steps per second with 1 and with
+//! all available threads, and the per-stage time split. Run with
+//! `cargo bench -p fmu-dem --bench throughput` (env DEM_BENCH_N = particle count, default 5000).
+
+use std::time::Instant;
+
+use fmu_dem::{Scenario, World};
+
+fn scenario(n: usize) -> String {
+    format!(
+        r#"
+[soil]
+density = 2500.0
+youngs_modulus = 5.0e6
+poisson = 0.3
+[tool]
+density = 7850.0
+youngs_modulus = 2.0e11
+poisson = 0.3
+[wall]
+density = 7850.0
+youngs_modulus = 2.0e11
+poisson = 0.3
+[soil_soil]
+restitution = 0.5
+friction = 0.5
+[soil_tool]
+restitution = 0.5
+friction = 0.4
+[soil_wall]
+restitution = 0.5
+friction = 0.3
+[container]
+size = [0.3, 0.2, 0.3]
+[bed]
+radius = 0.005
+count = {n}
+seed = 3
+settle_speed = 0.02
+spread = {{ kind = "uniform", half_width = 0.1 }}
+[simulation]
+dt = 5.0e-5
+"#
+    )
+}
+
+fn main() {
+    let n: usize = std::env::var("DEM_BENCH_N").ok().and_then(|s| s.parse().ok()).unwrap_or(5000);
+    // DEM_BENCH_STATE = file: reuse a settled bed saved there by an earlier run.
+    let cache = std::env::var("DEM_BENCH_STATE").ok();
+    let state = match cache.as_ref().and_then(|p| std::fs::read(p).ok()) {
+        Some(bytes) => bytes,
+        None => {
+            let s = Scenario::from_toml_str(&scenario(n)).unwrap();
+            let mut w = World::new(&s).unwrap();
+            let t = Instant::now();
+            let rep = w.settle(0.8).unwrap();
+            println!("settled {} particles: {:?} in {:.1} s wall", w.particle_count(), rep, t.elapsed().as_secs_f64());
+            let bytes = w.save_state().unwrap();
+            if let Some(p) = &cache {
+                std::fs::write(p, &bytes).unwrap();
+            }
+            bytes
+        }
+    };
+    let max_threads = rayon::current_num_threads();
+    let counts: Vec<usize> = match std::env::var("DEM_BENCH_THREADS") {
+        Ok(v) => v.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
+        Err(_) => vec![1, max_threads],
+    };
+    for threads in counts {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let mut w = World::restore_state(&state).unwrap();
+        let steps = 1000;
+        let h = steps as f64 * w.dt();
+        pool.install(|| w.advance(0.02 * h).unwrap()); // warm-up
+        let t = Instant::now();
+        let r = pool.install(|| w.advance(h).unwrap());
+        let secs = t.elapsed().as_secs_f64();
+        let (pairs, bodies) = w.contact_count();
+        println!(
+            "{} particles, {} threads: {:.3e} particle-steps/s ({:.1} us/step), {} contacts + {} wall contacts, {} rebuilds in {} steps",
+            w.particle_count(), threads, (w.particle_count() * r.substeps) as f64 / secs, 1e6 * secs / r.substeps as f64,
+            pairs, bodies, r.rebuilds, r.substeps
+        );
+        println!("  stages: {}", w.stage_timings());
+    }
+}

@@ -1,0 +1,34 @@
+//! Contact detection by shape pair (one file per pair, named `contact_<a>_<b>`) and the contact
+//! force model composed of sub-models (one file each): Hertz normal spring + dashpot,
+//! Mindlin tangential spring + dashpot with Coulomb cap, and optional constant-directional-torque
+//! rolling friction. `hertz_mindlin` composes them and sums in a documented order.
+
+pub mod hertz_mindlin;
+pub mod normal_hertz;
+pub mod rolling_cdt;
+pub mod sphere_box;
+pub mod sphere_cylinder;
+pub mod sphere_plane;
+pub mod sphere_sphere;
+pub mod tangential_mindlin;
+
+pub use hertz_mindlin::{ContactForce, ContactKinematics, HertzMindlin};
+pub use sphere_box::contact_sphere_box;
+pub use sphere_cylinder::contact_sphere_cylinder;
+pub use sphere_plane::contact_sphere_plane;
+pub use sphere_sphere::contact_sphere_sphere;
+
+use crate::Vec3;
+
+/// Result of a contact query between a sphere and another shape.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactGeometry {
+    /// Unit contact normal pointing from the sphere's centre towards the other body; the
+    /// repulsive normal force on the sphere is along −`normal`.
+    pub normal: Vec3,
+    /// Normal overlap δ > 0 [m].
+    pub overlap: f64,
+    /// Contact point in the world frame [m]: for sphere–sphere the middle of the overlap zone,
+    /// for sphere–body the closest point on the body's surface.
+    pub point: Vec3,
+}

@@ -1,0 +1,143 @@
+//! Verlet neighbour list with a skin: candidate particle pairs closer than ri + rj + skin
+//! (found on the cell grid) and candidate particle–body contacts within skin of a wall or tool.
+//! The list is rebuilt when it may have become incomplete: 2·(largest particle displacement
+//! since the build) ≥ skin, or (largest particle displacement + bound on a tool's surface
+//! displacement) ≥ skin, or particles were removed. Contacts are evaluated every step on the
+//! candidates only. Because non-touching candidates contribute nothing and accumulation follows
+//! key order, results do not depend on when the list is rebuilt (tested).
+
+use nalgebra::UnitQuaternion;
+use serde::{Deserialize, Serialize};
+
+use crate::grid::CellGrid;
+use crate::history::{body_key, pair_key, ContactHistory};
+use crate::particles::Particles;
+use crate::tool::Tool;
+use crate::wall::Wall;
+use crate::Vec3;
+
+/// Candidate contacts and their tangential history.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct NeighbourList {
+    /// Candidate particle pairs (storage indices, i < j), ascending.
+    pub(crate) pairs: Vec<[u32; 2]>,
+    /// Tangential history of `pairs`, aligned.
+    pub(crate) pair_hist: ContactHistory,
+    /// Candidate particle–body contacts (particle index, body index: walls then tools), ascending.
+    pub(crate) bodies: Vec<(u32, u16)>,
+    /// Tangential history of `bodies`, aligned.
+    pub(crate) body_hist: ContactHistory,
+    /// Particle positions at the last build [m].
+    pub(crate) ref_pos: Vec<Vec3>,
+    ref_tool: Vec<(Vec3, UnitQuaternion<f64>)>,
+    /// Largest particle displacement since the build [m].
+    pub(crate) max_disp: f64,
+    /// Skin distance [m].
+    pub(crate) skin: f64,
+    pub(crate) valid: bool,
+    /// Number of builds so far.
+    pub(crate) rebuilds: u64,
+    #[serde(skip)]
+    grid: CellGrid,
+    #[serde(skip)]
+    keys: Vec<u64>,
+    #[serde(skip)]
+    vals: Vec<Vec3>,
+}
+
+impl NeighbourList {
+    /// Empty, invalid list with the given skin [m].
+    #[must_use]
+    pub fn new(skin: f64) -> Self {
+        Self { skin, ..Self::default() }
+    }
+
+    /// Skin distance [m].
+    #[must_use]
+    pub fn skin(&self) -> f64 {
+        self.skin
+    }
+
+    /// Number of builds so far.
+    #[must_use]
+    pub fn rebuilds(&self) -> u64 {
+        self.rebuilds
+    }
+
+    /// Number of candidate pairs and particle–body candidates.
+    #[must_use]
+    pub fn candidates(&self) -> (usize, usize) {
+        (self.pairs.len(), self.bodies.len())
+    }
+
+    /// Tangential history of particle pairs.
+    #[must_use]
+    pub fn pair_history(&self) -> &ContactHistory {
+        &self.pair_hist
+    }
+
+    /// Tangential history of particle–body contacts.
+    #[must_use]
+    pub fn body_history(&self) -> &ContactHistory {
+        &self.body_hist
+    }
+
+    /// Force a rebuild at the next step.
+    pub(crate) fn invalidate(&mut self) {
+        self.valid = false;
+    }
+
+    /// Does the list have to be rebuilt before computing contacts?
+    pub(crate) fn needs_rebuild(&self, p: &Particles, tools: &[Tool]) -> bool {
+        if !self.valid || self.ref_pos.len() != p.len() || self.ref_tool.len() != tools.len() {
+            return true;
+        }
+        if 2.0 * self.max_disp >= self.skin {
+            return true;
+        }
+        tools
+            .iter()
+            .zip(&self.ref_tool)
+            .any(|(t, (rp, rq))| self.max_disp + t.displacement_bound(rp, rq) >= self.skin)
+    }
+
+    /// Rebuild candidates from the current positions and carry the history over by key.
+    pub(crate) fn rebuild(&mut self, p: &Particles, walls: &[Wall], tools: &[Tool]) {
+        let skin = self.skin;
+        let rmax = p.radius.iter().copied().fold(0.0, f64::max);
+        self.grid.build(&p.pos, 2.0 * rmax + skin);
+        self.grid.candidate_pairs(&p.pos, &p.radius, skin, &mut self.pairs);
+        self.keys.clear();
+        self.keys.extend(self.pairs.iter().map(|&[i, j]| pair_key(p.id[i as usize], p.id[j as usize])));
+        self.pair_hist.remap(&self.keys, &mut self.vals);
+
+        self.bodies.clear();
+        let nw = walls.len();
+        for i in 0..p.len() {
+            let c = p.pos[i];
+            let r = p.radius[i] + skin;
+            for (b, w) in walls.iter().enumerate() {
+                if w.contact(&c, r).is_some() {
+                    self.bodies.push((i as u32, b as u16));
+                }
+            }
+            for (k, t) in tools.iter().enumerate() {
+                let reach = t.shape.bounding_radius() + r;
+                if (c - t.pos_vec()).norm_squared() < reach * reach && t.contact(&c, r).is_some() {
+                    self.bodies.push((i as u32, (nw + k) as u16));
+                }
+            }
+        }
+        self.keys.clear();
+        self.keys.extend(self.bodies.iter().map(|&(i, b)| body_key(p.id[i as usize], b)));
+        self.body_hist.remap(&self.keys, &mut self.vals);
+
+        self.ref_pos.clear();
+        self.ref_pos.extend_from_slice(&p.pos);
+        self.ref_tool.clear();
+        self.ref_tool.extend(tools.iter().map(|t| (t.pos_vec(), t.quat_unit())));
+        self.max_disp = 0.0;
+        self.valid = true;
+        self.rebuilds += 1;
+    }
+}

@@ -1,0 +1,659 @@
+//! Configuration of a DEM case (serde + TOML, unknown keys refused): materials (soil, tool
+//! steel, wall), pair interactions (soil–soil, soil–tool, soil–wall), the container box, the bed,
+//! the tools and the solver settings; validation with errors naming the dotted field; and the
+//! table of numeric parameters a user may sweep (`param_names` / `set_param`), whose names are the
+//! TOML key paths (tools by name: `NAME.material.youngs_modulus`).
+//!
+//! A complete scenario (units: SI; optional keys shown with their defaults where useful):
+//!
+//! ```
+//! use fmu_dem::{Scenario, World};
+//! let toml = r#"
+//! [soil]                      # particle material
+//! density = 2500.0            # kg/m3
+//! youngs_modulus = 5.0e6      # Pa
+//! poisson = 0.3
+//! [tool]                      # default tool material (steel)
+//! density = 7850.0
+//! youngs_modulus = 2.0e11
+//! poisson = 0.3
+//! [wall]                      # container walls
+//! density = 7850.0
+//! youngs_modulus = 2.0e11
+//! poisson = 0.3
+//! [soil_soil]
+//! restitution = 0.5
+//! friction = 0.5
+//! rolling_friction = 0.0      # optional, CDT rolling friction
+//! [soil_tool]
+//! restitution = 0.5
+//! friction = 0.4
+//! [soil_wall]
+//! restitution = 0.5
+//! friction = 0.3
+//! [container]
+//! min_corner = [0.0, 0.0, 0.0] # m, floor corner
+//! size = [0.1, 0.1, 0.2]       # m, inner size; open top
+//! removal_margin = 0.5         # m
+//! [bed]
+//! radius = 0.005               # m
+//! count = 100                  # or fill_height = 0.03 (m)
+//! seed = 1
+//! settle_time = 2.0            # s, limit
+//! settle_speed = 0.01          # m/s
+//! spread = { kind = "uniform", half_width = 0.1 }   # or { kind = "normal", std_dev = 0.05 }
+//! [simulation]
+//! dt_fraction_of_rayleigh = 0.2  # or dt = 2e-5 (s); at most 0.4 T_R
+//! max_speed = 50.0               # m/s, blow-up bound
+//! gravity = 9.81                 # m/s2, along -z
+//! allow_normal_tension = false
+//! [[tools]]
+//! name = "roller"
+//! shape = { type = "cylinder", radius = 0.02, half_length = 0.03 }  # axis = local y
+//! position = [0.05, 0.05, 0.15]
+//! quaternion = [1.0, 0.0, 0.0, 0.0]
+//! [[tools]]
+//! name = "plate"
+//! shape = { type = "box", half_extents = [0.03, 0.03, 0.005] }
+//! position = [0.05, 0.05, 0.18]
+//! interaction = { restitution = 0.3, friction = 0.6 }  # own soil-plate contact
+//! "#;
+//! let mut s = Scenario::from_toml_str(toml)?;
+//! s.set_param("soil.youngs_modulus", 1.0e7)?;
+//! let world = World::new(&s)?;
+//! assert_eq!(world.particle_count(), 100);
+//! assert_eq!(world.tool_index("plate"), Some(1));
+//! # Ok::<(), fmu_dem::DemError>(())
+//! ```
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::bed::{self, BedSpec, SizeSpread};
+use crate::domain::Aabb;
+use crate::error::DemError;
+use crate::material::{InteractionPair, Material};
+use crate::tool::{Tool, ToolShape, QUAT_NORM_TOL};
+use crate::world::{TimeStep, World, WorldBuilder, MAX_DT_FRACTION};
+
+/// The soil bin: an axis-aligned box, floor + four side walls, open top.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContainerSpec {
+    /// Lower corner (floor, x_min, y_min) [m].
+    #[serde(default)]
+    pub min_corner: [f64; 3],
+    /// Inner size along x, y, z [m]; z is the height (the top is open).
+    pub size: [f64; 3],
+    /// Particles whose centre is farther than this outside the container box are removed [m].
+    #[serde(default = "default_margin")]
+    pub removal_margin: f64,
+}
+
+fn default_margin() -> f64 {
+    0.5
+}
+
+/// A tool body.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ToolSpec {
+    /// Name: the FMI port prefix, shared with the MBD unit (letters, digits, `_`).
+    pub name: String,
+    /// Shape (`{ type = "box", half_extents = [..] }` or `{ type = "cylinder", radius, half_length }`).
+    pub shape: ToolShape,
+    /// Initial reference-point position [m].
+    #[serde(default)]
+    pub position: [f64; 3],
+    /// Initial orientation, unit quaternion (w, x, y, z).
+    #[serde(default = "identity_quat")]
+    pub quaternion: [f64; 4],
+    /// Material of this tool (default: the `[tool]` material).
+    #[serde(default)]
+    pub material: Option<Material>,
+    /// Soil–this-tool interaction (default: `[soil_tool]`).
+    #[serde(default)]
+    pub interaction: Option<InteractionPair>,
+}
+
+fn identity_quat() -> [f64; 4] {
+    [1.0, 0.0, 0.0, 0.0]
+}
+
+/// Solver settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSpec {
+    /// Time step [s] (give this or `dt_fraction_of_rayleigh`; neither: 0.2 T_R).
+    #[serde(default)]
+    pub dt: Option<f64>,
+    /// Time step as a fraction of the Rayleigh time of the smallest particle [1], ≤ 0.4.
+    #[serde(default)]
+    pub dt_fraction_of_rayleigh: Option<f64>,
+    /// Blow-up bound: a particle faster than this stops the run with an error [m/s].
+    #[serde(default = "default_max_speed")]
+    pub max_speed: f64,
+    /// Gravitational acceleration, acting along −z [m/s²].
+    #[serde(default = "default_gravity")]
+    pub gravity: f64,
+    /// Neighbour-list skin [m] (default 0.25 × bed.radius).
+    #[serde(default)]
+    pub skin: Option<f64>,
+    /// Let normal damping pull (EDEM/LIGGGHTS default); `false` limits Fn ≥ 0.
+    #[serde(default)]
+    pub allow_normal_tension: bool,
+}
+
+fn default_max_speed() -> f64 {
+    50.0
+}
+fn default_gravity() -> f64 {
+    9.81
+}
+
+impl Default for SimulationSpec {
+    fn default() -> Self {
+        Self {
+            dt: None,
+            dt_fraction_of_rayleigh: None,
+            max_speed: default_max_speed(),
+            gravity: default_gravity(),
+            skin: None,
+            allow_normal_tension: false,
+        }
+    }
+}
+
+/// A DEM case.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Soil particle material.
+    pub soil: Material,
+    /// Tool material (steel), used by every tool without its own.
+    pub tool: Material,
+    /// Container wall material.
+    pub wall: Material,
+    /// Soil–soil interaction.
+    pub soil_soil: InteractionPair,
+    /// Soil–tool interaction.
+    pub soil_tool: InteractionPair,
+    /// Soil–wall interaction.
+    pub soil_wall: InteractionPair,
+    /// Container.
+    pub container: ContainerSpec,
+    /// Bed.
+    pub bed: BedSpec,
+    /// Tool bodies.
+    #[serde(default)]
+    pub tools: Vec<ToolSpec>,
+    /// Solver settings.
+    #[serde(default)]
+    pub simulation: SimulationSpec,
+}
+
+/// Description of one settable numeric parameter.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ParamInfo {
+    /// Dotted name (the TOML key path), e.g. `soil.youngs_modulus`.
+    pub name: String,
+    /// SI unit (`1` for dimensionless).
+    pub unit: String,
+    /// What it is.
+    pub description: String,
+    /// Current value (for optional settings 0 means "not used").
+    pub value: f64,
+    /// Smallest allowed value.
+    pub min: f64,
+    /// Largest allowed value.
+    pub max: f64,
+    /// `min` itself is not allowed.
+    pub min_exclusive: bool,
+    /// `max` itself is not allowed.
+    pub max_exclusive: bool,
+    /// Integer-valued (count, seed).
+    pub integer: bool,
+}
+
+const RESERVED: &[&str] = &["soil", "tool", "wall", "soil_soil", "soil_tool", "soil_wall", "container", "bed", "simulation", "dem", "tools"];
+
+#[derive(Clone, Copy, Debug)]
+enum MatSel {
+    Soil,
+    Tool,
+    Wall,
+    ToolOwn(usize),
+}
+
+#[derive(Clone, Copy, Debug)]
+enum PairSel {
+    SoilSoil,
+    SoilTool,
+    SoilWall,
+    ToolOwn(usize),
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Target {
+    Density(MatSel),
+    Youngs(MatSel),
+    Poisson(MatSel),
+    Restitution(PairSel),
+    Friction(PairSel),
+    Rolling(PairSel),
+    BedRadius,
+    BedSpread,
+    BedCount,
+    BedFillHeight,
+    BedSeed,
+    BedSettleTime,
+    BedSettleSpeed,
+    BedGap,
+    Dt,
+    DtFraction,
+    MaxSpeed,
+    Gravity,
+    Skin,
+    RemovalMargin,
+}
+
+struct Def {
+    name: String,
+    unit: &'static str,
+    desc: String,
+    range: (f64, f64, bool, bool),
+    integer: bool,
+    target: Target,
+}
+
+const POS: (f64, f64, bool, bool) = (0.0, f64::INFINITY, true, false);
+const NONNEG: (f64, f64, bool, bool) = (0.0, f64::INFINITY, false, false);
+/// Largest integer an f64 holds exactly.
+const MAX_EXACT: f64 = 9_007_199_254_740_992.0;
+
+impl Scenario {
+    /// Parse and validate TOML text.
+    pub fn from_toml_str(text: &str) -> Result<Self, DemError> {
+        let s: Scenario = toml::from_str(text).map_err(|e| DemError::ScenarioToml(e.to_string()))?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Read, parse and validate a TOML file; errors name the file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, DemError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })?;
+        Self::from_toml_str(&text).map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })
+    }
+
+    /// The scenario as TOML text.
+    pub fn to_toml_string(&self) -> Result<String, DemError> {
+        toml::to_string(self).map_err(|e| DemError::ScenarioToml(e.to_string()))
+    }
+
+    /// Check every field; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), DemError> {
+        self.soil.validate("soil")?;
+        self.tool.validate("tool")?;
+        self.wall.validate("wall")?;
+        self.soil_soil.validate("soil_soil")?;
+        self.soil_tool.validate("soil_tool")?;
+        self.soil_wall.validate("soil_wall")?;
+        let c = &self.container;
+        for (a, v) in ["x", "y", "z"].iter().zip(c.size) {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(DemError::param(format!("container.size.{a}"), v, "must be finite and > 0 m"));
+            }
+        }
+        for (a, v) in ["x", "y", "z"].iter().zip(c.min_corner) {
+            if !v.is_finite() {
+                return Err(DemError::param(format!("container.min_corner.{a}"), v, "must be finite"));
+            }
+        }
+        if !(c.removal_margin.is_finite() && c.removal_margin >= 0.0) {
+            return Err(DemError::param("container.removal_margin", c.removal_margin, "must be finite and >= 0 m"));
+        }
+        self.bed.validate()?;
+        let sim = &self.simulation;
+        match (sim.dt, sim.dt_fraction_of_rayleigh) {
+            (Some(_), Some(_)) => {
+                return Err(DemError::config(
+                    "simulation.dt",
+                    "give either simulation.dt or simulation.dt_fraction_of_rayleigh, not both",
+                ))
+            }
+            (Some(dt), None) if !(dt.is_finite() && dt > 0.0) => {
+                return Err(DemError::param("simulation.dt", dt, "must be finite and > 0 s"))
+            }
+            (None, Some(f)) if !(f > 0.0 && f <= MAX_DT_FRACTION) => {
+                return Err(DemError::param("simulation.dt_fraction_of_rayleigh", f, format!("must be in (0, {MAX_DT_FRACTION}]")))
+            }
+            _ => {}
+        }
+        if !(sim.max_speed.is_finite() && sim.max_speed > 0.0) {
+            return Err(DemError::param("simulation.max_speed", sim.max_speed, "must be finite and > 0 m/s"));
+        }
+        if !(sim.gravity.is_finite() && sim.gravity >= 0.0) {
+            return Err(DemError::param("simulation.gravity", sim.gravity, "must be finite and >= 0 m/s2"));
+        }
+        if let Some(s) = sim.skin {
+            if !(s.is_finite() && s >= 0.0) {
+                return Err(DemError::param("simulation.skin", s, "must be finite and >= 0 m"));
+            }
+        }
+        for (k, t) in self.tools.iter().enumerate() {
+            let n = &t.name;
+            if n.is_empty() || !n.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_') || n.starts_with(|ch: char| ch.is_ascii_digit()) {
+                return Err(DemError::config(format!("tools[{k}].name"), format!("`{n}` must be non-empty letters, digits and _ (not starting with a digit)")));
+            }
+            if RESERVED.contains(&n.as_str()) {
+                return Err(DemError::config(format!("tools[{k}].name"), format!("`{n}` is reserved")));
+            }
+            if self.tools[..k].iter().any(|o| &o.name == n) {
+                return Err(DemError::config(format!("tools[{k}].name"), format!("duplicate tool name `{n}`")));
+            }
+            t.shape.validate(&format!("{n}.shape"))?;
+            if !t.position.iter().all(|v| v.is_finite()) {
+                return Err(DemError::config(format!("{n}.position"), "must be finite"));
+            }
+            let qn = t.quaternion.iter().map(|v| v * v).sum::<f64>().sqrt();
+            if (qn - 1.0).abs() > QUAT_NORM_TOL || qn.is_nan() {
+                return Err(DemError::param(format!("{n}.quaternion"), qn, "must be a unit quaternion (w, x, y, z)"));
+            }
+            if let Some(m) = &t.material {
+                m.validate(&format!("{n}.material"))?;
+            }
+            if let Some(p) = &t.interaction {
+                p.validate(&format!("{n}.interaction"))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The container box [m].
+    #[must_use]
+    pub fn container_box(&self) -> Aabb {
+        let c = &self.container;
+        let m = c.min_corner;
+        Aabb::new(m, [m[0] + c.size[0], m[1] + c.size[1], m[2] + c.size[2]])
+    }
+
+    /// The removal domain: the container box grown by `removal_margin` [m].
+    #[must_use]
+    pub fn domain(&self) -> Aabb {
+        self.container_box().expanded(self.container.removal_margin)
+    }
+
+    /// A builder holding everything of this scenario, the bed placed (not settled).
+    pub fn builder(&self) -> Result<WorldBuilder, DemError> {
+        self.validate()?;
+        let mut b = WorldBuilder::new();
+        let soil = b.add_material("soil", self.soil)?;
+        let wall = b.add_material("wall", self.wall)?;
+        let tool = b.add_material("tool", self.tool)?;
+        b.set_interaction(soil, soil, self.soil_soil)?;
+        b.set_interaction(soil, wall, self.soil_wall)?;
+        b.set_interaction(soil, tool, self.soil_tool)?;
+        let cb = self.container_box();
+        b.add_container(cb.min, cb.max, wall)?;
+        for t in &self.tools {
+            let mat = if t.material.is_some() || t.interaction.is_some() {
+                let id = b.add_material(&t.name, t.material.unwrap_or(self.tool))?;
+                b.set_interaction(soil, id, t.interaction.unwrap_or(self.soil_tool))?;
+                id
+            } else {
+                tool
+            };
+            b.add_tool(Tool::new(&t.name, t.shape, mat, t.position, t.quaternion)?);
+        }
+        let domain = self.domain();
+        let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;
+        for p in particles {
+            b.add_particle(p);
+        }
+        let sim = &self.simulation;
+        b.time_step(match (sim.dt, sim.dt_fraction_of_rayleigh) {
+            (Some(dt), _) => TimeStep::Absolute(dt),
+            (None, Some(f)) => TimeStep::FractionOfRayleigh(f),
+            (None, None) => TimeStep::FractionOfRayleigh(0.2),
+        })
+        .gravity([0.0, 0.0, -sim.gravity])
+        .max_speed(sim.max_speed)
+        .domain(domain)
+        .allow_tension(sim.allow_normal_tension)
+        .settle_speed(self.bed.settle_speed);
+        if let Some(s) = sim.skin {
+            b.skin(s);
+        }
+        Ok(b)
+    }
+
+    fn defs(&self) -> Vec<Def> {
+        let mut d = Vec::new();
+        let mat = |d: &mut Vec<Def>, prefix: &str, what: &str, sel: MatSel| {
+            d.push(Def { name: format!("{prefix}.density"), unit: "kg/m3", desc: format!("{what} density"), range: POS, integer: false, target: Target::Density(sel) });
+            d.push(Def { name: format!("{prefix}.youngs_modulus"), unit: "Pa", desc: format!("{what} Young's modulus"), range: POS, integer: false, target: Target::Youngs(sel) });
+            d.push(Def { name: format!("{prefix}.poisson"), unit: "1", desc: format!("{what} Poisson's ratio"), range: (0.0, 0.5, false, true), integer: false, target: Target::Poisson(sel) });
+        };
+        mat(&mut d, "soil", "Soil particle", MatSel::Soil);
+        mat(&mut d, "tool", "Tool", MatSel::Tool);
+        mat(&mut d, "wall", "Container wall", MatSel::Wall);
+        let pair = |d: &mut Vec<Def>, prefix: &str, what: &str, sel: PairSel| {
+            d.push(Def { name: format!("{prefix}.restitution"), unit: "1", desc: format!("{what} coefficient of restitution"), range: (0.0, 1.0, true, false), integer: false, target: Target::Restitution(sel) });
+            d.push(Def { name: format!("{prefix}.friction"), unit: "1", desc: format!("{what} static friction coefficient"), range: NONNEG, integer: false, target: Target::Friction(sel) });
+            d.push(Def { name: format!("{prefix}.rolling_friction"), unit: "1", desc: format!("{what} rolling friction coefficient (CDT)"), range: NONNEG, integer: false, target: Target::Rolling(sel) });
+        };
+        pair(&mut d, "soil_soil", "Soil-soil", PairSel::SoilSoil);
+        pair(&mut d, "soil_tool", "Soil-tool", PairSel::SoilTool);
+        pair(&mut d, "soil_wall", "Soil-wall", PairSel::SoilWall);
+        for (k, t) in self.tools.iter().enumerate() {
+            if t.material.is_some() {
+                mat(&mut d, &format!("{}.material", t.name), &format!("Tool `{}`", t.name), MatSel::ToolOwn(k));
+            }
+            if t.interaction.is_some() {
+                pair(&mut d, &format!("{}.interaction", t.name), &format!("Soil-`{}`", t.name), PairSel::ToolOwn(k));
+            }
+        }
+        let mut p = |name: &str, unit: &'static str, desc: &str, range, integer, target| {
+            d.push(Def { name: name.into(), unit, desc: desc.into(), range, integer, target });
+        };
+        p("bed.radius", "m", "Nominal particle radius", POS, false, Target::BedRadius);
+        p("bed.spread", "1", "Relative size spread (uniform half width or normal std dev; 0 = monodisperse)", (0.0, 0.3, false, false), false, Target::BedSpread);
+        p("bed.count", "1", "Number of particles (0 = use bed.fill_height)", (0.0, u32::MAX as f64 / 2.0, false, false), true, Target::BedCount);
+        p("bed.fill_height", "m", "Target settled bed height above the floor (0 = use bed.count)", NONNEG, false, Target::BedFillHeight);
+        p("bed.seed", "1", "Random seed of the bed", (0.0, MAX_EXACT, false, false), true, Target::BedSeed);
+        p("bed.settle_time", "s", "Settling time limit", POS, false, Target::BedSettleTime);
+        p("bed.settle_speed", "m/s", "Settled when the largest particle speed is below this", POS, false, Target::BedSettleSpeed);
+        p("bed.lattice_gap", "1", "Initial lattice gap relative to the largest diameter", (0.0, 1.0, false, false), false, Target::BedGap);
+        p("simulation.dt", "s", "Time step (0 = use dt_fraction_of_rayleigh)", NONNEG, false, Target::Dt);
+        p("simulation.dt_fraction_of_rayleigh", "1", "Time step as a fraction of the Rayleigh time (0 = use dt)", (0.0, MAX_DT_FRACTION, false, false), false, Target::DtFraction);
+        p("simulation.max_speed", "m/s", "Blow-up bound on particle speed", POS, false, Target::MaxSpeed);
+        p("simulation.gravity", "m/s2", "Gravitational acceleration (along -z)", NONNEG, false, Target::Gravity);
+        p("simulation.skin", "m", "Neighbour-list skin", NONNEG, false, Target::Skin);
+        p("container.removal_margin", "m", "Particles farther outside the container are removed", NONNEG, false, Target::RemovalMargin);
+        d
+    }
+
+    fn mat(&self, s: MatSel) -> &Material {
+        match s {
+            MatSel::Soil => &self.soil,
+            MatSel::Tool => &self.tool,
+            MatSel::Wall => &self.wall,
+            MatSel::ToolOwn(k) => self.tools[k].material.as_ref().expect("listed only when present"),
+        }
+    }
+
+    fn mat_mut(&mut self, s: MatSel) -> &mut Material {
+        match s {
+            MatSel::Soil => &mut self.soil,
+            MatSel::Tool => &mut self.tool,
+            MatSel::Wall => &mut self.wall,
+            MatSel::ToolOwn(k) => self.tools[k].material.as_mut().expect("listed only when present"),
+        }
+    }
+
+    fn pair(&self, s: PairSel) -> &InteractionPair {
+        match s {
+            PairSel::SoilSoil => &self.soil_soil,
+            PairSel::SoilTool => &self.soil_tool,
+            PairSel::SoilWall => &self.soil_wall,
+            PairSel::ToolOwn(k) => self.tools[k].interaction.as_ref().expect("listed only when present"),
+        }
+    }
+
+    fn pair_mut(&mut self, s: PairSel) -> &mut InteractionPair {
+        match s {
+            PairSel::SoilSoil => &mut self.soil_soil,
+            PairSel::SoilTool => &mut self.soil_tool,
+            PairSel::SoilWall => &mut self.soil_wall,
+            PairSel::ToolOwn(k) => self.tools[k].interaction.as_mut().expect("listed only when present"),
+        }
+    }
+
+    fn get(&self, t: Target) -> f64 {
+        match t {
+            Target::Density(m) => self.mat(m).density,
+            Target::Youngs(m) => self.mat(m).youngs_modulus,
+            Target::Poisson(m) => self.mat(m).poisson,
+            Target::Restitution(p) => self.pair(p).restitution,
+            Target::Friction(p) => self.pair(p).friction,
+            Target::Rolling(p) => self.pair(p).rolling_friction,
+            Target::BedRadius => self.bed.radius,
+            Target::BedSpread => self.bed.spread.map_or(0.0, |s| s.width()),
+            Target::BedCount => self.bed.count.unwrap_or(0) as f64,
+            Target::BedFillHeight => self.bed.fill_height.unwrap_or(0.0),
+            Target::BedSeed => self.bed.seed as f64,
+            Target::BedSettleTime => self.bed.settle_time,
+            Target::BedSettleSpeed => self.bed.settle_speed,
+            Target::BedGap => self.bed.lattice_gap,
+            Target::Dt => self.simulation.dt.unwrap_or(0.0),
+            Target::DtFraction => self.simulation.dt_fraction_of_rayleigh.unwrap_or(0.0),
+            Target::MaxSpeed => self.simulation.max_speed,
+            Target::Gravity => self.simulation.gravity,
+            Target::Skin => self.simulation.skin.unwrap_or(crate::world::DEFAULT_SKIN_FRACTION * self.bed.radius),
+            Target::RemovalMargin => self.container.removal_margin,
+        }
+    }
+
+    fn put(&mut self, t: Target, v: f64) {
+        match t {
+            Target::Density(m) => self.mat_mut(m).density = v,
+            Target::Youngs(m) => self.mat_mut(m).youngs_modulus = v,
+            Target::Poisson(m) => self.mat_mut(m).poisson = v,
+            Target::Restitution(p) => self.pair_mut(p).restitution = v,
+            Target::Friction(p) => self.pair_mut(p).friction = v,
+            Target::Rolling(p) => self.pair_mut(p).rolling_friction = v,
+            Target::BedRadius => self.bed.radius = v,
+            Target::BedSpread => {
+                self.bed.spread = if v == 0.0 {
+                    None
+                } else {
+                    Some(match self.bed.spread {
+                        Some(SizeSpread::Normal { .. }) => SizeSpread::Normal { std_dev: v },
+                        _ => SizeSpread::Uniform { half_width: v },
+                    })
+                }
+            }
+            Target::BedCount => {
+                if v > 0.0 {
+                    self.bed.count = Some(v as u64);
+                    self.bed.fill_height = None;
+                } else {
+                    self.bed.count = None;
+                }
+            }
+            Target::BedFillHeight => {
+                if v > 0.0 {
+                    self.bed.fill_height = Some(v);
+                    self.bed.count = None;
+                } else {
+                    self.bed.fill_height = None;
+                }
+            }
+            Target::BedSeed => self.bed.seed = v as u64,
+            Target::BedSettleTime => self.bed.settle_time = v,
+            Target::BedSettleSpeed => self.bed.settle_speed = v,
+            Target::BedGap => self.bed.lattice_gap = v,
+            Target::Dt => {
+                if v > 0.0 {
+                    self.simulation.dt = Some(v);
+                    self.simulation.dt_fraction_of_rayleigh = None;
+                } else {
+                    self.simulation.dt = None;
+                }
+            }
+            Target::DtFraction => {
+                if v > 0.0 {
+                    self.simulation.dt_fraction_of_rayleigh = Some(v);
+                    self.simulation.dt = None;
+                } else {
+                    self.simulation.dt_fraction_of_rayleigh = None;
+                }
+            }
+            Target::MaxSpeed => self.simulation.max_speed = v,
+            Target::Gravity => self.simulation.gravity = v,
+            Target::Skin => self.simulation.skin = Some(v),
+            Target::RemovalMargin => self.container.removal_margin = v,
+        }
+    }
+
+    /// Every settable numeric parameter with unit, description, current value and range. The
+    /// list depends only on the scenario's structure (tools with their own material or
+    /// interaction add entries), not on the values.
+    #[must_use]
+    pub fn param_names(&self) -> Vec<ParamInfo> {
+        self.defs()
+            .into_iter()
+            .map(|d| ParamInfo {
+                value: self.get(d.target),
+                name: d.name,
+                unit: d.unit.to_string(),
+                description: d.desc,
+                min: d.range.0,
+                max: d.range.1,
+                min_exclusive: d.range.2,
+                max_exclusive: d.range.3,
+                integer: d.integer,
+            })
+            .collect()
+    }
+
+    /// Current value of parameter `name`.
+    pub fn param(&self, name: &str) -> Result<f64, DemError> {
+        let d = self.defs().into_iter().find(|d| d.name == name).ok_or_else(|| DemError::UnknownParameter(name.to_string()))?;
+        Ok(self.get(d.target))
+    }
+
+    /// Set parameter `name` to `value`: checked against its range, then the whole scenario is
+    /// validated; on error the scenario is left unchanged.
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), DemError> {
+        let d = self.defs().into_iter().find(|d| d.name == name).ok_or_else(|| DemError::UnknownParameter(name.to_string()))?;
+        let (lo, hi, lo_x, hi_x) = d.range;
+        let ok_lo = if lo_x { value > lo } else { value >= lo };
+        let ok_hi = if hi_x { value < hi } else { value <= hi };
+        if !(value.is_finite() && ok_lo && ok_hi) {
+            let (l, r) = (if lo_x { "(" } else { "[" }, if hi_x { ")" } else { "]" });
+            return Err(DemError::param(name, value, format!("must be in {l}{lo}, {hi}{r}")));
+        }
+        if d.integer && value.fract() != 0.0 {
+            return Err(DemError::param(name, value, "must be an integer"));
+        }
+        let old = self.clone();
+        self.put(d.target, value);
+        if let Err(e) = self.validate() {
+            *self = old;
+            return Err(e);
+        }
+        Ok(())
+    }
+}
+
+impl World {
+    /// Build the world of a scenario: materials and mixed tables, container, tools, and the bed
+    /// placed on its lattice (not settled; call [`World::settle`]).
+    pub fn new(s: &Scenario) -> Result<World, DemError> {
+        s.builder()?.build()
+    }
+}

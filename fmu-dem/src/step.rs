@@ -1,0 +1,133 @@
+//! The step pipeline, one stage after the other: (1) neighbours: rebuild the Verlet list if
+//! needed (`neighbour.rs`); (2) contacts: per-contact forces in parallel (`forces.rs`);
+//! (3) accumulate: zero the particle forces, then add every touching contact in list order
+//! (pairs ascending by (i, j), then particle–body contacts ascending by (particle, body)), a
+//! fixed sequential order that makes the sums independent of the thread count; body loads are
+//! summed the same way; (4) integrate (`integrate.rs`) with blow-up detection; (5) remove
+//! particles outside the domain. Scratch buffers are reused, so no allocation after warm-up
+//! except when the neighbour list grows.
+
+use std::time::Instant;
+
+use crate::error::DemError;
+use crate::forces::{body_forces, pair_forces, BodyOut, ContactCtx, PairOut};
+use crate::integrate::{integrate, IntegrateCtx};
+use crate::timers::StageTimers;
+use crate::world::World;
+use crate::Vec3;
+
+/// Reused per-step buffers (not part of the saved state).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct StepBuffers {
+    pub force: Vec<Vec3>,
+    pub torque: Vec<Vec3>,
+    pub pair_out: Vec<PairOut>,
+    pub body_out: Vec<BodyOut>,
+}
+
+impl World {
+    /// One time step of length `dt` [s] at the current tool poses.
+    pub(crate) fn step(&mut self, dt: f64) -> Result<(), DemError> {
+        let mut clock = Instant::now();
+
+        // (1) Neighbours.
+        if self.neighbours.needs_rebuild(&self.particles, &self.tools) {
+            self.neighbours.rebuild(&self.particles, &self.walls, &self.tools);
+        }
+        StageTimers::lap(&mut clock, &mut self.timers.neighbours);
+
+        // (2) Contacts.
+        let n = self.particles.len();
+        let buf = &mut self.buffers;
+        let nl = &mut self.neighbours;
+        buf.pair_out.resize(nl.pairs.len(), PairOut::default());
+        buf.body_out.resize(nl.bodies.len(), BodyOut::default());
+        let ctx = ContactCtx { particles: &self.particles, materials: &self.materials, model: self.config.model, dt };
+        pair_forces(&ctx, &nl.pairs, &mut nl.pair_hist.spring, &mut buf.pair_out);
+        body_forces(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist.spring, &mut buf.body_out);
+        StageTimers::lap(&mut clock, &mut self.timers.contacts);
+
+        // (3) Accumulate in list order.
+        buf.force.clear();
+        buf.force.resize(n, Vec3::zeros());
+        buf.torque.clear();
+        buf.torque.resize(n, Vec3::zeros());
+        for (&[i, j], o) in nl.pairs.iter().zip(&buf.pair_out) {
+            if o.touching {
+                let (i, j) = (i as usize, j as usize);
+                buf.force[i] += o.force;
+                buf.force[j] -= o.force;
+                buf.torque[i] += o.torque_i;
+                buf.torque[j] += o.torque_j;
+            }
+        }
+        for w in &mut self.walls {
+            w.loads.zero_step();
+        }
+        for t in &mut self.tools {
+            t.loads.zero_step();
+        }
+        let nw = self.walls.len();
+        for (&(i, b), o) in nl.bodies.iter().zip(&buf.body_out) {
+            if o.touching {
+                let i = i as usize;
+                buf.force[i] += o.force;
+                buf.torque[i] += o.torque;
+                let b = b as usize;
+                let acc = if b < nw { &mut self.walls[b].loads } else { &mut self.tools[b - nw].loads };
+                acc.step_f -= o.force;
+                acc.step_t += o.body_torque;
+            }
+        }
+        for w in &mut self.walls {
+            w.loads.end_step(dt);
+        }
+        for t in &mut self.tools {
+            t.loads.end_step(dt);
+        }
+        StageTimers::lap(&mut clock, &mut self.timers.accumulate);
+
+        // (4) Integrate.
+        let ictx = IntegrateCtx {
+            gravity: self.config.gravity,
+            dt,
+            max_speed: self.config.max_speed,
+            domain: &self.config.domain,
+        };
+        let out = integrate(&ictx, &mut self.particles, &buf.force, &buf.torque, &nl.ref_pos);
+        nl.max_disp = nl.max_disp.max(out.max_disp2.sqrt());
+        self.steps += 1;
+        self.last_max_speed = out.max_speed2.sqrt();
+        StageTimers::lap(&mut clock, &mut self.timers.integrate);
+        self.timers.steps += 1;
+        if out.bad {
+            return Err(self.blow_up_error(dt));
+        }
+
+        // (5) Removal.
+        if out.outside {
+            let gone = self.particles.remove_outside(&self.config.domain);
+            self.removed += gone as u64;
+            self.neighbours.invalidate();
+        }
+        Ok(())
+    }
+
+    /// The error for the first (lowest id) particle that is non-finite or too fast.
+    fn blow_up_error(&self, dt: f64) -> DemError {
+        let p = &self.particles;
+        let vmax = self.config.max_speed;
+        let time = self.time + dt;
+        for i in 0..p.len() {
+            let (x, v, w) = (p.pos[i], p.vel[i], p.omega[i]);
+            if !x.iter().chain(v.iter()).chain(w.iter()).all(|c| c.is_finite()) {
+                return DemError::NonFinite { step: self.steps, time, particle: p.id[i], pos: x.into(), vel: v.into() };
+            }
+            let s = v.norm();
+            if s > vmax {
+                return DemError::SpeedLimit { step: self.steps, time, particle: p.id[i], speed: s, limit: vmax };
+            }
+        }
+        DemError::NonFinite { step: self.steps, time, particle: u32::MAX, pos: [f64::NAN; 3], vel: [f64::NAN; 3] }
+    }
+}

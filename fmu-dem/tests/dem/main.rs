@@ -1,0 +1,12 @@
+//! Integration tests of the DEM crate, one binary: contact laws against analytic Hertz values
+//! (Chung & Ooi 2011 tests 1 and 2), restitution, sliding friction, rolling friction, bed
+//! settling and wall loads, tool loads, determinism and save/restore, scenario validation.
+
+mod bed_and_tools;
+mod chung_ooi;
+mod common;
+mod determinism;
+mod fmu_unit;
+mod friction;
+mod restitution;
+mod scenario_errors;
