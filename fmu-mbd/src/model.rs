@@ -1,0 +1,678 @@
+//! The model: bodies, markers, joints, drivers, force elements, gravity, the coupled bodies and
+//! the solver settings, read from a TOML file (serde, unknown fields refused) and validated, with
+//! every mistake reported as an error naming the entry and the field. Also the list of numeric
+//! parameters a user may sweep, with units and ranges, and their overrides.
+//!
+//! ```toml
+//! gravity = [0.0, 0.0, -9.81]        # [m/s2], default as shown
+//! coupled = ["roller"]               # bodies whose pose is output and load is input
+//! [solver]                           # all optional
+//! dt_max = 1e-3                      # largest internal step [s]
+//! rho_inf = 0.8                      # spectral radius at infinity of generalized-α, [0, 1]
+//! [[body]]
+//! name = "arm"
+//! mass = 2.0                         # [kg]
+//! inertia = [0.1, 0.2, 0.2]          # Ixx, Iyy, Izz about the centre of mass, body axes [kg m2]
+//! products = [0.0, 0.0, 0.0]         # optional tensor entries Ixy, Ixz, Iyz [kg m2]
+//! position = [0.5, 0.0, 0.0]         # centre of mass, world [m]
+//! quat = [1.0, 0.0, 0.0, 0.0]        # optional orientation (w, x, y, z)
+//! velocity = [0.0, 0.0, 0.0]         # optional, world [m/s]
+//! omega = [0.0, 0.0, 0.0]            # optional, world [rad/s]
+//! [[body.marker]]
+//! name = "pivot"
+//! position = [-0.5, 0.0, 0.0]        # body coordinates from the centre of mass [m]
+//! z_axis = [0.0, 1.0, 0.0]           # optional: quat = [...] or z_axis (+ x_axis) in body axes
+//! [[marker]]                         # markers may also be given apart, with `body`
+//! name = "pin"
+//! body = "ground"                    # ground markers are in world coordinates
+//! z_axis = [0.0, 1.0, 0.0]
+//! [[joint]]
+//! name = "hinge"
+//! type = "revolute"                  # revolute, prismatic, fixed, spherical, cylindrical
+//! i = "ground.pin"                   # "body.marker", or "body" for the body's own frame
+//! j = "arm.pivot"
+//! driver = { speed = 1.0, ramp = [0.0, 0.5] }   # optional; initial = … [m or rad] optional
+//! [[spring_damper]]
+//! name = "spring"
+//! i = "ground.pin"
+//! j = "arm"
+//! stiffness = 100.0                  # [N/m]
+//! damping = 1.0                      # [N s/m], default 0
+//! free_length = 0.4                  # [m], default: the distance at the given initial poses
+//! preload = 0.0                      # [N], positive = tension, default 0
+//! [[force]]
+//! name = "push"
+//! at = "arm"                         # marker where the force acts (on a moving body)
+//! force = [0.0, 0.0, 10.0]           # world [N]
+//! torque = [0.0, 0.0, 0.0]           # world [N m]
+//! ```
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::Path;
+
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+use serde::Deserialize;
+
+use crate::body::{validate_inertia, Body, BodyId, Frame, Marker, Pose, GROUND};
+use crate::error::MbdError;
+use crate::force::{ConstantLoad, SpringDamper};
+use crate::joint::{Driver, Joint, JointType};
+
+/// Settings of the integrator and of the initial assembly.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SolverSettings {
+    /// Largest internal step [s]; a communication step h is cut into ceil(h/dt_max) equal steps.
+    pub dt_max: f64,
+    /// Spectral radius at infinite frequency of generalized-α, in [0, 1]; 1 is undamped.
+    pub rho_inf: f64,
+    /// Newton tolerance on the position correction [m or rad].
+    pub newton_tol: f64,
+    /// Newton tolerance on the dynamic residual, relative to its largest force term [-].
+    pub newton_rtol: f64,
+    /// Largest number of Newton iterations in a step.
+    pub max_iterations: usize,
+    /// Tolerance of the initial assembly on |Φ| [m or rad].
+    pub assembly_tol: f64,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        Self { dt_max: 1e-3, rho_inf: 0.8, newton_tol: 1e-10, newton_rtol: 1e-10, max_iterations: 25, assembly_tol: 1e-11 }
+    }
+}
+
+/// A numeric parameter a user may sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamInfo {
+    /// Structured name, e.g. `spring.stiffness`.
+    pub name: String,
+    /// SI unit (names as in `fmu_core::units`), `None` for dimensionless.
+    pub unit: Option<&'static str>,
+    /// One-line description.
+    pub description: String,
+    /// Current value.
+    pub value: f64,
+    /// Smallest allowed value (may be −∞).
+    pub min: f64,
+    /// Largest allowed value (may be +∞).
+    pub max: f64,
+}
+
+/// A validated multibody model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// Gravitational acceleration, world [m/s2].
+    pub gravity: Vector3<f64>,
+    /// The moving bodies.
+    pub bodies: Vec<Body>,
+    /// All markers: first the frame of ground, then each body's own frame, then named markers.
+    pub markers: Vec<Marker>,
+    /// Joints.
+    pub joints: Vec<Joint>,
+    /// Spring-dampers.
+    pub springs: Vec<SpringDamper>,
+    /// Constant loads.
+    pub loads: Vec<ConstantLoad>,
+    /// Indices of the coupled bodies, in the order of `coupled`.
+    pub coupled: Vec<usize>,
+    /// Solver settings.
+    pub solver: SolverSettings,
+}
+
+// ---------------------------------------------------------------------------------------------
+// Raw TOML schema.
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTop {
+    gravity: Option<[f64; 3]>,
+    #[serde(default)]
+    coupled: Vec<String>,
+    solver: Option<toml::Table>,
+    #[serde(default)]
+    body: Vec<toml::Table>,
+    #[serde(default)]
+    marker: Vec<toml::Table>,
+    #[serde(default)]
+    joint: Vec<toml::Table>,
+    #[serde(default)]
+    spring_damper: Vec<toml::Table>,
+    #[serde(default)]
+    force: Vec<toml::Table>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSolver {
+    dt_max: Option<f64>,
+    rho_inf: Option<f64>,
+    newton_tol: Option<f64>,
+    newton_rtol: Option<f64>,
+    max_iterations: Option<usize>,
+    assembly_tol: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBody {
+    name: String,
+    mass: f64,
+    inertia: [f64; 3],
+    products: Option<[f64; 3]>,
+    #[serde(default)]
+    position: [f64; 3],
+    quat: Option<[f64; 4]>,
+    velocity: Option<[f64; 3]>,
+    omega: Option<[f64; 3]>,
+    #[serde(default)]
+    marker: Vec<toml::Table>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMarker {
+    name: String,
+    body: Option<String>,
+    #[serde(default)]
+    position: [f64; 3],
+    quat: Option<[f64; 4]>,
+    z_axis: Option<[f64; 3]>,
+    x_axis: Option<[f64; 3]>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawDriver {
+    speed: f64,
+    ramp: Option<[f64; 2]>,
+    initial: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawJoint {
+    name: String,
+    #[serde(rename = "type")]
+    kind: String,
+    i: String,
+    j: String,
+    driver: Option<toml::Table>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSpring {
+    name: String,
+    i: String,
+    j: String,
+    stiffness: f64,
+    #[serde(default)]
+    damping: f64,
+    free_length: Option<f64>,
+    #[serde(default)]
+    preload: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawForce {
+    name: String,
+    at: String,
+    #[serde(default)]
+    force: [f64; 3],
+    #[serde(default)]
+    torque: [f64; 3],
+}
+
+fn label(kind: &str, t: &toml::Table, k: usize) -> String {
+    match t.get("name").and_then(|v| v.as_str()) {
+        Some(n) => format!("{kind} '{n}'"),
+        None => format!("{kind} #{}", k + 1),
+    }
+}
+
+/// Deserializes one entry. The table is written back to TOML text and read from it, so that a
+/// type error carries a position, from which the offending key is named.
+fn parse_entry<T: for<'de> Deserialize<'de>>(entry: &str, t: &toml::Table) -> Result<T, MbdError> {
+    let text = toml::to_string(t).map_err(|e| MbdError::Schema { entry: entry.to_owned(), problem: e.to_string() })?;
+    toml::from_str(&text).map_err(|e: toml::de::Error| {
+        let key = e.span().and_then(|sp| {
+            let start = text[..sp.start.min(text.len())].rfind('\n').map_or(0, |k| k + 1);
+            let line = text[start..].lines().next()?;
+            let (key, _) = line.split_once('=')?;
+            (start + key.len() <= sp.start).then(|| key.trim().trim_matches('"').to_owned())
+        });
+        match key {
+            Some(field) => MbdError::Entry { entry: entry.to_owned(), field, problem: e.message().to_owned() },
+            None => MbdError::Schema { entry: entry.to_owned(), problem: e.message().to_owned() },
+        }
+    })
+}
+
+fn check_name(entry: &str, name: &str) -> Result<(), MbdError> {
+    let ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_') && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !ok {
+        return Err(MbdError::entry(entry, "name", format!("'{name}' must start with a letter or '_' and hold only letters, digits and '_'")));
+    }
+    if name == GROUND || name == "mbd" {
+        return Err(MbdError::entry(entry, "name", format!("'{name}' is reserved")));
+    }
+    Ok(())
+}
+
+fn finite_vec(entry: &str, field: &str, a: [f64; 3]) -> Result<Vector3<f64>, MbdError> {
+    if a.iter().all(|x| x.is_finite()) {
+        Ok(Vector3::from(a))
+    } else {
+        Err(MbdError::entry(entry, field, format!("{a:?} has a non-finite component")))
+    }
+}
+
+fn finite(entry: &str, field: &str, x: f64) -> Result<f64, MbdError> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(MbdError::entry(entry, field, format!("{x} is not finite")))
+    }
+}
+
+fn nonneg(entry: &str, field: &str, x: f64) -> Result<f64, MbdError> {
+    if x.is_finite() && x >= 0.0 {
+        Ok(x)
+    } else {
+        Err(MbdError::entry(entry, field, format!("{x} must be finite and ≥ 0")))
+    }
+}
+
+/// Relative tolerance on the norm of given unit vectors and quaternions.
+const UNIT_TOL: f64 = 1e-4;
+
+fn unit_quat(entry: &str, field: &str, q: [f64; 4]) -> Result<UnitQuaternion<f64>, MbdError> {
+    let v = Quaternion::new(q[0], q[1], q[2], q[3]);
+    if !q.iter().all(|x| x.is_finite()) || (v.norm() - 1.0).abs() > UNIT_TOL {
+        return Err(MbdError::entry(entry, field, format!("{q:?} is not a unit quaternion (w, x, y, z) (norm {:.6})", v.norm())));
+    }
+    Ok(UnitQuaternion::new_normalize(v))
+}
+
+fn unit_axis(entry: &str, field: &str, a: [f64; 3]) -> Result<Vector3<f64>, MbdError> {
+    let v = finite_vec(entry, field, a)?;
+    if (v.norm() - 1.0).abs() > UNIT_TOL {
+        return Err(MbdError::entry(entry, field, format!("{a:?} is not a unit vector (norm {:.6})", v.norm())));
+    }
+    Ok(v.normalize())
+}
+
+/// Marker axes from a quaternion, or a z axis and optional x axis.
+fn marker_axes(entry: &str, m: &RawMarker) -> Result<Matrix3<f64>, MbdError> {
+    match (m.quat, m.z_axis, m.x_axis) {
+        (Some(_), Some(_), _) | (Some(_), _, Some(_)) => Err(MbdError::entry(entry, "quat", "give either quat or z_axis/x_axis, not both")),
+        (Some(q), None, None) => Ok(unit_quat(entry, "quat", q)?.to_rotation_matrix().into_inner()),
+        (None, None, Some(_)) => Err(MbdError::entry(entry, "x_axis", "needs z_axis too")),
+        (None, None, None) => Ok(Matrix3::identity()),
+        (None, Some(z), x) => {
+            let z = unit_axis(entry, "z_axis", z)?;
+            let x = match x {
+                Some(x) => {
+                    let x = unit_axis(entry, "x_axis", x)?;
+                    if x.dot(&z).abs() > UNIT_TOL {
+                        return Err(MbdError::entry(entry, "x_axis", format!("is not perpendicular to z_axis (x·z = {:.3e})", x.dot(&z))));
+                    }
+                    (x - z * x.dot(&z)).normalize()
+                }
+                None => {
+                    // The world axis least aligned with z, made perpendicular.
+                    let k = (0..3).min_by(|&a, &b| z[a].abs().total_cmp(&z[b].abs())).unwrap_or(0);
+                    let e = Vector3::ith(k, 1.0);
+                    (e - z * e.dot(&z)).normalize()
+                }
+            };
+            let y = z.cross(&x);
+            Ok(Matrix3::from_columns(&[x, y, z]))
+        }
+    }
+}
+
+impl Model {
+    /// Reads a model from TOML text; errors name the entry and field.
+    pub fn from_toml_str(text: &str) -> Result<Self, MbdError> {
+        let top: RawTop = toml::from_str(text).map_err(|e| MbdError::Toml(e.to_string()))?;
+        let mut names: BTreeMap<String, String> = BTreeMap::new();
+        let mut claim = |entry: &str, name: &str| -> Result<(), MbdError> {
+            check_name(entry, name)?;
+            if let Some(prev) = names.get(name) {
+                return Err(MbdError::entry(entry, "name", format!("'{name}' is already used by {prev}")));
+            }
+            names.insert(name.to_owned(), entry.to_owned());
+            Ok(())
+        };
+
+        let mut solver = SolverSettings::default();
+        if let Some(t) = &top.solver {
+            let s: RawSolver = parse_entry("[solver]", t)?;
+            let e = "[solver]";
+            if let Some(v) = s.dt_max {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(MbdError::entry(e, "dt_max", format!("{v} must be > 0 [s]")));
+                }
+                solver.dt_max = v;
+            }
+            if let Some(v) = s.rho_inf {
+                if !(0.0..=1.0).contains(&v) {
+                    return Err(MbdError::entry(e, "rho_inf", format!("{v} must lie in [0, 1]")));
+                }
+                solver.rho_inf = v;
+            }
+            if let Some(v) = s.newton_tol {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(MbdError::entry(e, "newton_tol", format!("{v} must be > 0")));
+                }
+                solver.newton_tol = v;
+            }
+            if let Some(v) = s.newton_rtol {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(MbdError::entry(e, "newton_rtol", format!("{v} must be > 0")));
+                }
+                solver.newton_rtol = v;
+            }
+            if let Some(v) = s.max_iterations {
+                if v == 0 {
+                    return Err(MbdError::entry(e, "max_iterations", "must be ≥ 1"));
+                }
+                solver.max_iterations = v;
+            }
+            if let Some(v) = s.assembly_tol {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(MbdError::entry(e, "assembly_tol", format!("{v} must be > 0")));
+                }
+                solver.assembly_tol = v;
+            }
+        }
+        let gravity = finite_vec("top level", "gravity", top.gravity.unwrap_or([0.0, 0.0, -9.81]))?;
+
+        // Bodies and their own frames.
+        let mut bodies = Vec::new();
+        let mut inline_markers: Vec<(String, String, toml::Table)> = Vec::new();
+        for (k, t) in top.body.iter().enumerate() {
+            let entry = label("body", t, k);
+            let rb: RawBody = parse_entry(&entry, t)?;
+            claim(&entry, &rb.name)?;
+            if !(rb.mass.is_finite() && rb.mass > 0.0) {
+                return Err(MbdError::entry(&entry, "mass", format!("{} must be finite and > 0 [kg]", rb.mass)));
+            }
+            let d = finite_vec(&entry, "inertia", rb.inertia)?;
+            let p = finite_vec(&entry, "products", rb.products.unwrap_or([0.0; 3]))?;
+            let inertia = Matrix3::new(d.x, p.x, p.y, p.x, d.y, p.z, p.y, p.z, d.z);
+            validate_inertia(&entry, &inertia)?;
+            let orientation = match rb.quat {
+                Some(q) => unit_quat(&entry, "quat", q)?,
+                None => UnitQuaternion::identity(),
+            };
+            bodies.push(Body {
+                name: rb.name.clone(),
+                mass: rb.mass,
+                inertia,
+                position: finite_vec(&entry, "position", rb.position)?,
+                orientation,
+                velocity: finite_vec(&entry, "velocity", rb.velocity.unwrap_or([0.0; 3]))?,
+                omega: finite_vec(&entry, "omega", rb.omega.unwrap_or([0.0; 3]))?,
+            });
+            for (m, mt) in rb.marker.iter().enumerate() {
+                inline_markers.push((rb.name.clone(), label(&format!("body '{}' marker", rb.name), mt, m), mt.clone()));
+            }
+        }
+        let body_index = |n: &str| -> Option<BodyId> {
+            if n == GROUND {
+                Some(BodyId::Ground)
+            } else {
+                bodies.iter().position(|b| b.name == n).map(BodyId::Body)
+            }
+        };
+
+        let mut markers = vec![Marker { name: GROUND.into(), body: BodyId::Ground, position: Vector3::zeros(), axes: Matrix3::identity() }];
+        for (k, b) in bodies.iter().enumerate() {
+            markers.push(Marker { name: b.name.clone(), body: BodyId::Body(k), position: Vector3::zeros(), axes: Matrix3::identity() });
+        }
+        let mut all_markers: Vec<(Option<String>, String, toml::Table)> = inline_markers.into_iter().map(|(b, e, t)| (Some(b), e, t)).collect();
+        for (k, t) in top.marker.iter().enumerate() {
+            all_markers.push((None, label("marker", t, k), t.clone()));
+        }
+        for (owner, entry, t) in &all_markers {
+            let rm: RawMarker = parse_entry(entry, t)?;
+            let body_name = match (owner, &rm.body) {
+                (Some(o), None) => o.clone(),
+                (Some(o), Some(b)) if b == o => o.clone(),
+                (Some(o), Some(b)) => return Err(MbdError::entry(entry, "body", format!("'{b}' differs from the enclosing body '{o}'"))),
+                (None, Some(b)) => b.clone(),
+                (None, None) => return Err(MbdError::entry(entry, "body", "missing: name the body the marker is on (or \"ground\")")),
+            };
+            let body = body_index(&body_name).ok_or_else(|| MbdError::entry(entry, "body", format!("no body named '{body_name}'")))?;
+            let ok = rm.name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_') && rm.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+            if !ok {
+                return Err(MbdError::entry(entry, "name", format!("'{}' must start with a letter or '_' and hold only letters, digits and '_'", rm.name)));
+            }
+            let qualified = format!("{body_name}.{}", rm.name);
+            if markers.iter().any(|m| m.name == qualified) {
+                return Err(MbdError::entry(entry, "name", format!("marker '{qualified}' is defined twice")));
+            }
+            let axes = marker_axes(entry, &rm)?;
+            markers.push(Marker { name: qualified, body, position: finite_vec(entry, "position", rm.position)?, axes });
+        }
+        let find_marker = |entry: &str, field: &str, r: &str| -> Result<usize, MbdError> {
+            if let Some(k) = markers.iter().position(|m| m.name == r) {
+                return Ok(k);
+            }
+            let body = r.split('.').next().unwrap_or(r);
+            if body_index(body).is_none() {
+                Err(MbdError::entry(entry, field, format!("'{r}': no body named '{body}'")))
+            } else {
+                Err(MbdError::entry(entry, field, format!("'{r}': no marker of that name on body '{body}'")))
+            }
+        };
+
+        let poses: Vec<Pose> = bodies.iter().map(|b| Pose { r: b.position, q: b.orientation }).collect();
+
+        let mut joints = Vec::new();
+        for (k, t) in top.joint.iter().enumerate() {
+            let entry = label("joint", t, k);
+            let rj: RawJoint = parse_entry(&entry, t)?;
+            claim(&entry, &rj.name)?;
+            let kind = JointType::parse(&rj.kind).ok_or_else(|| {
+                let names: Vec<_> = JointType::ALL.iter().map(|(_, n)| *n).collect();
+                MbdError::entry(&entry, "type", format!("unknown joint type '{}'; expected one of {}", rj.kind, names.join(", ")))
+            })?;
+            let i = find_marker(&entry, "i", &rj.i)?;
+            let j = find_marker(&entry, "j", &rj.j)?;
+            if markers[i].body == markers[j].body {
+                return Err(MbdError::entry(&entry, "j", format!("'{}' is on the same body as i ('{}')", rj.j, rj.i)));
+            }
+            let driver = match &rj.driver {
+                None => None,
+                Some(dt) => {
+                    let de = format!("{entry} driver");
+                    if !kind.has_coordinate() {
+                        return Err(MbdError::entry(&entry, "driver", format!("a {} joint has no coordinate to drive (only revolute and prismatic)", kind.as_str())));
+                    }
+                    let rd: RawDriver = parse_entry(&de, dt)?;
+                    let ramp = match rd.ramp {
+                        None => None,
+                        Some([t0, t1]) => {
+                            if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+                                return Err(MbdError::entry(&de, "ramp", format!("[{t0}, {t1}] must be finite with end > start [s]")));
+                            }
+                            Some((t0, t1))
+                        }
+                    };
+                    Some(Driver {
+                        speed: finite(&de, "speed", rd.speed)?,
+                        ramp,
+                        initial: rd.initial.map(|v| finite(&de, "initial", v)).transpose()?,
+                    })
+                }
+            };
+            joints.push(Joint { name: rj.name, kind, i, j, driver });
+        }
+
+        let mut springs = Vec::new();
+        for (k, t) in top.spring_damper.iter().enumerate() {
+            let entry = label("spring_damper", t, k);
+            let rs: RawSpring = parse_entry(&entry, t)?;
+            claim(&entry, &rs.name)?;
+            let i = find_marker(&entry, "i", &rs.i)?;
+            let j = find_marker(&entry, "j", &rs.j)?;
+            if markers[i].body == markers[j].body {
+                return Err(MbdError::entry(&entry, "j", format!("'{}' is on the same body as i ('{}')", rs.j, rs.i)));
+            }
+            let free_length = match rs.free_length {
+                Some(l) => nonneg(&entry, "free_length", l)?,
+                None => (Frame::of(&markers[j], &poses).p - Frame::of(&markers[i], &poses).p).norm(),
+            };
+            springs.push(SpringDamper {
+                name: rs.name,
+                i,
+                j,
+                stiffness: nonneg(&entry, "stiffness", rs.stiffness)?,
+                damping: nonneg(&entry, "damping", rs.damping)?,
+                free_length,
+                preload: finite(&entry, "preload", rs.preload)?,
+            });
+        }
+
+        let mut loads = Vec::new();
+        for (k, t) in top.force.iter().enumerate() {
+            let entry = label("force", t, k);
+            let rf: RawForce = parse_entry(&entry, t)?;
+            claim(&entry, &rf.name)?;
+            let marker = find_marker(&entry, "at", &rf.at)?;
+            if markers[marker].body == BodyId::Ground {
+                return Err(MbdError::entry(&entry, "at", format!("'{}' is on ground; a load must act on a moving body", rf.at)));
+            }
+            loads.push(ConstantLoad {
+                name: rf.name,
+                marker,
+                force: finite_vec(&entry, "force", rf.force)?,
+                torque: finite_vec(&entry, "torque", rf.torque)?,
+            });
+        }
+
+        let mut coupled = Vec::new();
+        let mut seen = BTreeSet::new();
+        for c in &top.coupled {
+            let k = bodies.iter().position(|b| &b.name == c).ok_or_else(|| MbdError::entry("top level", "coupled", format!("no body named '{c}'")))?;
+            if !seen.insert(k) {
+                return Err(MbdError::entry("top level", "coupled", format!("'{c}' is listed twice")));
+            }
+            coupled.push(k);
+        }
+        Ok(Self { gravity, bodies, markers, joints, springs, loads, coupled, solver })
+    }
+
+    /// Reads a model file; errors name the file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, MbdError> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|source| MbdError::Io { path: path.to_owned(), source })?;
+        Self::from_toml_str(&text).map_err(|e| MbdError::File { path: path.to_owned(), source: Box::new(e) })
+    }
+
+    /// Index of the body named `name` (ground has none).
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+
+    /// Index of the joint named `name`.
+    pub fn joint_index(&self, name: &str) -> Option<usize> {
+        self.joints.iter().position(|j| j.name == name)
+    }
+
+    /// Index of the spring-damper named `name`.
+    pub fn spring_index(&self, name: &str) -> Option<usize> {
+        self.springs.iter().position(|s| s.name == name)
+    }
+
+    /// Every numeric parameter a user may sweep, with unit, description, current value and range.
+    pub fn param_names(&self) -> Vec<ParamInfo> {
+        let inf = f64::INFINITY;
+        let mut v = Vec::new();
+        let mut p = |name: String, unit: Option<&'static str>, description: String, value: f64, min: f64, max: f64| {
+            v.push(ParamInfo { name, unit, description, value, min, max });
+        };
+        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+            p(format!("mbd.gravity.{axis}"), Some("m/s2"), format!("gravitational acceleration, world {axis}"), self.gravity[k], -inf, inf);
+        }
+        p("mbd.dt_max".into(), Some("s"), "largest internal integration step".into(), self.solver.dt_max, 0.0, inf);
+        p("mbd.rho_inf".into(), None, "spectral radius at infinity of generalized-alpha (1 = no numerical damping)".into(), self.solver.rho_inf, 0.0, 1.0);
+        for b in &self.bodies {
+            p(format!("{}.mass", b.name), Some("kg"), format!("mass of body {}", b.name), b.mass, 0.0, inf);
+        }
+        for j in &self.joints {
+            if let Some(d) = &j.driver {
+                let (_, u) = j.kind.coordinate_units();
+                p(format!("{}.speed", j.name), Some(u), format!("driven speed of joint {} after its ramp", j.name), d.speed, -inf, inf);
+            }
+        }
+        for s in &self.springs {
+            p(format!("{}.stiffness", s.name), Some("N/m"), format!("stiffness of spring-damper {}", s.name), s.stiffness, 0.0, inf);
+            p(format!("{}.damping", s.name), Some("N.s/m"), format!("damping of spring-damper {}", s.name), s.damping, 0.0, inf);
+            p(format!("{}.free_length", s.name), Some("m"), format!("free length of spring-damper {}", s.name), s.free_length, 0.0, inf);
+            p(format!("{}.preload", s.name), Some("N"), format!("preload of spring-damper {} (positive = tension)", s.name), s.preload, -inf, inf);
+        }
+        for l in &self.loads {
+            for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+                p(format!("{}.force.{axis}", l.name), Some("N"), format!("constant force {}, world {axis}", l.name), l.force[k], -inf, inf);
+            }
+            for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+                p(format!("{}.torque.{axis}", l.name), Some("N.m"), format!("constant torque {}, world {axis}", l.name), l.torque[k], -inf, inf);
+            }
+        }
+        v
+    }
+
+    /// The current value of a parameter.
+    pub fn param(&self, name: &str) -> Result<f64, MbdError> {
+        self.param_names().into_iter().find(|p| p.name == name).map(|p| p.value).ok_or_else(|| MbdError::UnknownParam(name.to_owned()))
+    }
+
+    /// Overrides a parameter listed by [`Model::param_names`]; refuses non-finite or out-of-range
+    /// values (mass and dt_max must be > 0).
+    pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), MbdError> {
+        let info = self.param_names().into_iter().find(|p| p.name == name).ok_or_else(|| MbdError::UnknownParam(name.to_owned()))?;
+        let strict = name.ends_with(".mass") || name == "mbd.dt_max";
+        if !value.is_finite() || value < info.min || value > info.max || (strict && value <= 0.0) {
+            let lo = if strict { "(0" } else { "[" };
+            return Err(MbdError::input(format!("parameter `{name}`"), format!("{value} is outside its range {lo}{}, {}]", info.min, info.max)));
+        }
+        let (entity, field) = name.split_once('.').expect("parameter names are qualified");
+        let axis = |f: &str| match f {
+            "x" => 0,
+            "y" => 1,
+            _ => 2,
+        };
+        if entity == "mbd" {
+            match field {
+                "dt_max" => self.solver.dt_max = value,
+                "rho_inf" => self.solver.rho_inf = value,
+                f => self.gravity[axis(f.trim_start_matches("gravity."))] = value,
+            }
+        } else if let Some(b) = self.bodies.iter_mut().find(|b| b.name == entity) {
+            b.mass = value;
+        } else if let Some(j) = self.joints.iter_mut().find(|j| j.name == entity) {
+            if let Some(d) = &mut j.driver {
+                d.speed = value;
+            }
+        } else if let Some(s) = self.springs.iter_mut().find(|s| s.name == entity) {
+            match field {
+                "stiffness" => s.stiffness = value,
+                "damping" => s.damping = value,
+                "free_length" => s.free_length = value,
+                _ => s.preload = value,
+            }
+        } else if let Some(l) = self.loads.iter_mut().find(|l| l.name == entity) {
+            match field.split_once('.') {
+                Some(("force", a)) => l.force[axis(a)] = value,
+                Some((_, a)) => l.torque[axis(a)] = value,
+                None => unreachable!("load parameters have an axis"),
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,26 @@
+//! Integration tests of fmu-mbd: benchmarks with reference solutions, analytic checks, and the
+//! API contracts (state save/restore, error messages). One test binary for the crate.
+
+mod a01_pendulum;
+mod drivers;
+mod energy;
+mod fmu_unit;
+mod model_errors;
+mod press_roller;
+mod prismatic_spring;
+mod redundant;
+mod state;
+
+use std::path::PathBuf;
+
+/// Path of a file under the shared benchmark data.
+pub fn benchmark_file(name: &str) -> PathBuf {
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    for base in [here.join("../../shared/data/mbd-benchmarks"), here.join("../shared/data/mbd-benchmarks"), PathBuf::from("/work/shared/data/mbd-benchmarks")] {
+        let p = base.join(name);
+        if p.exists() {
+            return p;
+        }
+    }
+    panic!("benchmark file {name} not found under shared/data/mbd-benchmarks");
+}
