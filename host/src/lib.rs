@@ -1,0 +1,24 @@
+//! The seedsim co-simulation host: an FMI 2.0 co-simulation importer ([`fmu`]), the system
+//! description ([`system`]), the master algorithms ([`master`]), results ([`results`]) and the
+//! packing of workspace units into FMUs ([`pack`]). The `seedsim` binary is its CLI.
+//!
+//! The host drives FMUs through the FMI C ABI only, exactly as fmpy or libcosim would; it never
+//! links the physics crates.
+
+#![warn(missing_docs)]
+
+pub mod check;
+pub mod fmu;
+pub mod info;
+pub mod master;
+pub mod pack;
+pub mod results;
+pub mod runner;
+pub mod system;
+pub mod suggest;
+
+pub use fmu::{Fmu, FmuError, Slave, SlaveOptions};
+
+/// The host's version, recorded in every run.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+pub mod doe;

@@ -1,0 +1,264 @@
+//! The co-simulation master: a [`World`] of slaves (state), an [`Algorithm`] that advances it by
+//! one communication step ([`Jacobi`], [`GaussSeidel`]), and the executor ([`execute`]) that
+//! initializes, steps to the stop time with a fixed step, records and terminates.
+//!
+//! Initialization (FMI 2.0.5 §4.2.4): instantiate every component, set its parameters, then
+//! fmi2SetupExperiment and fmi2EnterInitializationMode for all; in the algorithm's order, read
+//! each component's outputs and set the inputs they feed, once; then
+//! fmi2ExitInitializationMode for all. The run records the signals at the start time and after
+//! each communication step (or every `[output] interval`).
+//!
+//! [`run_system`] does all of it for a [`System`] whose components name FMU files; a failure
+//! after the FMUs are open gives a [`Run`] with `complete = false` and what was computed so far.
+
+mod algorithm;
+mod execute;
+mod gauss_seidel;
+mod jacobi;
+mod world;
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::time::Instant;
+
+pub use algorithm::Algorithm;
+pub use execute::{execute, Plan};
+pub use gauss_seidel::GaussSeidel;
+pub use jacobi::Jacobi;
+pub use world::{Member, Wire, World};
+
+use crate::fmu::{Fmu, FmuError, SlaveOptions};
+use crate::results::{ComponentRecord, Run, RunFailure};
+use crate::system::{AlgorithmKind, System, SystemError};
+
+/// An error of the master.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MasterError {
+    /// The system description is invalid (alone or against the FMUs).
+    #[error(transparent)]
+    System(#[from] SystemError),
+    /// A component's FMU could not be opened.
+    #[error("component '{component}': {source}")]
+    Open {
+        /// The component.
+        component: String,
+        /// Why.
+        source: FmuError,
+    },
+    /// A component names a unit to pack rather than an FMU file.
+    #[error("component '{component}' names unit \"{unit}\": pack the system first (seedsim pack, or seedsim run, which packs)")]
+    NotPacked {
+        /// The component.
+        component: String,
+        /// The unit crate.
+        unit: String,
+    },
+    /// The experiment cannot be carried out as asked.
+    #[error("{0}")]
+    Plan(String),
+    /// A call to a component failed.
+    #[error("{source}")]
+    Component {
+        /// The component.
+        component: String,
+        /// The failed call.
+        source: FmuError,
+    },
+}
+
+impl MasterError {
+    /// The record of this error in run.json.
+    pub fn failure(&self) -> RunFailure {
+        let message = self.to_string();
+        match self {
+            Self::Component { component, source } => {
+                let (call, time) = match source {
+                    FmuError::Call(c) => (Some(c.call.to_owned()), c.time),
+                    FmuError::Sequence { call, .. } | FmuError::Unsupported { call, .. } | FmuError::Argument { call, .. } => {
+                        (Some((*call).to_owned()), None)
+                    }
+                    _ => (None, None),
+                };
+                RunFailure {
+                    component: Some(component.clone()),
+                    call,
+                    time,
+                    message,
+                }
+            }
+            Self::Open { component, .. } | Self::NotPacked { component, .. } => RunFailure {
+                component: Some(component.clone()),
+                call: None,
+                time: None,
+                message,
+            },
+            _ => RunFailure {
+                component: None,
+                call: None,
+                time: None,
+                message,
+            },
+        }
+    }
+}
+
+/// How [`run_system`] runs.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RunOptions {
+    /// Print every message the FMUs log (debug level).
+    pub verbose: bool,
+    /// Ask the FMUs for their debug messages too (`loggingOn`).
+    pub logging_on: bool,
+}
+
+/// The algorithm a system asks for.
+pub fn algorithm_for(system: &System) -> Box<dyn Algorithm> {
+    match system.experiment.algorithm {
+        AlgorithmKind::Jacobi => Box::new(Jacobi),
+        AlgorithmKind::GaussSeidel => Box::new(GaussSeidel::new(system.order())),
+    }
+}
+
+/// Opens every component's FMU (components must name `fmu = …`).
+pub fn open_fmus(system: &System) -> Result<Vec<Fmu>, MasterError> {
+    system
+        .components
+        .iter()
+        .map(|c| {
+            let path = system.fmu_path(c).ok_or_else(|| MasterError::NotPacked {
+                component: c.name.clone(),
+                unit: c.unit.clone().unwrap_or_default(),
+            })?;
+            Fmu::open(&path).map_err(|source| MasterError::Open {
+                component: c.name.clone(),
+                source,
+            })
+        })
+        .collect()
+}
+
+/// The model descriptions of opened FMUs, keyed by component name.
+pub fn model_descriptions(system: &System, fmus: &[Fmu]) -> BTreeMap<String, fmu_core::ModelDescription> {
+    system
+        .components
+        .iter()
+        .zip(fmus)
+        .map(|(c, f)| (c.name.clone(), f.model_description().clone()))
+        .collect()
+}
+
+/// Runs a system whose components are FMU files: checks it against the FMUs, instantiates,
+/// initializes, steps and terminates. `Err` only when nothing could be started (invalid system,
+/// FMU that does not open); a failure after that is in the returned run (`complete = false`).
+pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterError> {
+    let t0 = Instant::now();
+    system.validate()?;
+    let fmus = open_fmus(system)?;
+    system.check_against(&model_descriptions(system, &fmus))?;
+    let plan = Plan::of(system, &fmus)?;
+    let mut algorithm = algorithm_for(system);
+    let mut run = Run {
+        host_version: crate::VERSION.to_owned(),
+        system: system.name.clone(),
+        system_file: system.path.clone(),
+        algorithm: algorithm.name(),
+        order: Vec::new(),
+        start: plan.start,
+        stop: plan.stop,
+        step: plan.step,
+        signals: system.recorded_signals().iter().map(ToString::to_string).collect(),
+        times: Vec::new(),
+        rows: Vec::new(),
+        components: system
+            .components
+            .iter()
+            .zip(&fmus)
+            .map(|(c, f)| ComponentRecord {
+                name: c.name.clone(),
+                fmu: absolute(f.path()),
+                guid: f.model_description().guid.clone(),
+                model_identifier: f.model_identifier().to_owned(),
+                model_name: f.model_description().model_name.clone(),
+                parameters: c.parameters.clone(),
+                do_steps: 0,
+                do_step_wall_s: 0.0,
+                warnings: Vec::new(),
+            })
+            .collect(),
+        steps: 0,
+        wall_time_s: 0.0,
+        complete: false,
+        error: None,
+    };
+    let slave_options = SlaveOptions {
+        logging_on: options.logging_on,
+        verbose: options.verbose,
+        visible: false,
+    };
+    let mut members = Vec::new();
+    for (c, f) in system.components.iter().zip(&fmus) {
+        match f.instantiate(&c.name, slave_options) {
+            Ok(s) => members.push(Member::new(c.name.clone(), s, c.parameters.clone())),
+            Err(source) => {
+                run.error = Some(
+                    MasterError::Component {
+                        component: c.name.clone(),
+                        source,
+                    }
+                    .failure(),
+                );
+                run.wall_time_s = t0.elapsed().as_secs_f64();
+                return Ok(run);
+            }
+        }
+    }
+    let (wires, recorded) = wiring(system, &fmus);
+    let mut world = World::new(members, &wires, &recorded);
+    run.order = algorithm.order(&world).iter().map(|m| world.members[*m].name.clone()).collect();
+    let result = execute(&mut world, algorithm.as_mut(), &plan, &mut run);
+    for (rec, m) in run.components.iter_mut().zip(&world.members) {
+        rec.do_steps = m.do_steps;
+        rec.do_step_wall_s = m.do_step_wall.as_secs_f64();
+        rec.warnings = m.slave.warnings().to_vec();
+    }
+    match result {
+        Ok(()) => run.complete = true,
+        Err(e) => run.error = Some(e.failure()),
+    }
+    run.wall_time_s = t0.elapsed().as_secs_f64();
+    Ok(run)
+}
+
+fn absolute(p: &std::path::Path) -> PathBuf {
+    std::path::absolute(p).unwrap_or_else(|_| p.to_owned())
+}
+
+/// The connections and recorded signals of a system, by member index and value reference.
+/// The system must have been checked against the FMUs.
+pub fn wiring(system: &System, fmus: &[Fmu]) -> (Vec<Wire>, Vec<(usize, u32, String)>) {
+    let index = |name: &str| system.components.iter().position(|c| c.name == name).expect("checked component");
+    let vr = |m: usize, var: &str| fmus[m].variable(var).expect("checked variable").value_reference;
+    let wires = system
+        .links()
+        .iter()
+        .map(|l| {
+            let (from, to) = (index(&l.from.component), index(&l.to.component));
+            Wire {
+                from,
+                from_vr: vr(from, &l.from.variable),
+                to,
+                to_vr: vr(to, &l.to.variable),
+            }
+        })
+        .collect();
+    let recorded = system
+        .recorded_signals()
+        .iter()
+        .map(|s| {
+            let m = index(&s.component);
+            (m, vr(m, &s.variable), s.to_string())
+        })
+        .collect();
+    (wires, recorded)
+}
