@@ -6,7 +6,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scenario = fmu_dem::Scenario::from_file(std::path::Path::new(&path))?;
     let t0 = std::time::Instant::now();
     let mut world = fmu_dem::World::new(&scenario)?;
-    let report = world.settle(scenario.bed.settle_time)?;
+    let report = match scenario.bed.packing_friction {
+        Some(f) => world.settle_dense(scenario.bed.settle_time, f)?,
+        None => world.settle(scenario.bed.settle_time)?,
+    };
     let wall = t0.elapsed().as_secs_f64();
     println!("{report:?}");
     println!(

@@ -113,6 +113,11 @@ pub struct BedSpec {
     /// Lattice gap between neighbouring largest spheres, relative to the largest diameter [1].
     #[serde(default = "default_gap")]
     pub lattice_gap: f64,
+    /// Sliding friction [1] the contacts are capped at (rolling friction off) during the first
+    /// half of the settling time, so the bed falls into a dense random packing before its real
+    /// friction is restored for the second half (none: settle with the real friction).
+    #[serde(default)]
+    pub packing_friction: Option<f64>,
 }
 
 fn default_seed() -> u64 {
@@ -154,6 +159,11 @@ impl BedSpec {
         }
         if !(self.settle_speed.is_finite() && self.settle_speed > 0.0) {
             return Err(DemError::param("bed.settle_speed", self.settle_speed, "must be finite and > 0 m/s"));
+        }
+        if let Some(f) = self.packing_friction {
+            if !(f.is_finite() && f >= 0.0) {
+                return Err(DemError::param("bed.packing_friction", f, "must be finite and >= 0"));
+            }
         }
         if !(0.0..=1.0).contains(&self.lattice_gap) {
             return Err(DemError::param("bed.lattice_gap", self.lattice_gap, "must be in [0, 1]"));
@@ -280,6 +290,22 @@ pub struct SettleReport {
 pub const SETTLE_CHECK_INTERVAL: f64 = 0.01;
 
 impl World {
+    /// Settles as [`World::settle`], but with contact friction capped at `packing_friction`
+    /// (rolling friction off) for the first half of `max_time`, then with the real friction for
+    /// the second half: a dense bed, as a soil bin prepared by vibration or lubricated
+    /// pluviation. The report is that of the second half, with the time and steps of both.
+    pub fn settle_dense(&mut self, max_time: f64, packing_friction: f64) -> Result<SettleReport, DemError> {
+        let real = self.materials.clone();
+        self.materials = real.with_friction_capped(packing_friction)?;
+        let first = self.settle(0.5 * max_time);
+        self.materials = real;
+        let first = first?;
+        let mut second = self.settle(0.5 * max_time)?;
+        second.time += first.time;
+        second.steps += first.steps;
+        Ok(second)
+    }
+
     /// Let the particles settle under gravity: advance in chunks of [`SETTLE_CHECK_INTERVAL`]
     /// until the largest particle speed is below the settle speed (checked only after the top
     /// particle's free-fall time to the floor) or `max_time` [s] has passed. Tools stay in the
@@ -339,6 +365,7 @@ mod tests {
             seed: 11,
             settle_time: 1.0,
             settle_speed: 0.01,
+            packing_friction: None,
             lattice_gap: 0.1,
         };
         let b = Aabb::new([0.0, 0.0, 0.0], [0.1, 0.08, 0.3]);

@@ -263,7 +263,11 @@ impl Unit for DemUnit {
 
     fn initialize(&mut self) -> Result<(), UnitError> {
         let mut w = World::new(&self.scenario).map_err(unit_err)?;
-        w.settle(self.scenario.bed.settle_time).map_err(unit_err)?;
+        match self.scenario.bed.packing_friction {
+            Some(f) => w.settle_dense(self.scenario.bed.settle_time, f),
+            None => w.settle(self.scenario.bed.settle_time),
+        }
+        .map_err(unit_err)?;
         w.set_time(self.start_time);
         self.world = Some(w);
         self.update_measures();

@@ -189,6 +189,22 @@ impl MaterialTable {
         Ok(())
     }
 
+    /// A copy with every pair's sliding friction capped at `friction` and rolling friction
+    /// off: the "lubricated" contacts used while a bed settles into a dense random packing.
+    pub fn with_friction_capped(&self, friction: f64) -> Result<Self, DemError> {
+        let n = self.materials.len();
+        let mut t = self.clone();
+        for a in 0..n {
+            for b in a..n {
+                if let Some(p) = self.interactions[a * n + b] {
+                    let q = InteractionPair { friction: p.friction.min(friction), rolling_friction: 0.0, ..p };
+                    t.set_interaction(MaterialId(a as u16), MaterialId(b as u16), q)?;
+                }
+            }
+        }
+        Ok(t)
+    }
+
     /// Replace a material's properties and re-mix every pair it takes part in.
     pub fn set_material(&mut self, id: MaterialId, m: Material) -> Result<(), DemError> {
         let i = id.0 as usize;

@@ -5,7 +5,8 @@
       fmpy's validation of each FMU (modelDescription against the XSD and the rules of the
       standard); prints every problem and exits 1 if there is any.
   fmpy_check.py simulate FMU --step H --stop T --out CSV [--input NAME=VALUE]... [--param NAME=VALUE]...
-      fmpy.simulate_fmu with constant input signals; writes every output (or the
+      fmpy.simulate_fmu with constant input signals (a table row at every communication
+      point); writes every output (or the
       --output names) with full precision (repr) to CSV, one row per communication point.
 """
 import argparse
@@ -47,7 +48,11 @@ def simulate(args):
     if inputs:
         dtype = [("time", np.float64)] + [(n, np.float64) for n in inputs]
         vals = tuple(inputs.values())
-        signals = np.array([(0.0,) + vals, (args.stop,) + vals], dtype=dtype)
+        # One row per communication point, at the times fmpy itself computes (start + k*h):
+        # fmpy then interpolates with weights exactly 0 and 1, so the FMU receives the values
+        # as given (two rows only would give w0*v + (1 - w0)*v, off by an ulp at times).
+        n = int(round(args.stop / args.step))
+        signals = np.array([(k * args.step,) + vals for k in range(n + 1)], dtype=dtype)
     outputs = args.output or [v.name for v in md.modelVariables if v.causality == "output"]
     result = simulate_fmu(
         args.fmu,

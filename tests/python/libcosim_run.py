@@ -9,8 +9,8 @@ Connections are made from [[connection]] entries and from [[coupling]] entries, 
 DESIGN.md's DEM–MBD body contract states (pose and velocity from `motion_from` to
 `loads_from`, force and torque back). Parameters are set as initial values. libcosim's fixed-
 step algorithm steps every slave from the same time and then transfers values: a Jacobi
-scheme. The CSV has one row per communication point after t0, with the connected signals and
-[output].signals, full precision.
+scheme. The CSV has one row per communication point after t0, with the source of every connection
+and [output].signals, full precision.
 """
 import argparse
 import csv
@@ -76,13 +76,13 @@ def main():
     for src, dst in conns:
         s1, v1 = ref(src)
         s2, v2 = ref(dst)
-        if not ex.connect_real_variables(s1, v1, s2, v2):
+        # connect_real_variables returns libcosim's status code (0 = success), not a bool.
+        if ex.connect_real_variables(s1, v1, s2, v2) != 0:
             raise SystemExit(f"libcosim refused connection {src} -> {dst}")
     recorded = []
-    for src, dst in conns:
-        for sig in (src, dst):
-            if sig not in recorded:
-                recorded.append(sig)
+    for src, _ in conns:
+        if src not in recorded:
+            recorded.append(src)
     for sig in system.get("output", {}).get("signals", []):
         if sig not in recorded:
             recorded.append(sig)
