@@ -79,6 +79,21 @@ enum Command {
         /// An FMU file, an example folder or a system file.
         path: PathBuf,
     },
+    /// Fit a quadratic response surface to any CSV and print its ANOVA (Design-Expert form).
+    Rsm {
+        /// The CSV file (header row).
+        #[arg(long)]
+        data: PathBuf,
+        /// Factor columns, comma-separated (a header, a unique `_`-separated piece of one, or NAME=COLUMN).
+        #[arg(long, value_delimiter = ',', required = true)]
+        factors: Vec<String>,
+        /// Response column.
+        #[arg(long)]
+        response: String,
+        /// Print JSON instead of the text report.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 fn main() -> ExitCode {
@@ -123,6 +138,10 @@ fn dispatch(command: Command) -> Result<ExitCode> {
         } => run(&system, &out, &set, algorithm, step, stop, quiet, verbose),
         Command::Info { fmu } => info(&fmu),
         Command::Validate { path } => validate(&path),
+        Command::Rsm { data, factors, response, json } => {
+            print!("{}", host::doe::rsm_cli(&data, &factors, &response, json)?);
+            Ok(ExitCode::SUCCESS)
+        }
     }
 }
 
