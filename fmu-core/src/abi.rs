@@ -202,18 +202,23 @@ pub unsafe fn get_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMUstate)
         }
         match inst.save() {
             Ok(saved) => {
-                // Reuse the master's previous state object if it passes one back.
-                let old = *state as *mut StateBox;
-                if !old.is_null() && (*old).magic == STATE_MAGIC {
-                    (*old).saved = saved;
-                } else {
-                    *state = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, saved })) as fmi2FMUstate;
-                }
+                store_state(state, saved);
                 fmi2Status::fmi2OK
             }
             Err(s) => s,
         }
     })
+}
+
+/// Stores a saved state in `*state`: into the master's previous state object when it passes
+/// one back (the standard allows reusing it), else into a new one.
+unsafe fn store_state(state: *mut fmi2FMUstate, saved: SavedState) {
+    let old = *state as *mut StateBox;
+    if !old.is_null() && (*old).magic == STATE_MAGIC {
+        (*old).saved = saved;
+    } else {
+        *state = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, saved })) as fmi2FMUstate;
+    }
 }
 
 unsafe fn state_ref<'a>(state: fmi2FMUstate) -> Option<&'a SavedState> {
@@ -294,12 +299,7 @@ pub unsafe fn deserialize_fmu_state<U: Unit>(c: fmi2Component, bytes: *const fmi
         };
         match deserialize_state(data) {
             Ok(saved) => {
-                let old = *state as *mut StateBox;
-                if !old.is_null() && (*old).magic == STATE_MAGIC {
-                    (*old).saved = saved;
-                } else {
-                    *state = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, saved })) as fmi2FMUstate;
-                }
+                store_state(state, saved);
                 fmi2Status::fmi2OK
             }
             Err(e) => inst.unsupported("fmi2DeSerializeFMUstate", &e),
