@@ -1,12 +1,15 @@
 //! Throughput of the step pipeline on a settled bed: particle-steps per second with 1 and with
 //! all available threads, and the per-stage time split. Run with
-//! `cargo bench -p fmu-dem --bench throughput` (env DEM_BENCH_N = particle count, default 5000).
+//! `cargo bench -p fmu-dem --bench throughput` (env DEM_BENCH_N = particle count, default 5000;
+//! DEM_BENCH_SOIL_LAWS = extra `[soil_soil]` lines choosing contact laws, e.g.
+//! `cohesion = { kind = "jkr", surface_energy = 0.1 }`, to time the composed kernel).
 
 use std::time::Instant;
 
 use fmu_dem::{Scenario, World};
 
 fn scenario(n: usize) -> String {
+    let laws = std::env::var("DEM_BENCH_SOIL_LAWS").unwrap_or_default();
     format!(
         r#"
 [soil]
@@ -24,6 +27,7 @@ poisson = 0.3
 [soil_soil]
 restitution = 0.5
 friction = 0.5
+{laws}
 [soil_tool]
 restitution = 0.5
 friction = 0.4

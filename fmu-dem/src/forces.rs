@@ -1,11 +1,21 @@
-//! Stage "contacts": per-contact Hertz–Mindlin forces for every candidate particle pair and
-//! particle–body contact, in parallel (rayon), each written into its own slot of a per-contact
-//! buffer (no shared accumulation here, hence thread-count independent). Contact-point velocities
-//! include rotation: v_c = v + ω × (c − x).
+//! Stage "contacts": per-contact forces for every candidate particle pair and particle–body
+//! contact, in parallel (rayon), each written into its own slot of a per-contact buffer (no
+//! shared accumulation here, hence thread-count independent). Contact-point velocities include
+//! rotation: v_c = v + ω × (c − x).
+//!
+//! Two kernels per pass, chosen once per pass by the step: the plain Hertz–Mindlin kernel
+//! (`pair_forces`, `body_forces`) when every material pair uses the plain laws, and the composed
+//! kernel (`pair_forces_composed`, `body_forces_composed`, `contact/composed.rs`) otherwise,
+//! which also carries the normal-law and EPSD history and detects JKR contacts across their gap
+//! (geometry with radii grown by the gap, overlap reduced by it).
 
 use rayon::prelude::*;
 
-use crate::contact::{contact_sphere_sphere, ContactKinematics, HertzMindlin};
+use crate::contact::rolling_cdt::rolling_torque_cdt;
+use crate::contact::rolling_epsd::{rolling_torque_epsd, EpsdInput};
+use crate::contact::composed::RollingCoeffs;
+use crate::contact::{composed_force, contact_sphere_sphere, ContactKinematics, HertzMindlin};
+use crate::history::ContactHistory;
 use crate::material::MaterialTable;
 use crate::particles::Particles;
 use crate::tool::Tool;
@@ -46,6 +56,8 @@ pub(crate) struct ContactCtx<'a> {
     pub materials: &'a MaterialTable,
     pub model: HertzMindlin,
     pub dt: f64,
+    /// Detection reach of gap-acting (JKR) pairs [m].
+    pub gap: f64,
 }
 
 /// Evaluate all particle pairs.
@@ -137,5 +149,161 @@ pub(crate) fn body_forces(
                 body_torque: (g.point - ref_point).cross(&(-f.force)),
                 touching: true,
             };
+        });
+}
+
+/// Composed kernel for all particle pairs (any contact laws); uses the extended history.
+pub(crate) fn pair_forces_composed(ctx: &ContactCtx<'_>, pairs: &[[u32; 2]], hist: &mut ContactHistory, out: &mut [PairOut]) {
+    let p = ctx.particles;
+    let allow_tension = ctx.model.allow_tension;
+    debug_assert!(hist.normal.len() == pairs.len() && hist.rolling.len() == pairs.len());
+    pairs
+        .par_iter()
+        .zip(hist.spring.par_iter_mut())
+        .zip(hist.normal.par_iter_mut())
+        .zip(hist.rolling.par_iter_mut())
+        .zip(out.par_iter_mut())
+        .with_min_len(MIN_LEN)
+        .for_each(|((((&[i, j], s), hn), hr), o)| {
+            let (i, j) = (i as usize, j as usize);
+            let (ri, rj) = (p.radius[i], p.radius[j]);
+            let (mat_i, mat_j) = (p.material[i], p.material[j]);
+            let model = ctx.materials.model(mat_i, mat_j);
+            let geom = if model.has_gap() {
+                let g = ctx.gap;
+                contact_sphere_sphere(&p.pos[i], ri + 0.5 * g, &p.pos[j], rj + 0.5 * g).map(|mut c| {
+                    c.overlap -= g;
+                    c
+                })
+            } else {
+                contact_sphere_sphere(&p.pos[i], ri, &p.pos[j], rj)
+            };
+            let reset = |s: &mut Vec3, hn: &mut f64, hr: &mut Vec3, o: &mut PairOut| {
+                *s = Vec3::zeros();
+                *hn = 0.0;
+                *hr = Vec3::zeros();
+                o.touching = false;
+            };
+            let Some(g) = geom else { return reset(s, hn, hr, o) };
+            let li = g.point - p.pos[i];
+            let lj = g.point - p.pos[j];
+            let vi = p.vel[i] + p.omega[i].cross(&li);
+            let vj = p.vel[j] + p.omega[j].cross(&lj);
+            let (mi, mj) = (p.mass[i], p.mass[j]);
+            let r_eff = ri * rj / (ri + rj);
+            let k = ContactKinematics { normal: g.normal, overlap: g.overlap, rel_vel: vi - vj, r_eff, m_eff: mi * mj / (mi + mj) };
+            let c = &model.coeffs;
+            let Some(f) = composed_force(model, allow_tension, &k, s, hn, ctx.dt) else { return reset(s, hn, hr, o) };
+            let mut ti = li.cross(&f.force);
+            let mut tj = lj.cross(&(-f.force));
+            match model.rolling {
+                RollingCoeffs::Cdt => {
+                    if c.rolling_friction > 0.0 {
+                        ti += rolling_torque_cdt(c.rolling_friction, f.support, li.norm(), &p.omega[i]);
+                        tj += rolling_torque_cdt(c.rolling_friction, f.support, lj.norm(), &p.omega[j]);
+                    }
+                }
+                RollingCoeffs::Epsd(damping) => {
+                    let ii = p.inertia[i] + mi * ri * ri;
+                    let ij = p.inertia[j] + mj * rj * rj;
+                    let input = EpsdInput {
+                        normal: g.normal,
+                        omega_rel: p.omega[i] - p.omega[j],
+                        kn: f.kn,
+                        mu_r: c.rolling_friction,
+                        r_roll: r_eff,
+                        inertia: ii * ij / (ii + ij),
+                        damping,
+                        normal_force: f.support,
+                        dt: ctx.dt,
+                    };
+                    let t = rolling_torque_epsd(hr, &input);
+                    ti += t;
+                    tj -= t;
+                }
+            }
+            *o = PairOut { force: f.force, torque_i: ti, torque_j: tj, touching: true };
+        });
+}
+
+/// Composed kernel for all particle–body candidates (walls first, then tools).
+pub(crate) fn body_forces_composed(
+    ctx: &ContactCtx<'_>,
+    walls: &[Wall],
+    tools: &[Tool],
+    bodies: &[(u32, u16)],
+    hist: &mut ContactHistory,
+    out: &mut [BodyOut],
+) {
+    let p = ctx.particles;
+    let nw = walls.len();
+    let allow_tension = ctx.model.allow_tension;
+    debug_assert!(hist.normal.len() == bodies.len() && hist.rolling.len() == bodies.len());
+    bodies
+        .par_iter()
+        .zip(hist.spring.par_iter_mut())
+        .zip(hist.normal.par_iter_mut())
+        .zip(hist.rolling.par_iter_mut())
+        .zip(out.par_iter_mut())
+        .with_min_len(MIN_LEN)
+        .for_each(|((((&(i, b), s), hn), hr), o)| {
+            let i = i as usize;
+            let b = b as usize;
+            let (c, r) = (p.pos[i], p.radius[i]);
+            let (mat, ref_point, tool) = if b < nw {
+                let w = &walls[b];
+                (w.material, w.point, None)
+            } else {
+                let t = &tools[b - nw];
+                (t.material, t.pos_vec(), Some(t))
+            };
+            let model = ctx.materials.model(p.material[i], mat.0);
+            let g = if model.has_gap() { ctx.gap } else { 0.0 };
+            let geom = match tool {
+                None => walls[b].contact(&c, r + g),
+                Some(t) => t.contact(&c, r + g),
+            }
+            .map(|mut gc| {
+                gc.overlap -= g;
+                gc
+            });
+            let reset = |s: &mut Vec3, hn: &mut f64, hr: &mut Vec3, o: &mut BodyOut| {
+                *s = Vec3::zeros();
+                *hn = 0.0;
+                *hr = Vec3::zeros();
+                o.touching = false;
+            };
+            let Some(gc) = geom else { return reset(s, hn, hr, o) };
+            let li = gc.point - c;
+            let vi = p.vel[i] + p.omega[i].cross(&li);
+            let vb = tool.map_or(Vec3::zeros(), |t| t.point_velocity(&gc.point));
+            let k = ContactKinematics { normal: gc.normal, overlap: gc.overlap, rel_vel: vi - vb, r_eff: r, m_eff: p.mass[i] };
+            let co = &model.coeffs;
+            let Some(f) = composed_force(model, allow_tension, &k, s, hn, ctx.dt) else { return reset(s, hn, hr, o) };
+            let mut torque = li.cross(&f.force);
+            // EDEM (since 2018) does not pass rolling-friction torque to geometry; nor do we.
+            match model.rolling {
+                RollingCoeffs::Cdt => {
+                    if co.rolling_friction > 0.0 {
+                        torque += rolling_torque_cdt(co.rolling_friction, f.support, li.norm(), &p.omega[i]);
+                    }
+                }
+                RollingCoeffs::Epsd(damping) => {
+                    let omega_b = tool.map_or(Vec3::zeros(), |t| Vec3::from(t.angular_velocity()));
+                    let input = EpsdInput {
+                        normal: gc.normal,
+                        omega_rel: p.omega[i] - omega_b,
+                        kn: f.kn,
+                        mu_r: co.rolling_friction,
+                        r_roll: r,
+                        inertia: p.inertia[i] + p.mass[i] * r * r,
+                        damping,
+                        normal_force: f.support,
+                        dt: ctx.dt,
+                    };
+                    torque += rolling_torque_epsd(hr, &input);
+                }
+            }
+            *o = BodyOut { force: f.force, torque, body_torque: (gc.point - ref_point).cross(&(-f.force)), touching: true };
         });
 }

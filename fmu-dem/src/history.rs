@@ -1,9 +1,12 @@
-//! Tangential contact history: the Mindlin spring displacement δt [m] of every contact, keyed by
-//! the permanent ids of the two partners, (particle i, particle j) with i < j or (particle,
-//! body). A sorted `Vec` map (deterministic order, binary search, linear merge), stored aligned
-//! with the neighbour list's candidates so the contact loop indexes it directly. A contact that
-//! opens has its entry reset to zero (no history); entries of pairs that are no longer candidates
-//! are dropped when the neighbour list is rebuilt.
+//! Contact history: the Mindlin spring displacement δt [m] of every contact, keyed by the
+//! permanent ids of the two partners, (particle i, particle j) with i < j or (particle, body).
+//! A sorted `Vec` map (deterministic order, binary search, linear merge), stored aligned with the
+//! neighbour list's candidates so the contact loop indexes it directly. Sub-models that need more
+//! history declare it (`extended`): the normal-law value (EEPA δpⁿ [mⁿ], hysteretic δmax [m]) and
+//! the EPSD rolling spring torque [N·m], in arrays aligned the same way and empty otherwise (the
+//! plain Hertz–Mindlin model carries only δt). A contact that opens has its entries reset to zero
+//! (no history); entries of pairs that are no longer candidates are dropped when the neighbour
+//! list is rebuilt.
 
 use serde::{Deserialize, Serialize};
 
@@ -29,6 +32,29 @@ pub fn body_key(id: u32, body: u16) -> u64 {
 pub struct ContactHistory {
     pub(crate) keys: Vec<u64>,
     pub(crate) spring: Vec<Vec3>,
+    /// Normal-law history, aligned with `keys` when `extended`, else empty.
+    pub(crate) normal: Vec<f64>,
+    /// EPSD rolling spring torque [N·m], aligned with `keys` when `extended`, else empty.
+    pub(crate) rolling: Vec<Vec3>,
+    /// Carry the normal and rolling arrays.
+    pub(crate) extended: bool,
+}
+
+/// Reused buffers of [`ContactHistory::remap`].
+#[derive(Clone, Debug, Default)]
+pub(crate) struct RemapScratch {
+    map: Vec<u32>,
+    v3: Vec<Vec3>,
+    f: Vec<f64>,
+}
+
+/// Marks a new key in the remap index.
+const NEW: u32 = u32::MAX;
+
+fn gather<T: Copy>(old: &mut Vec<T>, map: &[u32], zero: T, scratch: &mut Vec<T>) {
+    scratch.clear();
+    scratch.extend(map.iter().map(|&o| if o == NEW { zero } else { old[o as usize] }));
+    std::mem::swap(old, scratch);
 }
 
 impl ContactHistory {
@@ -50,32 +76,53 @@ impl ContactHistory {
         self.keys.binary_search(&key).ok().map(|k| self.spring[k]).filter(|s| *s != Vec3::zeros())
     }
 
+    /// Normal-law history (EEPA δpⁿ [mⁿ], hysteretic δmax [m]) of the contact `key`, if the
+    /// history is extended and the value is non-zero.
+    #[must_use]
+    pub fn normal_state(&self, key: u64) -> Option<f64> {
+        self.keys.binary_search(&key).ok().and_then(|k| self.normal.get(k).copied()).filter(|v| *v != 0.0)
+    }
+
+    /// EPSD rolling spring torque [N·m] of the contact `key`, if extended and non-zero.
+    #[must_use]
+    pub fn rolling_state(&self, key: u64) -> Option<Vec3> {
+        self.keys.binary_search(&key).ok().and_then(|k| self.rolling.get(k).copied()).filter(|v| *v != Vec3::zeros())
+    }
+
     /// Number of contacts with a non-zero history.
     #[must_use]
     pub fn active(&self) -> usize {
         self.spring.iter().filter(|s| **s != Vec3::zeros()).count()
     }
 
-    /// Replace the key set by `new_keys` (sorted ascending), carrying over the value of every key
-    /// present in both (linear merge) and starting the others at zero. `scratch` is reused.
-    pub(crate) fn remap(&mut self, new_keys: &[u64], scratch: &mut Vec<Vec3>) {
+    /// Switch the normal and rolling arrays on (zero-filled) or off.
+    pub(crate) fn set_extended(&mut self, on: bool) {
+        self.extended = on;
+        let n = if on { self.keys.len() } else { 0 };
+        self.normal.resize(n, 0.0);
+        self.rolling.resize(n, Vec3::zeros());
+    }
+
+    /// Replace the key set by `new_keys` (sorted ascending), carrying over the values of every
+    /// key present in both (linear merge) and starting the others at zero. `scratch` is reused.
+    pub(crate) fn remap(&mut self, new_keys: &[u64], scratch: &mut RemapScratch) {
         debug_assert!(new_keys.windows(2).all(|w| w[0] < w[1]), "keys not sorted");
-        scratch.clear();
-        scratch.reserve(new_keys.len());
+        scratch.map.clear();
+        scratch.map.reserve(new_keys.len());
         let mut o = 0;
         for &k in new_keys {
             while o < self.keys.len() && self.keys[o] < k {
                 o += 1;
             }
-            if o < self.keys.len() && self.keys[o] == k {
-                scratch.push(self.spring[o]);
-            } else {
-                scratch.push(Vec3::zeros());
-            }
+            scratch.map.push(if o < self.keys.len() && self.keys[o] == k { o as u32 } else { NEW });
+        }
+        gather(&mut self.spring, &scratch.map, Vec3::zeros(), &mut scratch.v3);
+        if self.extended {
+            gather(&mut self.normal, &scratch.map, 0.0, &mut scratch.f);
+            gather(&mut self.rolling, &scratch.map, Vec3::zeros(), &mut scratch.v3);
         }
         self.keys.clear();
         self.keys.extend_from_slice(new_keys);
-        std::mem::swap(&mut self.spring, scratch);
     }
 }
 
@@ -85,10 +132,19 @@ mod tests {
 
     #[test]
     fn remap_carries_common_keys() {
-        let mut h = ContactHistory { keys: vec![1, 5, 9], spring: vec![Vec3::x(), Vec3::y(), Vec3::z()] };
-        let mut s = Vec::new();
+        let mut h = ContactHistory { keys: vec![1, 5, 9], spring: vec![Vec3::x(), Vec3::y(), Vec3::z()], ..Default::default() };
+        let mut s = RemapScratch::default();
         h.remap(&[0, 5, 9, 12], &mut s);
         assert_eq!(h.spring, vec![Vec3::zeros(), Vec3::y(), Vec3::z(), Vec3::zeros()]);
+        assert!(h.normal.is_empty() && h.rolling.is_empty());
+        h.set_extended(true);
+        h.normal[1] = 2.0;
+        h.rolling[2] = Vec3::x();
+        h.remap(&[5, 9, 12], &mut s);
+        assert_eq!(h.normal, vec![2.0, 0.0, 0.0]);
+        assert_eq!(h.rolling, vec![Vec3::zeros(), Vec3::x(), Vec3::zeros()]);
+        assert_eq!(h.normal_state(5), Some(2.0));
+        assert_eq!(h.rolling_state(9), Some(Vec3::x()));
         assert_eq!(h.get(9), Some(Vec3::z()));
         assert_eq!(h.get(0), None);
         assert!(pair_key(1, 2) < pair_key(2, 0));

@@ -1,5 +1,7 @@
 //! Soil DEM (discrete element method) for soil-engaging seeding tools: spherical particles with
-//! Hertz–Mindlin (no slip) contacts as EDEM documents them (see `/work/shared/FORCE_LAWS.md`),
+//! contact laws as EDEM documents them (see `/work/shared/FORCE_LAWS.md`), chosen per material
+//! pair: Hertz–Mindlin (no slip) by default, EEPA or hysteretic-spring normal laws, JKR or linear
+//! cohesion, CDT or EPSD rolling resistance; soil properties interpolated in moisture;
 //! a uniform cell grid with a Verlet skin for neighbour search, planar walls and a box container,
 //! kinematic tool bodies (boxes and cylinders) whose contact loads are returned time-averaged
 //! over an advance, and semi-implicit Euler time integration.
@@ -28,6 +30,7 @@ pub mod history;
 mod integrate;
 pub mod material;
 pub mod measure;
+pub mod moisture;
 pub mod neighbour;
 pub mod particles;
 pub mod rng;
@@ -42,11 +45,13 @@ pub mod world;
 pub type Vec3 = nalgebra::Vector3<f64>;
 
 pub use bed::{BedReport, SettleReport};
+pub use contact::{CohesionLaw, ContactLaws, EepaParams, HystereticParams, NormalLaw, RollingLaw};
 pub use domain::Aabb;
 pub use error::DemError;
 pub use material::{InteractionPair, Material, MaterialId, MaterialTable, PairCoeffs};
 pub use particles::{ParticleSpec, Particles};
-pub use scenario::{ParamInfo, Scenario};
+pub use moisture::{MoistureRow, MoistureSpec};
+pub use scenario::{PairSpec, ParamInfo, Scenario};
 pub use tool::{BodyLoads, Tool, ToolLoads, ToolShape};
 pub use wall::Wall;
 pub use world::{AdvanceReport, TimeStep, World, WorldBuilder};

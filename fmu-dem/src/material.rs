@@ -1,9 +1,12 @@
 //! Materials and material-pair interactions, mixed into per-pair coefficient tables before the
 //! time loop: 1/E* = (1−νi²)/Ei + (1−νj²)/Ej, 1/G* = 2(2−νi)(1+νi)/Ei + 2(2−νj)(1+νj)/Ej and
-//! the damping ratio β = ln e / √(ln²e + π²) (EDEM "Hertz-Mindlin (no slip)", Tsuji et al. 1992).
+//! the damping ratio β = ln e / √(ln²e + π²) (EDEM "Hertz-Mindlin (no slip)", Tsuji et al. 1992);
+//! and, per pair, the contact sub-model choice ([`ContactLaws`]) mixed into [`PairModel`]
+//! coefficients (`contact/composed.rs`).
 
 use serde::{Deserialize, Serialize};
 
+use crate::contact::{ContactLaws, PairModel};
 use crate::error::DemError;
 
 /// Bulk elastic material of particles, walls or tools.
@@ -140,6 +143,12 @@ pub struct MaterialTable {
     materials: Vec<Material>,
     interactions: Vec<Option<InteractionPair>>,
     coeffs: Vec<Option<PairCoeffs>>,
+    /// Sub-model choice per pair (default: plain Hertz–Mindlin).
+    laws: Vec<ContactLaws>,
+    /// Mixed sub-model coefficients of every pair with an interaction.
+    models: Vec<Option<PairModel>>,
+    /// Some pair with an interaction uses other than the plain Hertz–Mindlin laws.
+    composed: bool,
 }
 
 impl MaterialTable {
@@ -162,14 +171,21 @@ impl MaterialTable {
         // Grow the n×n tables, keeping existing entries.
         let mut inter = vec![None; n * n];
         let mut co = vec![None; n * n];
+        let mut laws = vec![ContactLaws::default(); n * n];
+        let mut models = vec![None; n * n];
         for i in 0..n - 1 {
             for j in 0..n - 1 {
                 inter[i * n + j] = self.interactions[i * (n - 1) + j];
                 co[i * n + j] = self.coeffs[i * (n - 1) + j];
+                laws[i * n + j] = self.laws[i * (n - 1) + j];
+                models[i * n + j] = self.models[i * (n - 1) + j];
             }
         }
         self.interactions = inter;
         self.coeffs = co;
+        self.laws = laws;
+        self.models = models;
+        self.update_plain();
         Ok(id)
     }
 
@@ -182,11 +198,54 @@ impl MaterialTable {
         }
         p.validate(&format!("{}_{}", self.names[ia], self.names[ib]))?;
         let c = PairCoeffs::mix(&self.materials[ia], &self.materials[ib], &p);
+        let model = PairModel::mix(&self.laws[ia * n + ib], &c, p.restitution);
         for (x, y) in [(ia, ib), (ib, ia)] {
             self.interactions[x * n + y] = Some(p);
             self.coeffs[x * n + y] = Some(c);
+            self.models[x * n + y] = Some(model);
         }
+        self.update_plain();
         Ok(())
+    }
+
+    /// Choose the contact sub-models of a pair (symmetric; validated, errors name
+    /// `a_b.field`). Kept when the interaction is set or replaced later.
+    pub fn set_laws(&mut self, a: MaterialId, b: MaterialId, laws: ContactLaws) -> Result<(), DemError> {
+        let n = self.materials.len();
+        let (ia, ib) = (a.0 as usize, b.0 as usize);
+        if ia >= n || ib >= n {
+            return Err(DemError::config("contact laws", format!("unknown material id {ia} or {ib}")));
+        }
+        laws.validate(&format!("{}_{}", self.names[ia], self.names[ib]))?;
+        for (x, y) in [(ia, ib), (ib, ia)] {
+            self.laws[x * n + y] = laws;
+        }
+        self.remix();
+        Ok(())
+    }
+
+    /// The sub-model choice of a pair.
+    #[must_use]
+    pub fn laws(&self, a: MaterialId, b: MaterialId) -> ContactLaws {
+        self.laws[a.0 as usize * self.materials.len() + b.0 as usize]
+    }
+
+    /// True if every pair with an interaction uses plain Hertz–Mindlin (Hertz, no cohesion,
+    /// CDT): the step then runs the plain kernel.
+    #[inline]
+    #[must_use]
+    pub fn all_plain(&self) -> bool {
+        !self.composed
+    }
+
+    /// Largest JKR gap −δc [m] of any pair for effective radii up to `r_eff` [m] (0 without JKR).
+    #[must_use]
+    pub fn max_gap(&self, r_eff: f64) -> f64 {
+        self.models.iter().flatten().map(|m| m.gap(r_eff)).fold(0.0, f64::max)
+    }
+
+    fn update_plain(&mut self) {
+        self.composed = !self.models.iter().flatten().all(PairModel::is_plain);
     }
 
     /// A copy with every pair's sliding friction capped at `friction` and rolling friction
@@ -221,8 +280,13 @@ impl MaterialTable {
             for y in 0..n {
                 self.coeffs[x * n + y] = self.interactions[x * n + y]
                     .map(|p| PairCoeffs::mix(&self.materials[x], &self.materials[y], &p));
+                self.models[x * n + y] = match (self.interactions[x * n + y], self.coeffs[x * n + y]) {
+                    (Some(p), Some(c)) => Some(PairModel::mix(&self.laws[x * n + y], &c, p.restitution)),
+                    _ => None,
+                };
             }
         }
+        self.update_plain();
     }
 
     /// Number of materials.
@@ -268,6 +332,15 @@ impl MaterialTable {
     #[must_use]
     pub(crate) fn pair(&self, a: u16, b: u16) -> &PairCoeffs {
         self.coeffs[a as usize * self.materials.len() + b as usize]
+            .as_ref()
+            .expect("material pair without interaction (checked at build)")
+    }
+
+    /// Mixed sub-model coefficients of a pair; panics like [`pair`](Self::pair).
+    #[inline]
+    #[must_use]
+    pub(crate) fn model(&self, a: u16, b: u16) -> &PairModel {
+        self.models[a as usize * self.materials.len() + b as usize]
             .as_ref()
             .expect("material pair without interaction (checked at build)")
     }

@@ -5,12 +5,16 @@
 //! displacement) ≥ skin, or particles were removed. Contacts are evaluated every step on the
 //! candidates only. Because non-touching candidates contribute nothing and accumulation follows
 //! key order, results do not depend on when the list is rebuilt (tested).
+//!
+//! Contact laws that act across a gap (JKR, down to δc < 0) set `gap` [m]: candidates are then
+//! pairs closer than ri + rj + gap + skin and bodies within r + gap + skin, and the cells grow by
+//! the gap; the rebuild rule is unchanged, so no contact within the gap is missed.
 
 use nalgebra::UnitQuaternion;
 use serde::{Deserialize, Serialize};
 
 use crate::grid::CellGrid;
-use crate::history::{body_key, pair_key, ContactHistory};
+use crate::history::{body_key, pair_key, ContactHistory, RemapScratch};
 use crate::particles::Particles;
 use crate::tool::Tool;
 use crate::wall::Wall;
@@ -34,6 +38,8 @@ pub struct NeighbourList {
     pub(crate) max_disp: f64,
     /// Skin distance [m].
     pub(crate) skin: f64,
+    /// Extra reach for contacts acting across a gap (JKR) [m]; 0 otherwise.
+    pub(crate) gap: f64,
     pub(crate) valid: bool,
     /// Number of builds so far.
     pub(crate) rebuilds: u64,
@@ -42,7 +48,7 @@ pub struct NeighbourList {
     #[serde(skip)]
     keys: Vec<u64>,
     #[serde(skip)]
-    vals: Vec<Vec3>,
+    scratch: RemapScratch,
 }
 
 impl NeighbourList {
@@ -56,6 +62,26 @@ impl NeighbourList {
     #[must_use]
     pub fn skin(&self) -> f64 {
         self.skin
+    }
+
+    /// Extra contact reach for gap-acting laws (JKR) [m].
+    #[must_use]
+    pub fn gap(&self) -> f64 {
+        self.gap
+    }
+
+    /// Set the gap reach [m] and whether the history carries the normal and rolling arrays;
+    /// invalidates the list.
+    pub(crate) fn configure(&mut self, gap: f64, extended: bool) {
+        self.gap = gap;
+        self.pair_hist.set_extended(extended);
+        self.body_hist.set_extended(extended);
+        self.valid = false;
+    }
+
+    /// Does the history carry the normal and rolling arrays?
+    pub(crate) fn extended(&self) -> bool {
+        self.pair_hist.extended
     }
 
     /// Number of builds so far.
@@ -103,19 +129,19 @@ impl NeighbourList {
 
     /// Rebuild candidates from the current positions and carry the history over by key.
     pub(crate) fn rebuild(&mut self, p: &Particles, walls: &[Wall], tools: &[Tool]) {
-        let skin = self.skin;
+        let reach = self.skin + self.gap;
         let rmax = p.radius.iter().copied().fold(0.0, f64::max);
-        self.grid.build(&p.pos, 2.0 * rmax + skin);
-        self.grid.candidate_pairs(&p.pos, &p.radius, skin, &mut self.pairs);
+        self.grid.build(&p.pos, 2.0 * rmax + reach);
+        self.grid.candidate_pairs(&p.pos, &p.radius, reach, &mut self.pairs);
         self.keys.clear();
         self.keys.extend(self.pairs.iter().map(|&[i, j]| pair_key(p.id[i as usize], p.id[j as usize])));
-        self.pair_hist.remap(&self.keys, &mut self.vals);
+        self.pair_hist.remap(&self.keys, &mut self.scratch);
 
         self.bodies.clear();
         let nw = walls.len();
         for i in 0..p.len() {
             let c = p.pos[i];
-            let r = p.radius[i] + skin;
+            let r = p.radius[i] + reach;
             for (b, w) in walls.iter().enumerate() {
                 if w.contact(&c, r).is_some() {
                     self.bodies.push((i as u32, b as u16));
@@ -130,7 +156,7 @@ impl NeighbourList {
         }
         self.keys.clear();
         self.keys.extend(self.bodies.iter().map(|&(i, b)| body_key(p.id[i as usize], b)));
-        self.body_hist.remap(&self.keys, &mut self.vals);
+        self.body_hist.remap(&self.keys, &mut self.scratch);
 
         self.ref_pos.clear();
         self.ref_pos.extend_from_slice(&p.pos);

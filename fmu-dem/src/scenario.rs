@@ -1,8 +1,9 @@
 //! Configuration of a DEM case (serde + TOML, unknown keys refused): materials (soil, tool
-//! steel, wall), pair interactions (soil–soil, soil–tool, soil–wall), the container box, the bed,
-//! the tools and the solver settings; validation with errors naming the dotted field; and the
-//! table of numeric parameters a user may sweep (`param_names` / `set_param`), whose names are the
-//! TOML key paths (tools by name: `NAME.material.youngs_modulus`).
+//! steel, wall), pair interactions and contact laws (soil–soil, soil–tool, soil–wall), the
+//! container box, the bed, the tools, the solver settings and an optional moisture table;
+//! validation with errors naming the dotted field; and the table of numeric parameters a user
+//! may sweep (`param_names` / `set_param`), whose names are the TOML key paths (tools by name:
+//! `NAME.material.youngs_modulus`), except `soil.moisture` (key `[soil_moisture] moisture`).
 //!
 //! A complete scenario (units: SI; optional keys shown with their defaults where useful):
 //!
@@ -65,15 +66,105 @@
 //! assert_eq!(world.tool_index("plate"), Some(1));
 //! # Ok::<(), fmu_dem::DemError>(())
 //! ```
+//!
+//! ## Contact laws per material pair
+//!
+//! Every pair section (`[soil_soil]`, `[soil_tool]`, `[soil_wall]`, a tool's `interaction`)
+//! takes three optional keys choosing its sub-models; without them the pair is plain
+//! Hertz–Mindlin (no slip) with CDT rolling friction, as before. `rolling_friction` stays the
+//! μr of whichever rolling law.
+//!
+//! | key | value | sub-model |
+//! |---|---|---|
+//! | `normal` | `"hertz"` (default) | Hertz spring + Tsuji dashpot |
+//! | | `{ kind = "eepa", plasticity_ratio, slope_exponent = 1.5, tensile_exponent, surface_energy, pull_off_force = 0.0, tangential_stiffness_multiplier = 1.0 }` | EEPA (λp [1] in [0, 1); n = 1.5 or 1; X ≥ 1; Δγ [J/m²]; f0 [N] ≤ 0; ξ > 0) |
+//! | | `{ kind = "hysteretic", yield_strength }` | Walton–Braun spring, K1 = 5 R* Y (Y [Pa]), K2 = K1/e² |
+//! | `cohesion` | `"none"` (default) | — |
+//! | | `{ kind = "jkr", surface_energy }` | JKR, γ [J/m²] > 0, pull-off (3/2)πγR*, acts across the gap down to δc |
+//! | | `{ kind = "linear", energy_density }` | EDEM Linear Cohesion V2, F = k π R* δ, k [J/m³] |
+//! | `rolling` | `"cdt"` (default) | constant directional torque (EDEM standard, Type A) |
+//! | | `{ kind = "epsd", damping }` | elastic–plastic spring–dashpot (Type C), ηr [1] ≥ 0 |
+//!
+//! Refused at initialization, naming the pair: `cohesion` other than none with EEPA (it has its
+//! own adhesive branch), JKR with the hysteretic spring (JKR is a Hertz curve). The numeric
+//! values become parameters named by their key path, e.g. `soil_soil.cohesion.surface_energy`,
+//! `soil_soil.normal.plasticity_ratio`, `soil_soil.rolling.damping`.
+//!
+//! ## Moisture
+//!
+//! `[soil_moisture]` tabulates soil properties against moisture content [%] (wet or dry basis,
+//! as the source table) and picks one moisture; the FMI parameter is `soil.moisture` [%], and
+//! every column is interpolated linearly (see `moisture.rs`). Columns set `[soil]` (`density`,
+//! `poisson`, `shear_modulus` or `youngs_modulus`) and the pairs listed in `pairs` (default
+//! `["soil_soil"]`: `restitution`, `friction`, `rolling_friction`, `surface_energy` for JKR γ
+//! or EEPA Δγ, `cohesion_energy_density` for linear cohesion); the parameters they set are not
+//! listed separately. A moisture outside the table is an error naming the value and the range.
+//!
+//! ```
+//! use fmu_dem::{CohesionLaw, Scenario, World};
+//! let toml = r#"
+//! [soil]
+//! density = 2670.0
+//! youngs_modulus = 7.5e7
+//! poisson = 0.25
+//! [tool]
+//! density = 7850.0
+//! youngs_modulus = 2.0e11
+//! poisson = 0.3
+//! [wall]
+//! density = 7850.0
+//! youngs_modulus = 2.0e11
+//! poisson = 0.3
+//! [soil_soil]
+//! restitution = 0.6
+//! friction = 0.5
+//! rolling_friction = 0.1
+//! cohesion = { kind = "linear", energy_density = 1.0e4 }
+//! rolling = { kind = "epsd", damping = 0.3 }
+//! [soil_tool]
+//! restitution = 0.6
+//! friction = 0.5
+//! normal = { kind = "eepa", plasticity_ratio = 0.3, tensile_exponent = 2.69, surface_energy = 76.0, tangential_stiffness_multiplier = 0.59 }
+//! [soil_wall]
+//! restitution = 0.6
+//! friction = 0.3
+//! cohesion = { kind = "jkr", surface_energy = 0.55 }
+//! [container]
+//! size = [0.1, 0.1, 0.2]
+//! [bed]
+//! radius = 0.005
+//! count = 50
+//! [soil_moisture]
+//! moisture = 9.0            # % -> FMI parameter soil.moisture
+//! table = [                 # seed 003 Table 2 (sandy soil), cohesion strength in Pa
+//!   { moisture = 1.0,  friction = 0.10, rolling_friction = 0.72, cohesion_energy_density = 11040.0 },
+//!   { moisture = 6.0,  friction = 0.07, rolling_friction = 0.68, cohesion_energy_density = 8090.0 },
+//!   { moisture = 12.0, friction = 0.02, rolling_friction = 0.66, cohesion_energy_density = 3260.0 },
+//!   { moisture = 18.0, friction = 0.02, rolling_friction = 0.59, cohesion_energy_density = 3140.0 },
+//! ]
+//! "#;
+//! let mut s = Scenario::from_toml_str(toml)?;
+//! assert!((s.soil_soil.friction - 0.045).abs() < 1e-12);
+//! s.set_param("soil.moisture", 12.0)?;
+//! assert_eq!(s.soil_soil.cohesion, CohesionLaw::Linear { energy_density: 3260.0 });
+//! assert!(s.param_names().iter().any(|p| p.name == "soil_tool.normal.plasticity_ratio"));
+//! assert!(s.set_param("soil.moisture", 20.0).is_err());
+//! let world = World::new(&s)?;
+//! assert!(!world.materials().all_plain());
+//! # Ok::<(), fmu_dem::DemError>(())
+//! ```
 
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
 use crate::bed::{self, BedSpec, SizeSpread};
+use crate::contact::laws::toml_form;
+use crate::contact::{CohesionLaw, ContactLaws, NormalLaw, RollingLaw};
 use crate::domain::Aabb;
 use crate::error::DemError;
 use crate::material::{InteractionPair, Material};
+use crate::moisture::MoistureSpec;
 use crate::tool::{Tool, ToolShape, QUAT_NORM_TOL};
 use crate::world::{TimeStep, World, WorldBuilder, MAX_DT_FRACTION};
 
@@ -95,6 +186,80 @@ fn default_margin() -> f64 {
     0.5
 }
 
+/// The contact properties of a material pair: the interaction (restitution, friction, rolling
+/// friction) and the optional choice of contact sub-models (default: plain Hertz–Mindlin with
+/// CDT rolling friction). See the module documentation for the keys.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PairSpec {
+    /// Coefficient of restitution e [1], 0 < e ≤ 1.
+    pub restitution: f64,
+    /// Static (Coulomb) friction coefficient μs [1], ≥ 0.
+    pub friction: f64,
+    /// Rolling friction coefficient μr [1], ≥ 0 (of the `rolling` law); 0 = off.
+    #[serde(default)]
+    pub rolling_friction: f64,
+    /// Normal law: `"hertz"` (default), `{ kind = "eepa", … }`, `{ kind = "hysteretic", … }`.
+    #[serde(default, with = "toml_form::normal", skip_serializing_if = "is_default_normal")]
+    pub normal: NormalLaw,
+    /// Cohesion: `"none"` (default), `{ kind = "jkr", surface_energy }`,
+    /// `{ kind = "linear", energy_density }`.
+    #[serde(default, with = "toml_form::cohesion", skip_serializing_if = "is_default_cohesion")]
+    pub cohesion: CohesionLaw,
+    /// Rolling law: `"cdt"` (default) or `{ kind = "epsd", damping }`.
+    #[serde(default, with = "toml_form::rolling", skip_serializing_if = "is_default_rolling")]
+    pub rolling: RollingLaw,
+}
+
+fn is_default_normal(v: &NormalLaw) -> bool {
+    *v == NormalLaw::default()
+}
+fn is_default_cohesion(v: &CohesionLaw) -> bool {
+    *v == CohesionLaw::default()
+}
+fn is_default_rolling(v: &RollingLaw) -> bool {
+    *v == RollingLaw::default()
+}
+
+impl PairSpec {
+    /// The interaction part.
+    #[must_use]
+    pub fn interaction(&self) -> InteractionPair {
+        InteractionPair { restitution: self.restitution, friction: self.friction, rolling_friction: self.rolling_friction }
+    }
+
+    /// The sub-model choice.
+    #[must_use]
+    pub fn laws(&self) -> ContactLaws {
+        ContactLaws { normal: self.normal, cohesion: self.cohesion, rolling: self.rolling }
+    }
+
+    /// Check ranges and sub-model combinations; `prefix` names the pair in errors.
+    pub fn validate(&self, prefix: &str) -> Result<(), DemError> {
+        self.interaction().validate(prefix)?;
+        self.laws().validate(prefix)
+    }
+}
+
+impl From<InteractionPair> for PairSpec {
+    fn from(p: InteractionPair) -> Self {
+        Self {
+            restitution: p.restitution,
+            friction: p.friction,
+            rolling_friction: p.rolling_friction,
+            normal: NormalLaw::default(),
+            cohesion: CohesionLaw::default(),
+            rolling: RollingLaw::default(),
+        }
+    }
+}
+
+impl From<PairSpec> for InteractionPair {
+    fn from(p: PairSpec) -> Self {
+        p.interaction()
+    }
+}
+
 /// A tool body.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -112,9 +277,9 @@ pub struct ToolSpec {
     /// Material of this tool (default: the `[tool]` material).
     #[serde(default)]
     pub material: Option<Material>,
-    /// Soil–this-tool interaction (default: `[soil_tool]`).
+    /// Soil–this-tool interaction and contact laws (default: `[soil_tool]`).
     #[serde(default)]
-    pub interaction: Option<InteractionPair>,
+    pub interaction: Option<PairSpec>,
 }
 
 fn identity_quat() -> [f64; 4] {
@@ -175,12 +340,12 @@ pub struct Scenario {
     pub tool: Material,
     /// Container wall material.
     pub wall: Material,
-    /// Soil–soil interaction.
-    pub soil_soil: InteractionPair,
-    /// Soil–tool interaction.
-    pub soil_tool: InteractionPair,
-    /// Soil–wall interaction.
-    pub soil_wall: InteractionPair,
+    /// Soil–soil interaction and contact laws.
+    pub soil_soil: PairSpec,
+    /// Soil–tool interaction and contact laws.
+    pub soil_tool: PairSpec,
+    /// Soil–wall interaction and contact laws.
+    pub soil_wall: PairSpec,
     /// Container.
     pub container: ContainerSpec,
     /// Bed.
@@ -191,6 +356,10 @@ pub struct Scenario {
     /// Solver settings.
     #[serde(default)]
     pub simulation: SimulationSpec,
+    /// Soil properties as a function of moisture (`[soil_moisture]`); its columns override
+    /// `[soil]` and the listed pairs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub soil_moisture: Option<MoistureSpec>,
 }
 
 /// Description of one settable numeric parameter.
@@ -216,7 +385,8 @@ pub struct ParamInfo {
     pub integer: bool,
 }
 
-const RESERVED: &[&str] = &["soil", "tool", "wall", "soil_soil", "soil_tool", "soil_wall", "container", "bed", "simulation", "dem", "tools"];
+const RESERVED: &[&str] =
+    &["soil", "tool", "wall", "soil_soil", "soil_tool", "soil_wall", "container", "bed", "simulation", "dem", "tools", "soil_moisture"];
 
 #[derive(Clone, Copy, Debug)]
 enum MatSel {
@@ -242,6 +412,8 @@ enum Target {
     Restitution(PairSel),
     Friction(PairSel),
     Rolling(PairSel),
+    Law(PairSel, LawField),
+    Moisture,
     BedRadius,
     BedSpread,
     BedCount,
@@ -256,6 +428,61 @@ enum Target {
     Gravity,
     Skin,
     RemovalMargin,
+}
+
+fn pair_sel(name: &str) -> Option<PairSel> {
+    match name {
+        "soil_soil" => Some(PairSel::SoilSoil),
+        "soil_tool" => Some(PairSel::SoilTool),
+        "soil_wall" => Some(PairSel::SoilWall),
+        _ => None,
+    }
+}
+
+/// Numeric parameters of the contact sub-models.
+#[derive(Clone, Copy, Debug)]
+enum LawField {
+    EepaPlasticity,
+    EepaTensile,
+    EepaSurfaceEnergy,
+    EepaPullOff,
+    EepaTangential,
+    HystYield,
+    JkrSurfaceEnergy,
+    LinearEnergyDensity,
+    EpsdDamping,
+}
+
+impl LawField {
+    fn get(self, p: &PairSpec) -> f64 {
+        match (self, p.normal, p.cohesion, p.rolling) {
+            (LawField::EepaPlasticity, NormalLaw::Eepa(e), _, _) => e.plasticity_ratio,
+            (LawField::EepaTensile, NormalLaw::Eepa(e), _, _) => e.tensile_exponent,
+            (LawField::EepaSurfaceEnergy, NormalLaw::Eepa(e), _, _) => e.surface_energy,
+            (LawField::EepaPullOff, NormalLaw::Eepa(e), _, _) => e.pull_off_force,
+            (LawField::EepaTangential, NormalLaw::Eepa(e), _, _) => e.tangential_stiffness_multiplier,
+            (LawField::HystYield, NormalLaw::Hysteretic(h), _, _) => h.yield_strength,
+            (LawField::JkrSurfaceEnergy, _, CohesionLaw::Jkr { surface_energy }, _) => surface_energy,
+            (LawField::LinearEnergyDensity, _, CohesionLaw::Linear { energy_density }, _) => energy_density,
+            (LawField::EpsdDamping, _, _, RollingLaw::Epsd { damping }) => damping,
+            _ => f64::NAN,
+        }
+    }
+
+    fn put(self, p: &mut PairSpec, v: f64) {
+        match (self, &mut p.normal, &mut p.cohesion, &mut p.rolling) {
+            (LawField::EepaPlasticity, NormalLaw::Eepa(e), _, _) => e.plasticity_ratio = v,
+            (LawField::EepaTensile, NormalLaw::Eepa(e), _, _) => e.tensile_exponent = v,
+            (LawField::EepaSurfaceEnergy, NormalLaw::Eepa(e), _, _) => e.surface_energy = v,
+            (LawField::EepaPullOff, NormalLaw::Eepa(e), _, _) => e.pull_off_force = v,
+            (LawField::EepaTangential, NormalLaw::Eepa(e), _, _) => e.tangential_stiffness_multiplier = v,
+            (LawField::HystYield, NormalLaw::Hysteretic(h), _, _) => h.yield_strength = v,
+            (LawField::JkrSurfaceEnergy, _, CohesionLaw::Jkr { surface_energy }, _) => *surface_energy = v,
+            (LawField::LinearEnergyDensity, _, CohesionLaw::Linear { energy_density }, _) => *energy_density = v,
+            (LawField::EpsdDamping, _, _, RollingLaw::Epsd { damping }) => *damping = v,
+            _ => {}
+        }
+    }
 }
 
 struct Def {
@@ -273,10 +500,12 @@ const NONNEG: (f64, f64, bool, bool) = (0.0, f64::INFINITY, false, false);
 const MAX_EXACT: f64 = 9_007_199_254_740_992.0;
 
 impl Scenario {
-    /// Parse and validate TOML text.
+    /// Parse and validate TOML text; with a `[soil_moisture]` table the interpolated values are
+    /// written into `[soil]` and the listed pairs.
     pub fn from_toml_str(text: &str) -> Result<Self, DemError> {
-        let s: Scenario = toml::from_str(text).map_err(|e| DemError::ScenarioToml(e.to_string()))?;
+        let mut s: Scenario = toml::from_str(text).map_err(|e| DemError::ScenarioToml(e.to_string()))?;
         s.validate()?;
+        s.apply_moisture()?;
         Ok(s)
     }
 
@@ -293,8 +522,101 @@ impl Scenario {
         toml::to_string(self).map_err(|e| DemError::ScenarioToml(e.to_string()))
     }
 
-    /// Check every field; the error names the first bad one.
+    /// Check every field (and, with a `[soil_moisture]` table, the table, the moisture and the
+    /// values it gives); the error names the first bad one.
     pub fn validate(&self) -> Result<(), DemError> {
+        self.validate_fields()?;
+        if self.soil_moisture.is_some() {
+            let mut c = self.clone();
+            c.apply_moisture()?;
+            c.validate_fields()?;
+        }
+        Ok(())
+    }
+
+    /// Write the `[soil_moisture]` row at the current moisture into `[soil]` and the listed
+    /// pairs (no-op without a table).
+    fn apply_moisture(&mut self) -> Result<(), DemError> {
+        let Some(ms) = self.soil_moisture.clone() else { return Ok(()) };
+        ms.validate_table()?;
+        let row = ms.interpolate(ms.moisture)?;
+        if let Some(v) = row.density {
+            self.soil.density = v;
+        }
+        if let Some(v) = row.poisson {
+            self.soil.poisson = v;
+        }
+        if let Some(g) = row.shear_modulus {
+            self.soil.youngs_modulus = 2.0 * g * (1.0 + self.soil.poisson);
+        }
+        if let Some(v) = row.youngs_modulus {
+            self.soil.youngs_modulus = v;
+        }
+        for name in &ms.pairs {
+            let p = self.pair_mut(pair_sel(name).expect("checked by validate_table"));
+            if let Some(v) = row.restitution {
+                p.restitution = v;
+            }
+            if let Some(v) = row.friction {
+                p.friction = v;
+            }
+            if let Some(v) = row.rolling_friction {
+                p.rolling_friction = v;
+            }
+            if let Some(g) = row.surface_energy {
+                match (&mut p.cohesion, &mut p.normal) {
+                    (CohesionLaw::Jkr { surface_energy }, _) => *surface_energy = g,
+                    (_, NormalLaw::Eepa(e)) => e.surface_energy = g,
+                    _ => {
+                        return Err(DemError::config(
+                            "soil_moisture.table",
+                            format!("column surface_energy needs `{name}` to have cohesion = {{ kind = \"jkr\" }} or normal = {{ kind = \"eepa\" }}"),
+                        ))
+                    }
+                }
+            }
+            if let Some(k) = row.cohesion_energy_density {
+                match &mut p.cohesion {
+                    CohesionLaw::Linear { energy_density } => *energy_density = k,
+                    _ => {
+                        return Err(DemError::config(
+                            "soil_moisture.table",
+                            format!("column cohesion_energy_density needs `{name}` to have cohesion = {{ kind = \"linear\" }}"),
+                        ))
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Parameter names whose values the moisture table sets (hidden from `param_names`).
+    fn moisture_overrides(&self) -> Vec<String> {
+        let Some(ms) = &self.soil_moisture else { return Vec::new() };
+        let mut v = Vec::new();
+        for (col, name) in [("density", "soil.density"), ("poisson", "soil.poisson"), ("shear_modulus", "soil.youngs_modulus"), ("youngs_modulus", "soil.youngs_modulus")] {
+            if ms.has(col) {
+                v.push(name.to_string());
+            }
+        }
+        for pair in &ms.pairs {
+            for (col, key) in [
+                ("restitution", "restitution"),
+                ("friction", "friction"),
+                ("rolling_friction", "rolling_friction"),
+                ("surface_energy", "cohesion.surface_energy"),
+                ("surface_energy", "normal.surface_energy"),
+                ("cohesion_energy_density", "cohesion.energy_density"),
+            ] {
+                if ms.has(col) {
+                    v.push(format!("{pair}.{key}"));
+                }
+            }
+        }
+        v
+    }
+
+    fn validate_fields(&self) -> Result<(), DemError> {
         self.soil.validate("soil")?;
         self.tool.validate("tool")?;
         self.wall.validate("wall")?;
@@ -389,19 +711,28 @@ impl Scenario {
     /// A builder holding everything of this scenario, the bed placed (not settled).
     pub fn builder(&self) -> Result<WorldBuilder, DemError> {
         self.validate()?;
+        let mut effective = self.clone();
+        effective.apply_moisture()?;
+        effective.build_world()
+    }
+
+    fn build_world(&self) -> Result<WorldBuilder, DemError> {
         let mut b = WorldBuilder::new();
         let soil = b.add_material("soil", self.soil)?;
         let wall = b.add_material("wall", self.wall)?;
         let tool = b.add_material("tool", self.tool)?;
-        b.set_interaction(soil, soil, self.soil_soil)?;
-        b.set_interaction(soil, wall, self.soil_wall)?;
-        b.set_interaction(soil, tool, self.soil_tool)?;
+        for (id, p) in [(soil, &self.soil_soil), (wall, &self.soil_wall), (tool, &self.soil_tool)] {
+            b.set_interaction(soil, id, p.interaction())?;
+            b.set_contact_laws(soil, id, p.laws())?;
+        }
         let cb = self.container_box();
         b.add_container(cb.min, cb.max, wall)?;
         for t in &self.tools {
             let mat = if t.material.is_some() || t.interaction.is_some() {
                 let id = b.add_material(&t.name, t.material.unwrap_or(self.tool))?;
-                b.set_interaction(soil, id, t.interaction.unwrap_or(self.soil_tool))?;
+                let p = t.interaction.unwrap_or(self.soil_tool);
+                b.set_interaction(soil, id, p.interaction())?;
+                b.set_contact_laws(soil, id, p.laws())?;
                 id
             } else {
                 tool
@@ -438,12 +769,50 @@ impl Scenario {
             d.push(Def { name: format!("{prefix}.poisson"), unit: "1", desc: format!("{what} Poisson's ratio"), range: (0.0, 0.5, false, true), integer: false, target: Target::Poisson(sel) });
         };
         mat(&mut d, "soil", "Soil particle", MatSel::Soil);
+        if let Some(ms) = &self.soil_moisture {
+            let (lo, hi) = ms.range();
+            d.push(Def {
+                name: "soil.moisture".into(),
+                unit: "%",
+                desc: "Soil moisture content; interpolates the [soil_moisture] table".into(),
+                range: (lo, hi, false, false),
+                integer: false,
+                target: Target::Moisture,
+            });
+        }
         mat(&mut d, "tool", "Tool", MatSel::Tool);
         mat(&mut d, "wall", "Container wall", MatSel::Wall);
         let pair = |d: &mut Vec<Def>, prefix: &str, what: &str, sel: PairSel| {
             d.push(Def { name: format!("{prefix}.restitution"), unit: "1", desc: format!("{what} coefficient of restitution"), range: (0.0, 1.0, true, false), integer: false, target: Target::Restitution(sel) });
             d.push(Def { name: format!("{prefix}.friction"), unit: "1", desc: format!("{what} static friction coefficient"), range: NONNEG, integer: false, target: Target::Friction(sel) });
-            d.push(Def { name: format!("{prefix}.rolling_friction"), unit: "1", desc: format!("{what} rolling friction coefficient (CDT)"), range: NONNEG, integer: false, target: Target::Rolling(sel) });
+            let spec = self.pair(sel);
+            let rolling = match spec.rolling {
+                RollingLaw::Cdt => "CDT",
+                RollingLaw::Epsd { .. } => "EPSD",
+            };
+            d.push(Def { name: format!("{prefix}.rolling_friction"), unit: "1", desc: format!("{what} rolling friction coefficient ({rolling})"), range: NONNEG, integer: false, target: Target::Rolling(sel) });
+            let mut law = |key: &str, unit: &'static str, desc: &str, range, f: LawField| {
+                d.push(Def { name: format!("{prefix}.{key}"), unit, desc: format!("{what} {desc}"), range, integer: false, target: Target::Law(sel, f) });
+            };
+            match spec.normal {
+                NormalLaw::Hertz => {}
+                NormalLaw::Eepa(_) => {
+                    law("normal.plasticity_ratio", "1", "EEPA contact plasticity ratio", (0.0, 1.0, false, true), LawField::EepaPlasticity);
+                    law("normal.tensile_exponent", "1", "EEPA tensile exponent", (1.0, f64::INFINITY, false, false), LawField::EepaTensile);
+                    law("normal.surface_energy", "J/m2", "EEPA surface energy", NONNEG, LawField::EepaSurfaceEnergy);
+                    law("normal.pull_off_force", "N", "EEPA constant pull-off force (<= 0, attractive)", (f64::NEG_INFINITY, 0.0, false, false), LawField::EepaPullOff);
+                    law("normal.tangential_stiffness_multiplier", "1", "EEPA tangential stiffness multiplier", POS, LawField::EepaTangential);
+                }
+                NormalLaw::Hysteretic(_) => law("normal.yield_strength", "Pa", "hysteretic spring yield strength (K1 = 5 R* Y)", POS, LawField::HystYield),
+            }
+            match spec.cohesion {
+                CohesionLaw::None => {}
+                CohesionLaw::Jkr { .. } => law("cohesion.surface_energy", "J/m2", "JKR surface energy", POS, LawField::JkrSurfaceEnergy),
+                CohesionLaw::Linear { .. } => law("cohesion.energy_density", "J/m3", "linear cohesion energy density", NONNEG, LawField::LinearEnergyDensity),
+            }
+            if let RollingLaw::Epsd { .. } = spec.rolling {
+                law("rolling.damping", "1", "EPSD rolling viscous damping ratio", NONNEG, LawField::EpsdDamping);
+            }
         };
         pair(&mut d, "soil_soil", "Soil-soil", PairSel::SoilSoil);
         pair(&mut d, "soil_tool", "Soil-tool", PairSel::SoilTool);
@@ -473,6 +842,8 @@ impl Scenario {
         p("simulation.gravity", "m/s2", "Gravitational acceleration (along -z)", NONNEG, false, Target::Gravity);
         p("simulation.skin", "m", "Neighbour-list skin", NONNEG, false, Target::Skin);
         p("container.removal_margin", "m", "Particles farther outside the container are removed", NONNEG, false, Target::RemovalMargin);
+        let hidden = self.moisture_overrides();
+        d.retain(|x| !hidden.contains(&x.name));
         d
     }
 
@@ -494,7 +865,7 @@ impl Scenario {
         }
     }
 
-    fn pair(&self, s: PairSel) -> &InteractionPair {
+    fn pair(&self, s: PairSel) -> &PairSpec {
         match s {
             PairSel::SoilSoil => &self.soil_soil,
             PairSel::SoilTool => &self.soil_tool,
@@ -503,7 +874,7 @@ impl Scenario {
         }
     }
 
-    fn pair_mut(&mut self, s: PairSel) -> &mut InteractionPair {
+    fn pair_mut(&mut self, s: PairSel) -> &mut PairSpec {
         match s {
             PairSel::SoilSoil => &mut self.soil_soil,
             PairSel::SoilTool => &mut self.soil_tool,
@@ -520,6 +891,8 @@ impl Scenario {
             Target::Restitution(p) => self.pair(p).restitution,
             Target::Friction(p) => self.pair(p).friction,
             Target::Rolling(p) => self.pair(p).rolling_friction,
+            Target::Law(p, f) => f.get(self.pair(p)),
+            Target::Moisture => self.soil_moisture.as_ref().map_or(f64::NAN, |m| m.moisture),
             Target::BedRadius => self.bed.radius,
             Target::BedSpread => self.bed.spread.map_or(0.0, |s| s.width()),
             Target::BedCount => self.bed.count.unwrap_or(0) as f64,
@@ -545,6 +918,12 @@ impl Scenario {
             Target::Restitution(p) => self.pair_mut(p).restitution = v,
             Target::Friction(p) => self.pair_mut(p).friction = v,
             Target::Rolling(p) => self.pair_mut(p).rolling_friction = v,
+            Target::Law(p, f) => f.put(self.pair_mut(p), v),
+            Target::Moisture => {
+                if let Some(m) = &mut self.soil_moisture {
+                    m.moisture = v;
+                }
+            }
             Target::BedRadius => self.bed.radius = v,
             Target::BedSpread => {
                 self.bed.spread = if v == 0.0 {
@@ -629,7 +1008,12 @@ impl Scenario {
     /// Set parameter `name` to `value`: checked against its range, then the whole scenario is
     /// validated; on error the scenario is left unchanged.
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), DemError> {
-        let d = self.defs().into_iter().find(|d| d.name == name).ok_or_else(|| DemError::UnknownParameter(name.to_string()))?;
+        let Some(d) = self.defs().into_iter().find(|d| d.name == name) else {
+            if self.moisture_overrides().iter().any(|h| h == name) {
+                return Err(DemError::config(name, "is set by the [soil_moisture] table; set soil.moisture instead"));
+            }
+            return Err(DemError::UnknownParameter(name.to_string()));
+        };
         let (lo, hi, lo_x, hi_x) = d.range;
         let ok_lo = if lo_x { value > lo } else { value >= lo };
         let ok_hi = if hi_x { value < hi } else { value <= hi };
@@ -642,7 +1026,7 @@ impl Scenario {
         }
         let old = self.clone();
         self.put(d.target, value);
-        if let Err(e) = self.validate() {
+        if let Err(e) = self.validate().and_then(|()| self.apply_moisture()) {
             *self = old;
             return Err(e);
         }

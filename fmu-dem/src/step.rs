@@ -1,5 +1,7 @@
 //! The step pipeline, one stage after the other: (1) neighbours: rebuild the Verlet list if
-//! needed (`neighbour.rs`); (2) contacts: per-contact forces in parallel (`forces.rs`);
+//! needed (`neighbour.rs`); (2) contacts: per-contact forces in parallel (`forces.rs`), the
+//! plain Hertz–Mindlin kernel if every material pair uses the plain laws, else the composed
+//! kernel (one choice per pass);
 //! (3) accumulate: zero the particle forces, then add every touching contact in list order
 //! (pairs ascending by (i, j), then particle–body contacts ascending by (particle, body)), a
 //! fixed sequential order that makes the sums independent of the thread count; body loads are
@@ -10,7 +12,7 @@
 use std::time::Instant;
 
 use crate::error::DemError;
-use crate::forces::{body_forces, pair_forces, BodyOut, ContactCtx, PairOut};
+use crate::forces::{body_forces, body_forces_composed, pair_forces, pair_forces_composed, BodyOut, ContactCtx, PairOut};
 use crate::integrate::{integrate, IntegrateCtx};
 use crate::timers::StageTimers;
 use crate::world::World;
@@ -31,6 +33,12 @@ impl World {
         let mut clock = Instant::now();
 
         // (1) Neighbours.
+        let plain = self.materials.all_plain();
+        if !plain && !self.neighbours.extended() {
+            // Laws changed after the build: carry the extra history from now on.
+            let gap = self.neighbours.gap();
+            self.neighbours.configure(gap, true);
+        }
         if self.neighbours.needs_rebuild(&self.particles, &self.tools) {
             self.neighbours.rebuild(&self.particles, &self.walls, &self.tools);
         }
@@ -42,9 +50,14 @@ impl World {
         let nl = &mut self.neighbours;
         buf.pair_out.resize(nl.pairs.len(), PairOut::default());
         buf.body_out.resize(nl.bodies.len(), BodyOut::default());
-        let ctx = ContactCtx { particles: &self.particles, materials: &self.materials, model: self.config.model, dt };
-        pair_forces(&ctx, &nl.pairs, &mut nl.pair_hist.spring, &mut buf.pair_out);
-        body_forces(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist.spring, &mut buf.body_out);
+        let ctx = ContactCtx { particles: &self.particles, materials: &self.materials, model: self.config.model, dt, gap: nl.gap };
+        if plain {
+            pair_forces(&ctx, &nl.pairs, &mut nl.pair_hist.spring, &mut buf.pair_out);
+            body_forces(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist.spring, &mut buf.body_out);
+        } else {
+            pair_forces_composed(&ctx, &nl.pairs, &mut nl.pair_hist, &mut buf.pair_out);
+            body_forces_composed(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist, &mut buf.body_out);
+        }
         StageTimers::lap(&mut clock, &mut self.timers.contacts);
 
         // (3) Accumulate in list order.

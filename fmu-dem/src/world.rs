@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::contact::HertzMindlin;
+use crate::contact::{ContactLaws, HertzMindlin};
 use crate::domain::Aabb;
 use crate::error::DemError;
 use crate::material::{InteractionPair, Material, MaterialId, MaterialTable};
@@ -144,6 +144,13 @@ impl WorldBuilder {
     /// Set the interaction of two materials.
     pub fn set_interaction(&mut self, a: MaterialId, b: MaterialId, p: InteractionPair) -> Result<&mut Self, DemError> {
         self.materials.set_interaction(a, b, p)?;
+        Ok(self)
+    }
+
+    /// Choose the contact sub-models (normal, cohesion, rolling) of two materials; validated,
+    /// errors name `a_b.field`. Pairs without a call use plain Hertz–Mindlin.
+    pub fn set_contact_laws(&mut self, a: MaterialId, b: MaterialId, laws: ContactLaws) -> Result<&mut Self, DemError> {
+        self.materials.set_laws(a, b, laws)?;
         Ok(self)
     }
 
@@ -316,6 +323,11 @@ impl WorldBuilder {
             return Err(DemError::param("skin", skin, "must be finite and >= 0 m"));
         }
         let next_id = particles.len() as u32;
+        // Gap-acting laws (JKR) widen the contact search by their largest gap, bounded with the
+        // largest effective radius (R* = r for a wall; −δc grows with R*).
+        let rmax = particles.radius.iter().copied().fold(0.0, f64::max);
+        let mut neighbours = NeighbourList::new(skin);
+        neighbours.configure(self.materials.max_gap(rmax), !self.materials.all_plain());
         let mut w = World {
             particles,
             walls: self.walls,
@@ -329,7 +341,7 @@ impl WorldBuilder {
                 model: HertzMindlin { allow_tension: self.allow_tension },
                 settle_speed: self.settle_speed,
             },
-            neighbours: NeighbourList::new(skin),
+            neighbours,
             time: 0.0,
             steps: 0,
             removed: 0,
@@ -603,10 +615,22 @@ impl World {
         self.materials.set_material(id, m)
     }
 
-    /// Replace the interaction of two named materials.
+    /// Replace the interaction of two named materials (their contact laws are kept).
     pub fn set_interaction(&mut self, a: &str, b: &str, p: InteractionPair) -> Result<(), DemError> {
         let ia = self.materials.find(a).ok_or_else(|| DemError::config(a, "no such material"))?;
         let ib = self.materials.find(b).ok_or_else(|| DemError::config(b, "no such material"))?;
         self.materials.set_interaction(ia, ib, p)
+    }
+
+    /// Replace the contact sub-models of two named materials; the contact search and history
+    /// are reconfigured for the new laws (the list is rebuilt at the next step).
+    pub fn set_contact_laws(&mut self, a: &str, b: &str, laws: ContactLaws) -> Result<(), DemError> {
+        let ia = self.materials.find(a).ok_or_else(|| DemError::config(a, "no such material"))?;
+        let ib = self.materials.find(b).ok_or_else(|| DemError::config(b, "no such material"))?;
+        self.materials.set_laws(ia, ib, laws)?;
+        let rmax = self.particles.radius.iter().copied().fold(0.0, f64::max);
+        let extended = self.neighbours.extended() || !self.materials.all_plain();
+        self.neighbours.configure(self.materials.max_gap(rmax), extended);
+        Ok(())
     }
 }

@@ -27,7 +27,8 @@ use crate::Vec3;
 pub struct ContactKinematics {
     /// Unit normal from body i towards body j.
     pub normal: Vec3,
-    /// Overlap δ > 0 [m].
+    /// Overlap δ [m]: > 0 for the Hertz–Mindlin model; the composed model also takes the
+    /// negative overlap (gap) of a JKR contact.
     pub overlap: f64,
     /// Velocity of i's material point at the contact minus j's [m/s].
     pub rel_vel: Vec3,

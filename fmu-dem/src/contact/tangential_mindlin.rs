@@ -19,7 +19,9 @@ const RESCALE_SKIP: f64 = 2e-12;
 /// When the trial force −St δt − γt vt exceeds the cap it is scaled to the cap, and δt is reset
 /// to −Ft/St so that |St δt| = μs Fn: the spring holds exactly the sliding force, and a reversal
 /// of the sliding direction starts from the cap (no stored excess).
-#[inline]
+// Always inlined: it is the bulk of the contact kernels, and with two call sites (plain and
+// composed) the inliner would otherwise keep it out of line.
+#[inline(always)]
 pub fn mindlin_tangential(spring: &mut Vec3, normal: &Vec3, vt: &Vec3, st: f64, gamma_t: f64, cap: f64, dt: f64) -> Vec3 {
     let len2 = spring.norm_squared();
     if len2 > 0.0 {

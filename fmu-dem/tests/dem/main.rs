@@ -1,12 +1,16 @@
 //! Integration tests of the DEM crate, one binary: contact laws against analytic Hertz values
 //! (Chung & Ooi 2011 tests 1 and 2), restitution, sliding friction, rolling friction, bed
-//! settling and wall loads, tool loads, determinism and save/restore, scenario validation.
+//! settling and wall loads, tool loads, determinism and save/restore, scenario validation;
+//! the per-pair contact laws (JKR, linear cohesion, hysteretic spring, EEPA, EPSD) and the
+//! moisture table.
 
 mod bed_and_tools;
 mod chung_ooi;
 mod common;
+mod contact_laws;
 mod determinism;
 mod fmu_unit;
 mod friction;
 mod restitution;
 mod scenario_errors;
+mod scenario_laws;
