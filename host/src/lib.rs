@@ -22,3 +22,6 @@ pub use fmu::{Fmu, FmuError, Slave, SlaveOptions};
 /// The host's version, recorded in every run.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 pub mod doe;
+pub mod sweep;
+pub mod plot;
+pub mod report;

@@ -2,9 +2,12 @@
 //!
 //! ```text
 //! seedsim pack <EXAMPLE_DIR | system.toml> --out DIR
-//! seedsim run <EXAMPLE_DIR | system.toml> --out DIR [--set comp.param=value]... [--algorithm jacobi|gauss-seidel] [--step H] [--stop T] [--quiet]
+//! seedsim run <EXAMPLE_DIR | system.toml> --out DIR [--set comp.param=value]... [--algorithm jacobi|gauss-seidel|iterative] [--extrapolation constant|linear] [--step H] [--stop T] [--isolate] [--quiet]
 //! seedsim info <FMU>
 //! seedsim validate <FMU | EXAMPLE_DIR | system.toml>
+//! seedsim sweep <EXAMPLE_DIR | system.toml> --design ccd|bbd|full|single|lhs --factor comp.param=low:high... [--response NAME=FUNC(SIGNAL[, T0, T1])]... --out DIR [--jobs J] [--quiet] [--plan-only]
+//! seedsim plot <RUN_DIR> [--signals a,b,...]
+//! seedsim run-spec <SPEC.json> [--quiet]      (hidden: one run of a sweep, as a scheduler runs it)
 //! ```
 //!
 //! An EXAMPLE_DIR argument means `<dir>/system.toml`. Other tools depend on these forms.
@@ -54,8 +57,11 @@ enum Command {
         #[arg(long = "set", value_name = "COMP.PARAM=VALUE")]
         set: Vec<Override>,
         /// Master algorithm (overrides the system file).
-        #[arg(long, value_name = "jacobi|gauss-seidel")]
+        #[arg(long, value_name = "jacobi|gauss-seidel|iterative")]
         algorithm: Option<AlgorithmKind>,
+        /// Input extrapolation (overrides the system file).
+        #[arg(long, value_name = "constant|linear")]
+        extrapolation: Option<host::master::Extrapolation>,
         /// Communication step \[s\] (overrides the system file).
         #[arg(long, value_name = "H")]
         step: Option<f64>,
@@ -68,6 +74,9 @@ enum Command {
         /// Print every message the FMUs log (asks them for debug messages too).
         #[arg(long, short)]
         verbose: bool,
+        /// Run in a child process: if it crashes, run.json still records the component, call and time.
+        #[arg(long)]
+        isolate: bool,
     },
     /// Show an FMU's identity, capabilities and variables.
     Info {
@@ -78,6 +87,28 @@ enum Command {
     Validate {
         /// An FMU file, an example folder or a system file.
         path: PathBuf,
+    },
+    /// Run a design of experiments over parameters: one child process per run (resumable), DIR/results.csv and the response-surface ANOVA of each response.
+    Sweep(Box<SweepArgs>),
+    /// Write PNG plots of a run's signals into RUN_DIR/plots/.
+    Plot {
+        /// The run's output folder (holding signals.csv).
+        run_dir: PathBuf,
+        /// Signals to plot, comma-separated (default: the system's [output] signals).
+        #[arg(long, value_delimiter = ',')]
+        signals: Vec<String>,
+    },
+    /// Run one run spec of a sweep (DIR/runs/NNN/spec.json) and mark it complete.
+    #[command(name = "run-spec", hide = true)]
+    RunSpec {
+        /// The run spec.
+        spec: PathBuf,
+        /// Only the summary line.
+        #[arg(long)]
+        quiet: bool,
+        /// Print every message the FMUs log.
+        #[arg(long, short)]
+        verbose: bool,
     },
     /// Fit a quadratic response surface to any CSV and print its ANOVA (Design-Expert form).
     Rsm {
@@ -94,6 +125,55 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+}
+
+/// The arguments of `seedsim sweep`.
+#[derive(clap::Args)]
+struct SweepArgs {
+    /// An example folder (its system.toml) or a system file.
+    system: PathBuf,
+    /// The design.
+    #[arg(long, value_name = "ccd|bbd|full|single|lhs")]
+    design: host::sweep::DesignChoice,
+    /// A factor: a parameter and its values at coded -1 and +1 (repeatable).
+    #[arg(long = "factor", value_name = "COMP.PARAM=LOW:HIGH", required = true)]
+    factors: Vec<host::sweep::FactorSpec>,
+    /// Levels per factor (full, default 2) or of each varied factor (single, default 5).
+    #[arg(long)]
+    levels: Option<usize>,
+    /// Centre points (ccd, bbd: default 1; full: default 0).
+    #[arg(long = "centre-points", visible_alias = "center-points", value_name = "N")]
+    centre_points: Option<usize>,
+    /// Runs of a Latin hypercube (default 10 per factor).
+    #[arg(long)]
+    runs: Option<usize>,
+    /// Axial distance of a central composite design.
+    #[arg(long, value_name = "rotatable|face|VALUE", value_parser = host::sweep::parse_alpha)]
+    alpha: Option<host::doe::Alpha>,
+    /// Seed S: of the Latin hypercube; run n gets seed S + n - 1.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// A parameter that receives each run's seed.
+    #[arg(long = "seed-param", value_name = "COMP.PARAM")]
+    seed_param: Option<String>,
+    /// Parameter override for every run, component.parameter=value (repeatable).
+    #[arg(long = "set", value_name = "COMP.PARAM=VALUE")]
+    set: Vec<Override>,
+    /// A response: NAME=FUNC(SIGNAL[, T0, T1]) with FUNC mean, min, max, absmax, first, last, rms, std, range or integral (repeatable).
+    #[arg(long = "response", value_name = "NAME=EXPR")]
+    responses: Vec<host::sweep::Response>,
+    /// Output folder.
+    #[arg(long)]
+    out: PathBuf,
+    /// Runs at once (default: the number of cores).
+    #[arg(long, short)]
+    jobs: Option<usize>,
+    /// No progress bar, no build progress, no printed analysis: the summary line only.
+    #[arg(long)]
+    quiet: bool,
+    /// Only plan: pack, check and write DIR/runs/NNN/spec.json, run nothing (for a scheduler to run each spec with `seedsim run-spec`; the same sweep command afterwards collects and analyses).
+    #[arg(long = "plan-only")]
+    plan_only: bool,
 }
 
 fn main() -> ExitCode {
@@ -131,12 +211,22 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             out,
             set,
             algorithm,
+            extrapolation,
             step,
             stop,
             quiet,
             verbose,
-        } => run(&system, &out, &set, algorithm, step, stop, quiet, verbose),
+            isolate,
+        } => {
+            if isolate {
+                return isolated(&out);
+            }
+            run(&system, &out, &set, algorithm, extrapolation, step, stop, quiet, verbose)
+        }
         Command::Info { fmu } => info(&fmu),
+        Command::Sweep(args) => sweep(*args),
+        Command::Plot { run_dir, signals } => plot(&run_dir, &signals),
+        Command::RunSpec { spec, quiet: _, verbose } => run_spec(&spec, verbose),
         Command::Validate { path } => validate(&path),
         Command::Rsm { data, factors, response, json } => {
             print!("{}", host::doe::rsm_cli(&data, &factors, &response, json)?);
@@ -168,6 +258,7 @@ fn run(
     out: &Path,
     set: &[Override],
     algorithm: Option<AlgorithmKind>,
+    extrapolation: Option<host::master::Extrapolation>,
     step: Option<f64>,
     stop: Option<f64>,
     quiet: bool,
@@ -177,6 +268,9 @@ fn run(
     if let Some(a) = algorithm {
         sys.experiment.algorithm = a;
     }
+    if let Some(x) = extrapolation {
+        sys.experiment.extrapolation = x;
+    }
     if let Some(h) = step {
         sys.experiment.step = h;
     }
@@ -185,13 +279,108 @@ fn run(
     }
     sys.apply_overrides(set)?;
     sys.validate()?;
-    let run = host::runner::run_to_dir(
+    let run = host::runner::run_to_dir_with_report(
         &sys,
         out,
         &PackOptions {
             quiet,
             ..PackOptions::default()
         },
+        &RunOptions {
+            verbose,
+            logging_on: verbose,
+        },
+    )?;
+    println!("{}", run.summary());
+    Ok(if run.complete { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+}
+
+/// `seedsim run --isolate`: the same command in a child process (`host::master::isolate`).
+fn isolated(out: &Path) -> Result<ExitCode> {
+    let exe = std::env::current_exe().context("locating the seedsim executable")?;
+    let args: Vec<std::ffi::OsString> = std::env::args_os().skip(1).filter(|a| a != "--isolate").collect();
+    let code = host::master::isolate::run_isolated(&exe, &args, out)?;
+    Ok(ExitCode::from(u8::try_from(code).unwrap_or(1)))
+}
+
+fn sweep(a: SweepArgs) -> Result<ExitCode> {
+    use host::sweep::{Progress, Sweep, SweepConfig};
+    let config = SweepConfig {
+        system: a.system,
+        design: a.design,
+        factors: a.factors,
+        levels: a.levels,
+        centre_points: a.centre_points,
+        runs: a.runs,
+        alpha: a.alpha,
+        seed: a.seed,
+        seed_parameter: a.seed_param,
+        set: a.set,
+        responses: a.responses,
+        out: a.out,
+        pack: PackOptions {
+            quiet: a.quiet,
+            ..PackOptions::default()
+        },
+    };
+    let sweep = Sweep::prepare(&config)?;
+    let pending = sweep.pending();
+    let (n, w) = (sweep.len(), sweep.run_width());
+    if a.plan_only {
+        println!(
+            "{} design: {n} runs planned, {} without a completion marker; run each with: seedsim run-spec {}/{}/{}/spec.json",
+            sweep.design_name(),
+            pending.len(),
+            sweep.out().display(),
+            host::sweep::RUNS_DIR,
+            "N".repeat(w)
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    let jobs = a
+        .jobs
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get))
+        .max(1);
+    if pending.len() < n {
+        println!("resuming: {} of {n} runs already complete, {} to run", n - pending.len(), pending.len());
+    } else {
+        println!("{} design: {n} runs, {jobs} at a time, into {}", sweep.design_name(), sweep.out().display());
+    }
+    let exe = std::env::current_exe().context("locating the seedsim executable to run each run")?;
+    let progress = Progress::new(pending.len(), Progress::wanted(a.quiet), w);
+    let outcomes = sweep.execute(&pending, &exe, jobs, &progress);
+    progress.finish();
+    let collected = sweep.collect()?;
+    for e in &collected.excluded {
+        eprintln!("warning: run {:0w$} left out of the results and the fit: {}", e.run, e.reason);
+    }
+    let analysis = sweep.analyze(&collected)?;
+    if !a.quiet {
+        print!("{}", analysis.text);
+    }
+    let out = sweep.out();
+    println!(
+        "sweep: {n} runs ({} run now), {} complete, {} left out; {}, {}",
+        outcomes.len(),
+        collected.runs.len(),
+        collected.excluded.len(),
+        out.join(host::sweep::RESULTS_CSV).display(),
+        out.join(host::sweep::ANOVA_TXT).display()
+    );
+    Ok(if collected.excluded.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+}
+
+fn plot(run_dir: &Path, signals: &[String]) -> Result<ExitCode> {
+    let chosen = (!signals.is_empty()).then_some(signals);
+    for p in host::plot::plot_run_dir(run_dir, chosen)? {
+        println!("{}", p.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn run_spec(spec: &Path, verbose: bool) -> Result<ExitCode> {
+    let run = host::sweep::run_spec(
+        spec,
         &RunOptions {
             verbose,
             logging_on: verbose,

@@ -2,7 +2,10 @@
 //! recorded signal named `component.variable`, every value in full f64 precision through the
 //! round-tripping `{}` Display) and `run.json` (what produced it: host version, system,
 //! algorithm, experiment, each component's FMU, GUID, model identifier and parameters, wall
-//! times, number of steps, `complete`, and on failure `error: {component, call, time, message}`).
+//! times, number of steps, `complete`, on failure `error: {component, call, time, message}`, and
+//! the coupling statistics `coupling`: accepted and rejected steps, iterations, step sizes, the
+//! inputs held constant for want of canInterpolateInputs, and the energy residual of every
+//! force–velocity pair, see `host::master::CouplingStats`).
 //!
 //! A run that failed part-way writes what it computed to `signals.partial.csv` instead, with
 //! `complete: false`, so no partial result looks complete; a stale file of the other name from
@@ -95,6 +98,9 @@ pub struct Run {
     /// Why it stopped early.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub error: Option<RunFailure>,
+    /// How the coupling went (step control, iterations, energy residuals).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coupling: Option<crate::master::CouplingStats>,
 }
 
 impl Run {
@@ -158,11 +164,16 @@ impl Run {
         } else {
             "FAILED".to_owned()
         };
+        let steps = match &self.coupling {
+            Some(c) if c.step_control != "fixed" && c.accepted_steps > 0 => format!(
+                "{} {} steps of {:.3e}–{:.3e} s ({} rejected)",
+                self.steps, c.step_control, c.min_step_s, c.max_step_s, c.rejected_steps
+            ),
+            _ => format!("{} steps of {} s", self.steps, self.step),
+        };
         let mut s = format!(
-            "{}: {status}, {} steps of {} s with {} to t = {} s, {} signals, {:.3} s wall",
+            "{}: {status}, {steps} with {} to t = {} s, {} signals, {:.3} s wall",
             self.system,
-            self.steps,
-            self.step,
             self.algorithm,
             self.times.last().copied().unwrap_or(self.start),
             self.signals.len(),
@@ -244,6 +255,7 @@ mod tests {
                 time: Some(0.1),
                 message: "boom".into(),
             }),
+            coupling: None,
         }
     }
 

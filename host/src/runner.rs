@@ -26,6 +26,9 @@ pub enum RunnerError {
     /// The results could not be written.
     #[error(transparent)]
     Results(#[from] ResultsError),
+    /// The plots or the report could not be written.
+    #[error(transparent)]
+    Report(#[from] crate::report::ReportError),
 }
 
 /// Packs (if needed), runs and writes the results of `system` into `out`; returns the run
@@ -40,5 +43,14 @@ pub fn run_to_dir(system: &System, out: &Path, pack_options: &PackOptions, run_o
     let mut run = run_system(&runnable, run_options)?;
     run.system_file = std::path::absolute(&system.path).unwrap_or_else(|_| system.path.clone());
     run.write(out)?;
+    Ok(run)
+}
+
+/// [`run_to_dir`], then the plots of the main signals (`OUT/plots/*.png`, [`crate::plot`]) and
+/// `OUT/report.md` linking them with the CSV and run.json ([`crate::report`]), as `seedsim run`
+/// writes them. The plots are drawn for a failed run too, from what it recorded.
+pub fn run_to_dir_with_report(system: &System, out: &Path, pack_options: &PackOptions, run_options: &RunOptions) -> Result<Run, RunnerError> {
+    let run = run_to_dir(system, out, pack_options, run_options)?;
+    crate::report::write_run_report(out, &run, system)?;
     Ok(run)
 }

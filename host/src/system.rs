@@ -8,9 +8,22 @@
 //! start = 0.0                  # s (default 0)
 //! stop = 0.5                   # s
 //! step = 1e-3                  # communication step h [s]
-//! algorithm = "gauss-seidel"   # or "jacobi" (default "gauss-seidel")
+//! algorithm = "gauss-seidel"   # "jacobi", "gauss-seidel" (default) or "iterative"
 //! order = ["mbd", "dem"]       # Gauss–Seidel order (default: component order)
 //! # tolerance = 1e-6           # optional, passed to fmi2SetupExperiment
+//! # extrapolation = "linear"   # input extrapolation: "constant" (default) or "linear"
+//! # [experiment.adaptive]      # adaptive communication step (step = the first step)
+//! # tolerance = 1e-3           # interface error tolerance, relative (default 1e-3)
+//! # absolute_tolerance = 1e-3  # absolute [output units] (default: tolerance)
+//! # min_step = 1e-6            # [s] (default step/1000)
+//! # max_step = 1e-2            # [s] (default 1000·step, at most stop − start)
+//! # safety = 0.9               # controller safety factor (default 0.9)
+//! # rollback = true            # reject and retry through FMU state (default true)
+//! # [experiment.iterative]     # settings of algorithm = "iterative"
+//! # tolerance = 1e-6           # convergence tolerance, relative (default 1e-6)
+//! # absolute_tolerance = 1e-6  # absolute (default: tolerance)
+//! # max_iterations = 10        # passes per step, predictor included (default 10)
+//! # sweep = "gauss-seidel"     # or "jacobi" (default "gauss-seidel")
 //!
 //! [[component]]
 //! name = "mbd"
@@ -28,6 +41,10 @@
 //! [[connection]]
 //! from = "mbd.some.output"     # component.variable (split at the first '.')
 //! to = "dem.some.input"
+//!
+//! [[power_bond]]               # an energy residual for a force–velocity pair besides those of
+//! force = "dem.f"              # the couplings: a force output and the velocity output of the
+//! velocity = "mbd.v"           # component it acts on, each connected to the other component
 //!
 //! [output]
 //! signals = ["mbd.roller.pos.z"]   # recorded besides every connected signal
@@ -48,6 +65,8 @@ use std::path::{Path, PathBuf};
 use fmu_core::md::ModelDescription;
 use fmu_core::variable::{Causality, Variability};
 use serde::{Deserialize, Serialize};
+
+use crate::master::{Extrapolation, Sweep};
 
 pub use overrides::{Override, OverrideError};
 pub use problems::{Problem, SystemError};
@@ -75,6 +94,9 @@ pub struct System {
     /// Single connections.
     #[serde(rename = "connection", default, skip_serializing_if = "Vec::is_empty")]
     pub connections: Vec<Connection>,
+    /// Force–velocity pairs whose energy residual is reported, besides those of the couplings.
+    #[serde(rename = "power_bond", default, skip_serializing_if = "Vec::is_empty")]
+    pub power_bonds: Vec<PowerBond>,
     /// What to record.
     #[serde(default, skip_serializing_if = "Output::is_empty")]
     pub output: Output,
@@ -103,6 +125,100 @@ pub struct Experiment {
     /// Tolerance passed to fmi2SetupExperiment.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
+    /// Input extrapolation over a step.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub extrapolation: Extrapolation,
+    /// Adaptive communication step (`[experiment.adaptive]`); absent: fixed step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub adaptive: Option<AdaptiveConfig>,
+    /// Settings of the iterative algorithm (`[experiment.iterative]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub iterative: Option<IterativeConfig>,
+}
+
+fn is_default<T: Default + PartialEq>(x: &T) -> bool {
+    *x == T::default()
+}
+
+/// `[experiment.adaptive]`: the communication step follows an interface error estimate, with a
+/// PI controller (see `host::master::Adaptive`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AdaptiveConfig {
+    /// Relative tolerance of the interface error estimate.
+    #[serde(default = "default_adaptive_tolerance")]
+    pub tolerance: f64,
+    /// Absolute tolerance \[output units\] (default: `tolerance`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub absolute_tolerance: Option<f64>,
+    /// Smallest step \[s\] (default `step`/1000).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_step: Option<f64>,
+    /// Largest step \[s\] (default 1000·`step`, at most `stop − start`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_step: Option<f64>,
+    /// Safety factor of the controller, in (0, 1].
+    #[serde(default = "default_safety")]
+    pub safety: f64,
+    /// Reject and retry steps through FMU state (needs canGetAndSetFMUstate); `false` only
+    /// adapts the next step.
+    #[serde(default = "yes")]
+    pub rollback: bool,
+}
+
+/// `[experiment.iterative]`: the settings of `algorithm = "iterative"`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IterativeConfig {
+    /// Relative convergence tolerance of the interface values.
+    #[serde(default = "default_iterative_tolerance")]
+    pub tolerance: f64,
+    /// Absolute convergence tolerance \[output units\] (default: `tolerance`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub absolute_tolerance: Option<f64>,
+    /// Largest number of passes per step, the predictor included.
+    #[serde(default = "default_max_iterations")]
+    pub max_iterations: usize,
+    /// How members are visited within a pass.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub sweep: Sweep,
+}
+
+impl Default for IterativeConfig {
+    fn default() -> Self {
+        Self {
+            tolerance: default_iterative_tolerance(),
+            absolute_tolerance: None,
+            max_iterations: default_max_iterations(),
+            sweep: Sweep::default(),
+        }
+    }
+}
+
+fn default_adaptive_tolerance() -> f64 {
+    1e-3
+}
+fn default_safety() -> f64 {
+    0.9
+}
+fn yes() -> bool {
+    true
+}
+fn default_iterative_tolerance() -> f64 {
+    1e-6
+}
+fn default_max_iterations() -> usize {
+    10
+}
+
+/// `[[power_bond]]`: a force–velocity connection pair whose energy residual is reported.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PowerBond {
+    /// The force (or torque) output, `component.variable`, acting on the velocity's component.
+    pub force: String,
+    /// The velocity (or angular velocity) output, `component.variable`.
+    pub velocity: String,
 }
 
 /// The master algorithms a system file can name.
@@ -114,6 +230,8 @@ pub enum AlgorithmKind {
     /// Components step one after another, each with the newest outputs of the others.
     #[default]
     GaussSeidel,
+    /// Each step repeated with rollback until the interface values converge.
+    Iterative,
 }
 
 impl AlgorithmKind {
@@ -122,6 +240,7 @@ impl AlgorithmKind {
         match self {
             Self::Jacobi => "jacobi",
             Self::GaussSeidel => "gauss-seidel",
+            Self::Iterative => "iterative",
         }
     }
 }
@@ -132,7 +251,8 @@ impl std::str::FromStr for AlgorithmKind {
         match s {
             "jacobi" => Ok(Self::Jacobi),
             "gauss-seidel" => Ok(Self::GaussSeidel),
-            _ => Err(format!("unknown algorithm '{s}' (expected \"jacobi\" or \"gauss-seidel\")")),
+            "iterative" => Ok(Self::Iterative),
+            _ => Err(format!("unknown algorithm '{s}' (expected \"jacobi\", \"gauss-seidel\" or \"iterative\")")),
         }
     }
 }
@@ -328,6 +448,29 @@ impl System {
         out
     }
 
+    /// Every power bond as (force, velocity): per `[[coupling]]` force·vel and torque·omega on
+    /// each axis, then the `[[power_bond]]` entries (those that parse).
+    pub fn power_bond_pairs(&self) -> Vec<(VarRef, VarRef)> {
+        let mut out = Vec::new();
+        for c in &self.couplings {
+            let var = |comp: &str, ch: String| VarRef {
+                component: comp.to_owned(),
+                variable: format!("{}.{ch}", c.body),
+            };
+            for (load, motion) in [("force", "vel"), ("torque", "omega")] {
+                for axis in ["x", "y", "z"] {
+                    out.push((var(&c.loads_from, format!("{load}.{axis}")), var(&c.motion_from, format!("{motion}.{axis}"))));
+                }
+            }
+        }
+        for b in &self.power_bonds {
+            if let (Some(f), Some(v)) = (VarRef::parse(&b.force), VarRef::parse(&b.velocity)) {
+                out.push((f, v));
+            }
+        }
+        out
+    }
+
     /// The Gauss–Seidel order as component indices.
     pub fn order(&self) -> Vec<usize> {
         match &self.experiment.order {
@@ -493,6 +636,67 @@ impl System {
                 None => add("[output] signals", format!("\"{s}\" is not of the form component.variable")),
                 Some(v) if !known(&v.component) => add("[output] signals", format!("\"{s}\": {}", unknown(&v.component))),
                 Some(_) => {}
+            }
+        }
+        for (k, b) in self.power_bonds.iter().enumerate() {
+            let entry = format!("[[power_bond]] #{} (force = \"{}\", velocity = \"{}\")", k + 1, b.force, b.velocity);
+            let (f, v) = (VarRef::parse(&b.force), VarRef::parse(&b.velocity));
+            for (key, s, r) in [("force", &b.force, &f), ("velocity", &b.velocity, &v)] {
+                match r {
+                    None => add(&entry, format!("{key} = \"{s}\" is not of the form component.variable")),
+                    Some(x) if !known(&x.component) => add(&entry, unknown(&x.component)),
+                    Some(_) => {}
+                }
+            }
+            if let (Some(f), Some(v)) = (f, v) {
+                let links = self.links();
+                let feeds = |from: &VarRef, to: &str| links.iter().any(|l| &l.from == from && l.to.component == to);
+                if f.component == v.component {
+                    add(&entry, "force and velocity are outputs of the same component".into());
+                } else {
+                    if known(&f.component) && known(&v.component) && !feeds(&f, &v.component) {
+                        add(&entry, format!("no connection takes {f} to an input of '{}'", v.component));
+                    }
+                    if known(&f.component) && known(&v.component) && !feeds(&v, &f.component) {
+                        add(&entry, format!("no connection takes {v} to an input of '{}'", f.component));
+                    }
+                }
+            }
+        }
+        if let Some(a) = &e.adaptive {
+            let entry = "[experiment.adaptive]";
+            if a.tolerance.is_nan() || a.tolerance <= 0.0 {
+                add(entry, format!("tolerance = {} must be positive", a.tolerance));
+            }
+            if a.absolute_tolerance.is_some_and(|x| x.is_nan() || x < 0.0) {
+                add(entry, format!("absolute_tolerance = {} must not be negative", a.absolute_tolerance.unwrap_or(0.0)));
+            }
+            if a.safety.is_nan() || a.safety <= 0.0 || a.safety > 1.0 {
+                add(entry, format!("safety = {} must be in (0, 1]", a.safety));
+            }
+            let min = a.min_step.unwrap_or(e.step / 1000.0);
+            let max = a.max_step.unwrap_or(f64::INFINITY);
+            if min.is_nan() || min <= 0.0 {
+                add(entry, format!("min_step = {min} must be a positive number of seconds"));
+            } else if max.is_nan() || max < min {
+                add(entry, format!("max_step = {max} is below min_step = {min}"));
+            } else if e.step < min || e.step > max {
+                add(entry, format!("the first step, [experiment] step = {}, is outside [min_step, max_step] = [{min}, {max}]", e.step));
+            }
+        }
+        if let Some(it) = &e.iterative {
+            let entry = "[experiment.iterative]";
+            if it.tolerance.is_nan() || it.tolerance <= 0.0 {
+                add(entry, format!("tolerance = {} must be positive", it.tolerance));
+            }
+            if it.absolute_tolerance.is_some_and(|x| x.is_nan() || x < 0.0) {
+                add(entry, format!("absolute_tolerance = {} must not be negative", it.absolute_tolerance.unwrap_or(0.0)));
+            }
+            if it.max_iterations == 0 {
+                add(entry, "max_iterations must be at least 1".into());
+            }
+            if e.algorithm != AlgorithmKind::Iterative {
+                add(entry, format!("these settings apply to algorithm = \"iterative\", not \"{}\"", e.algorithm.as_str()));
             }
         }
         if let Some(i) = self.output.interval {

@@ -1,16 +1,23 @@
-//! The executor: the stages of a run — initialization, the fixed-step loop with recording,
-//! termination — around any [`Algorithm`].
+//! The executor: the stages of a run — the capability check, initialization, the step loop
+//! with recording and statistics, termination — around any [`Algorithm`].
 //!
-//! Communication points are `t_k = start + k·h` (computed, not accumulated, as `k / N` when
-//! `h = 1/N` for a whole N, which rounds best); when `stop − start`
-//! is not a whole number of steps the last step is shortened, which needs every FMU to declare
+//! Fixed step: communication points are `t_k = start + k·h` (computed, not accumulated, as
+//! `k / N` when `h = 1/N` for a whole N, which rounds best); when `stop − start` is not a whole
+//! number of steps the last step is shortened, which needs every FMU to declare
 //! `canHandleVariableCommunicationStepSize`.
+//!
+//! Variable step (an algorithm whose [`Needs::variable_step`] is set, e.g. [`super::Adaptive`]):
+//! the first step is the plan's; each next one is the algorithm's proposal, cut to end exactly
+//! at the stop time and at every multiple of the output interval (a remainder shorter than a
+//! millionth of the step is taken along rather than left as a sliver). Rows are recorded after
+//! every accepted step, or at the output interval when one is given.
 
 use crate::fmu::Fmu;
 use crate::results::Run;
 use crate::system::System;
 
-use super::algorithm::Algorithm;
+use super::algorithm::{Algorithm, Needs};
+use super::stats::CouplingStats;
 use super::world::World;
 use super::MasterError;
 
@@ -31,6 +38,8 @@ pub struct Plan {
     pub short_last: bool,
     /// Record every this many steps (and always after the last).
     pub record_every: usize,
+    /// The output interval \[s\], if one was given (variable steps end on its multiples).
+    pub interval: Option<f64>,
 }
 
 /// Relative tolerance for "a whole number of steps".
@@ -71,6 +80,7 @@ impl Plan {
             steps,
             short_last,
             record_every,
+            interval,
         })
     }
 
@@ -79,7 +89,7 @@ impl Plan {
         let e = &system.experiment;
         let mut plan = Self::new(e.start, e.stop, e.step, system.output.interval)?;
         plan.tolerance = e.tolerance;
-        if plan.short_last {
+        if plan.short_last && e.adaptive.is_none() {
             for (c, f) in system.components.iter().zip(fmus) {
                 if !f.model_description().cs().can_handle_variable_communication_step_size {
                     return Err(MasterError::Plan(format!(
@@ -119,6 +129,7 @@ impl Plan {
 pub fn initialize(world: &mut World, plan: &Plan, order: &[usize]) -> Result<(), MasterError> {
     let n = world.members.len();
     for m in 0..n {
+        world.note(m, "fmi2SetReal (parameters)", None);
         let member = &mut world.members[m];
         let params: Vec<(String, f64)> = member.parameters.iter().map(|(k, v)| (k.clone(), *v)).collect();
         for (name, value) in params {
@@ -128,7 +139,9 @@ pub fn initialize(world: &mut World, plan: &Plan, order: &[usize]) -> Result<(),
             })?;
         }
     }
-    for member in &mut world.members {
+    for m in 0..n {
+        world.note(m, "fmi2SetupExperiment / fmi2EnterInitializationMode", Some(plan.start));
+        let member = &mut world.members[m];
         let r = member
             .slave
             .setup_experiment(plan.tolerance, plan.start, Some(plan.stop))
@@ -139,6 +152,7 @@ pub fn initialize(world: &mut World, plan: &Plan, order: &[usize]) -> Result<(),
         })?;
     }
     for &m in order {
+        world.note(m, "fmi2GetReal (initialization)", Some(plan.start));
         world.observe(m)?;
         for target in 0..n {
             if world.feeds(target, m) {
@@ -146,7 +160,9 @@ pub fn initialize(world: &mut World, plan: &Plan, order: &[usize]) -> Result<(),
             }
         }
     }
-    for member in &mut world.members {
+    for m in 0..n {
+        world.note(m, "fmi2ExitInitializationMode", Some(plan.start));
+        let member = &mut world.members[m];
         member.slave.exit_initialization_mode().map_err(|source| MasterError::Component {
             component: member.name.clone(),
             source,
@@ -158,17 +174,79 @@ pub fn initialize(world: &mut World, plan: &Plan, order: &[usize]) -> Result<(),
     Ok(())
 }
 
+/// Checks what an algorithm needs against the FMUs' capability flags, before anything runs:
+/// an FMU without canGetAndSetFMUstate is never asked to roll back, and one without
+/// canHandleVariableCommunicationStepSize never gets a variable step. The message names every
+/// offending component and what it rules out.
+pub fn require<'a>(
+    needs: Needs,
+    algorithm: &str,
+    components: impl IntoIterator<Item = (&'a str, &'a fmu_core::ModelDescription)>,
+) -> Result<(), MasterError> {
+    let mut problems = Vec::new();
+    for (name, md) in components {
+        let cs = md.cs();
+        let model = &md.model_name;
+        if needs.rollback && !cs.can_get_and_set_fmu_state {
+            problems.push(format!(
+                "component '{name}' (model '{model}') declares canGetAndSetFMUstate=\"false\": it can never be rolled back, which rules out step rejection ([experiment.adaptive] with rollback = true, the default) and iterative coupling (algorithm = \"iterative\"); with it use algorithm = \"jacobi\" or \"gauss-seidel\", at a fixed step or with [experiment.adaptive] rollback = false"
+            ));
+        }
+        if needs.variable_step && !cs.can_handle_variable_communication_step_size {
+            problems.push(format!(
+                "component '{name}' (model '{model}') declares canHandleVariableCommunicationStepSize=\"false\": it cannot change its communication step, which rules out adaptive step control ([experiment.adaptive], with or without rollback); with it use a fixed step"
+            ));
+        }
+    }
+    if problems.is_empty() {
+        Ok(())
+    } else {
+        Err(MasterError::Plan(format!("the algorithm '{algorithm}' cannot run this system: {}", problems.join("; "))))
+    }
+}
+
 /// Runs `algorithm` on an instantiated world along `plan`, recording into `run` (rows, times,
-/// steps). Stops at the first error, leaving in `run` what was recorded until then.
+/// steps, and the coupling statistics in `run.coupling`). Stops at the first error, leaving in
+/// `run` what was recorded until then.
 pub fn execute(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, run: &mut Run) -> Result<(), MasterError> {
+    let needs = algorithm.needs();
+    require(
+        needs,
+        &algorithm.name(),
+        world.members.iter().map(|m| (m.name.as_str(), m.slave.model_description())),
+    )?;
     let order = algorithm.order(world);
     initialize(world, plan, &order)?;
-    run.times.push(plan.start);
-    run.rows.push(world.sample());
-    if let Err(e) = algorithm.init(world) {
+    world.begin(plan.start);
+    record(world, run, plan.start);
+    let mut stats = run
+        .coupling
+        .take()
+        .unwrap_or_else(|| CouplingStats::new("constant", if needs.variable_step { "variable" } else { "fixed" }));
+    let result = match algorithm.init(world) {
+        Err(e) => Err(e),
+        Ok(()) if needs.variable_step => variable_steps(world, algorithm, plan, run, &mut stats),
+        Ok(()) => fixed_steps(world, algorithm, plan, run, &mut stats),
+    };
+    stats.energies(world);
+    run.coupling = Some(stats);
+    if let Err(e) = result {
         let _ = algorithm.finish(world);
         return Err(e);
     }
+    algorithm.finish(world)?;
+    for m in 0..world.members.len() {
+        world.note(m, "fmi2Terminate", Some(world.members[m].time()));
+        let member = &mut world.members[m];
+        member.slave.terminate().map_err(|source| MasterError::Component {
+            component: member.name.clone(),
+            source,
+        })?;
+    }
+    Ok(())
+}
+
+fn fixed_steps(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, run: &mut Run, stats: &mut CouplingStats) -> Result<(), MasterError> {
     for k in 0..plan.steps {
         let t = plan.time(k);
         let h = if k + 1 == plan.steps && plan.short_last {
@@ -176,24 +254,73 @@ pub fn execute(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, ru
         } else {
             plan.step
         };
-        if let Err(e) = algorithm.step(world, t, h) {
-            let _ = algorithm.finish(world);
-            return Err(e);
+        let s = algorithm.step(world, t, h)?;
+        if (s.h - h).abs() > 1e-12 * h {
+            return Err(MasterError::Plan(format!(
+                "the algorithm '{}' took a step of {} s from t = {t} s on a fixed grid of {h} s",
+                algorithm.name(),
+                s.h
+            )));
         }
+        world.commit(plan.time(k + 1));
+        stats.record(&s);
         run.steps = k + 1;
         if (k + 1) % plan.record_every == 0 || k + 1 == plan.steps {
-            run.times.push(plan.time(k + 1));
-            run.rows.push(world.sample());
+            record(world, run, plan.time(k + 1));
         }
     }
-    algorithm.finish(world)?;
-    for member in &mut world.members {
-        member.slave.terminate().map_err(|source| MasterError::Component {
-            component: member.name.clone(),
-            source,
-        })?;
+    Ok(())
+}
+
+fn variable_steps(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, run: &mut Run, stats: &mut CouplingStats) -> Result<(), MasterError> {
+    let eps = 1e-12 * plan.stop.abs().max(plan.start.abs()).max(1.0);
+    let mut t = plan.start;
+    let mut h = plan.step;
+    let mut outputs = 1usize;
+    let next_output = |k: usize| plan.interval.map(|i| plan.start + k as f64 * i);
+    while plan.stop - t > eps {
+        let target = next_output(outputs).map_or(plan.stop, |o| o.min(plan.stop));
+        let mut h_try = h.min(target - t);
+        if target - (t + h_try) <= 1e-6 * h_try {
+            h_try = target - t;
+        }
+        let s = algorithm.step(world, t, h_try)?;
+        if !(s.h > 0.0 && s.h <= h_try * (1.0 + 1e-12)) {
+            return Err(MasterError::Plan(format!(
+                "the algorithm '{}' took a step of {} s from t = {t} s where at most {h_try} s was asked",
+                algorithm.name(),
+                s.h
+            )));
+        }
+        t += s.h;
+        world.commit(t);
+        stats.record(&s);
+        run.steps += 1;
+        let clipped = h_try < h && s.rejected == 0 && !s.forced;
+        if let Some(next) = s.next {
+            h = if clipped { h.max(next) } else { next };
+        }
+        let at_output = next_output(outputs).is_none_or(|o| t >= o - eps);
+        if at_output || plan.stop - t <= eps {
+            if plan.interval.is_some() {
+                while next_output(outputs).is_some_and(|o| t >= o - eps) {
+                    outputs += 1;
+                }
+            }
+            record(world, run, t);
+        }
     }
     Ok(())
+}
+
+/// Records a row at `t` \[s\] (and journals it).
+fn record(world: &mut World, run: &mut Run, t: f64) {
+    let row = world.sample();
+    if let Some(j) = &mut world.journal {
+        j.row(t, &row);
+    }
+    run.times.push(t);
+    run.rows.push(row);
 }
 
 #[cfg(test)]

@@ -1,6 +1,12 @@
 //! The co-simulation master: a [`World`] of slaves (state), an [`Algorithm`] that advances it by
-//! one communication step ([`Jacobi`], [`GaussSeidel`]), and the executor ([`execute`]) that
-//! initializes, steps to the stop time with a fixed step, records and terminates.
+//! one communication step, and the executor ([`execute`]) that checks the FMUs' capabilities,
+//! initializes, steps to the stop time, records, keeps the statistics and terminates.
+//!
+//! Algorithms, one file each: [`Jacobi`] and [`GaussSeidel`] (explicit, with constant or linear
+//! input [`Extrapolation`]), [`Iterative`] (fixed-point iteration with rollback until the
+//! interface converges) and [`Adaptive`] (any of them with an interface error estimate, step
+//! rejection through FMU state and a PI step-size controller). The energy residual of every
+//! force–velocity pair ([`energy`]) and the step statistics ([`CouplingStats`]) go to run.json.
 //!
 //! Initialization (FMI 2.0.5 §4.2.4): instantiate every component, set its parameters, then
 //! fmi2SetupExperiment and fmi2EnterInitializationMode for all; in the algorithm's order, read
@@ -11,20 +17,30 @@
 //! [`run_system`] does all of it for a [`System`] whose components name FMU files; a failure
 //! after the FMUs are open gives a [`Run`] with `complete = false` and what was computed so far.
 
+mod adaptive;
 mod algorithm;
+pub mod energy;
 mod execute;
+mod extrapolation;
 mod gauss_seidel;
+pub mod isolate;
+mod iterative;
 mod jacobi;
+mod stats;
 mod world;
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
 
-pub use algorithm::Algorithm;
-pub use execute::{execute, Plan};
+pub use adaptive::{Adaptive, AdaptiveSettings};
+pub use algorithm::{Algorithm, Needs, Step};
+pub use execute::{execute, require, Plan};
+pub use extrapolation::{Extrapolation, InputValue, SourceView};
 pub use gauss_seidel::GaussSeidel;
+pub use iterative::{Iterative, Sweep};
 pub use jacobi::Jacobi;
+pub use stats::{CouplingStats, EnergyResidual};
 pub use world::{Member, Wire, World};
 
 use crate::fmu::{Fmu, FmuError, SlaveOptions};
@@ -112,12 +128,52 @@ pub struct RunOptions {
     pub logging_on: bool,
 }
 
-/// The algorithm a system asks for.
+/// The algorithm a system asks for: `[experiment] algorithm` with its `extrapolation` and
+/// `[experiment.iterative]` settings, wrapped in [`Adaptive`] when `[experiment.adaptive]` is
+/// given.
 pub fn algorithm_for(system: &System) -> Box<dyn Algorithm> {
-    match system.experiment.algorithm {
-        AlgorithmKind::Jacobi => Box::new(Jacobi),
-        AlgorithmKind::GaussSeidel => Box::new(GaussSeidel::new(system.order())),
+    let e = &system.experiment;
+    let base: Box<dyn Algorithm> = match e.algorithm {
+        AlgorithmKind::Jacobi => Box::new(Jacobi::new(e.extrapolation)),
+        AlgorithmKind::GaussSeidel => Box::new(GaussSeidel::new(system.order()).with_extrapolation(e.extrapolation)),
+        AlgorithmKind::Iterative => {
+            let c = e.iterative.clone().unwrap_or_default();
+            Box::new(Iterative {
+                order: system.order(),
+                sweep: c.sweep,
+                extrapolation: e.extrapolation,
+                tolerance: c.tolerance,
+                absolute_tolerance: c.absolute_tolerance.unwrap_or(c.tolerance),
+                max_iterations: c.max_iterations,
+            })
+        }
+    };
+    match &e.adaptive {
+        None => base,
+        Some(a) => {
+            let span = (e.stop - e.start).max(e.step);
+            let settings = AdaptiveSettings {
+                tolerance: a.tolerance,
+                absolute_tolerance: a.absolute_tolerance.unwrap_or(a.tolerance),
+                min_step: a.min_step.unwrap_or(e.step / 1000.0),
+                max_step: a.max_step.unwrap_or((1000.0 * e.step).min(span)).max(e.step),
+                safety: a.safety,
+                rollback: a.rollback,
+            };
+            Box::new(Adaptive::new(base, settings, e.extrapolation))
+        }
     }
+}
+
+/// The coupling statistics a system's run starts with (settings, nothing counted yet).
+fn coupling_stats(system: &System) -> CouplingStats {
+    let e = &system.experiment;
+    let control = match &e.adaptive {
+        None => "fixed",
+        Some(a) if a.rollback => "adaptive",
+        Some(_) => "variable",
+    };
+    CouplingStats::new(e.extrapolation.as_str(), control)
 }
 
 /// Opens every component's FMU (components must name `fmu = …`).
@@ -158,6 +214,11 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
     system.check_against(&model_descriptions(system, &fmus))?;
     let plan = Plan::of(system, &fmus)?;
     let mut algorithm = algorithm_for(system);
+    require(
+        algorithm.needs(),
+        &algorithm.name(),
+        system.components.iter().zip(&fmus).map(|(c, f)| (c.name.as_str(), f.model_description())),
+    )?;
     let mut run = Run {
         host_version: crate::VERSION.to_owned(),
         system: system.name.clone(),
@@ -190,6 +251,7 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
         wall_time_s: 0.0,
         complete: false,
         error: None,
+        coupling: Some(coupling_stats(system)),
     };
     let slave_options = SlaveOptions {
         logging_on: options.logging_on,
@@ -215,7 +277,33 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
     }
     let (wires, recorded) = wiring(system, &fmus);
     let mut world = World::new(members, &wires, &recorded);
+    world.journal = isolate::Journal::from_env();
+    let linear = system.experiment.extrapolation == Extrapolation::Linear || system.experiment.algorithm == AlgorithmKind::Iterative;
+    if let Some(stats) = run.coupling.as_mut().filter(|_| linear) {
+        stats.zero_order_hold_fallbacks = world
+            .held_inputs()
+            .into_iter()
+            .map(|(c, inputs)| {
+                format!(
+                    "component '{c}' declares canInterpolateInputs=\"false\", so FMI 2.0 lets it take no input derivatives: its inputs {} are held constant over each step (zero-order hold)",
+                    inputs.join(", ")
+                )
+            })
+            .collect();
+    }
+    for (force, velocity) in system.power_bond_pairs() {
+        let at = |v: &crate::system::VarRef| {
+            let m = system.components.iter().position(|c| c.name == v.component).expect("checked component");
+            (m, fmus[m].variable(&v.variable).expect("checked variable").value_reference)
+        };
+        if let Err(why) = world.add_bond(at(&force), at(&velocity), (force.to_string(), velocity.to_string())) {
+            return Err(MasterError::Plan(format!("power bond {force}·{velocity}: {why}")));
+        }
+    }
     run.order = algorithm.order(&world).iter().map(|m| world.members[*m].name.clone()).collect();
+    if let Some(j) = &mut world.journal {
+        j.start(&run);
+    }
     let result = execute(&mut world, algorithm.as_mut(), &plan, &mut run);
     for (rec, m) in run.components.iter_mut().zip(&world.members) {
         rec.do_steps = m.do_steps;
