@@ -3,8 +3,9 @@
 //! δ = −Bᵀ (B Bᵀ + μ I)⁻¹ Φ, μ adapted), which moves the given poses as little as possible and
 //! tolerates redundant rows; then projection of the given velocities onto the constraint tangent
 //! (minimum kinetic-energy-norm change with B v = −Φ_t), and consistent initial accelerations
-//! and multipliers from the index-1 system [M Bᵀ; B 0] [v̇; λ] = [Q; −c], with c = d²Φ/dt² at
-//! v̇ = 0 taken by central differences of Φ along q ∘ exp(τ v), t + τ.
+//! and multipliers from the index-1 system [M Gᵀ; B 0] [v̇; λ] = [Q; −c] (G the force Jacobian,
+//! B except on lossy couplers), with c = d²Φ/dt² at v̇ = 0 taken by central differences of Φ
+//! along q ∘ exp(τ v), t + τ. (One-off dense solves: these run once per assembly.)
 
 use nalgebra::{DMatrix, DVector};
 
@@ -20,13 +21,14 @@ fn phi_norms(rows: &[Row]) -> (f64, f64) {
     rows.iter().fold((0.0, 0.0), |(s, m), r| (s + r.phi * r.phi, f64::max(m, r.phi.abs())))
 }
 
-/// Moves `poses` onto Φ(q, t) = 0; returns the iterations used.
-pub(crate) fn assemble_positions(model: &Model, cons: &Constraints, poses: &mut Vec<Pose>, t: f64, drives: &[DriveState]) -> Result<usize, MbdError> {
+/// Moves `poses` onto Φ(q, t) = 0; returns the iterations used. `angles` are the joint angles
+/// near which revolute coordinates are unwrapped (for couplers) [rad].
+pub(crate) fn assemble_positions(model: &Model, cons: &Constraints, poses: &mut Vec<Pose>, t: f64, drives: &[DriveState], angles: &[f64]) -> Result<usize, MbdError> {
     let nb = model.bodies.len();
     let all: Vec<usize> = (0..cons.len()).collect();
     let tol = model.solver.assembly_tol;
     let mut rows = Vec::new();
-    cons.eval(model, poses, t, drives, &mut rows);
+    cons.eval(model, poses, t, drives, angles, &mut rows);
     let (mut ss, mut mx) = phi_norms(&rows);
     let mut mu = 1e-6;
     let max_it = 200;
@@ -36,7 +38,7 @@ pub(crate) fn assemble_positions(model: &Model, cons: &Constraints, poses: &mut 
         if mx <= tol {
             return Ok(it);
         }
-        let b = cons.jacobian(&rows, &all, nb);
+        let b = cons.jacobian(model, &rows, &all, nb, None);
         let bbt = &b * b.transpose();
         let scale = bbt.diagonal().max().max(1e-12);
         let phi = DVector::from_iterator(rows.len(), rows.iter().map(|r| r.phi));
@@ -49,7 +51,7 @@ pub(crate) fn assemble_positions(model: &Model, cons: &Constraints, poses: &mut 
             };
             let delta: Vec<f64> = (-(b.transpose() * y)).iter().copied().collect();
             retract_into(poses, &delta, &mut trial);
-            cons.eval(model, &trial, t, drives, &mut trial_rows);
+            cons.eval(model, &trial, t, drives, angles, &mut trial_rows);
             let (ss2, mx2) = phi_norms(&trial_rows);
             if ss2 < ss && ss2.is_finite() {
                 std::mem::swap(poses, &mut trial);
@@ -74,13 +76,14 @@ pub(crate) fn assemble_positions(model: &Model, cons: &Constraints, poses: &mut 
 }
 
 /// Replaces `vel` by the closest (kinetic-energy norm) velocity with B v + Φ_t = 0 on the `active` rows.
-pub(crate) fn project_velocities(model: &Model, cons: &Constraints, active: &[usize], poses: &[Pose], vel: &mut [f64], t: f64, drives: &[DriveState]) -> Result<(), MbdError> {
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn project_velocities(model: &Model, cons: &Constraints, active: &[usize], poses: &[Pose], vel: &mut [f64], t: f64, drives: &[DriveState], angles: &[f64]) -> Result<(), MbdError> {
     if active.is_empty() {
         return Ok(());
     }
     let mut rows = Vec::new();
-    cons.eval(model, poses, t, drives, &mut rows);
-    let b = cons.jacobian(&rows, active, model.bodies.len());
+    cons.eval(model, poses, t, drives, angles, &mut rows);
+    let b = cons.jacobian(model, &rows, active, model.bodies.len(), None);
     let m = mass_matrix(model);
     let f = &m * DVector::from_column_slice(vel);
     let g = DVector::from_iterator(active.len(), active.iter().map(|&k| -rows[k].dt));
@@ -100,10 +103,12 @@ pub(crate) fn initial_accelerations(
     t: f64,
     drives: &[DriveState],
     ext: &[ExternalLoad],
+    angles: &[f64],
+    flow: &[bool],
 ) -> Result<(Vec<f64>, Vec<f64>), MbdError> {
     let nv = vel.len();
     let mut q = vec![0.0; nv];
-    applied_forces(model, poses, vel, t, ext, &mut q);
+    applied_forces(model, poses, vel, t, ext, angles, &mut q);
     let m = mass_matrix(model);
     let mut lambda = vec![0.0; cons.len()];
     let qv = DVector::from_column_slice(&q);
@@ -112,8 +117,9 @@ pub(crate) fn initial_accelerations(
         return Ok((acc.iter().copied().collect(), lambda));
     }
     let mut rows = Vec::new();
-    cons.eval(model, poses, t, drives, &mut rows);
-    let b = cons.jacobian(&rows, active, model.bodies.len());
+    cons.eval(model, poses, t, drives, angles, &mut rows);
+    let b = cons.jacobian(model, &rows, active, model.bodies.len(), None);
+    let g_force = cons.jacobian(model, &rows, active, model.bodies.len(), Some(flow));
     // c = d²/dτ² Φ(q ∘ exp(τ v), t + τ) at τ = 0, by central differences.
     let vmax = vel.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     let eps = if vmax > 0.0 { (1e-4 / vmax).min(1e-2) } else { 1e-2 };
@@ -122,12 +128,12 @@ pub(crate) fn initial_accelerations(
         let mut p = Vec::new();
         retract_into(poses, &incr, &mut p);
         let mut r = Vec::new();
-        cons.eval(model, &p, t + tau, drives, &mut r);
+        cons.eval(model, &p, t + tau, drives, angles, &mut r);
         r
     };
     let (hi, lo) = (path(eps), path(-eps));
     let g = DVector::from_iterator(active.len(), active.iter().map(|&k| -(hi[k].phi - 2.0 * rows[k].phi + lo[k].phi) / (eps * eps)));
-    let x = saddle_solve(&m, &b, None, &qv, &g, "initial acceleration system", t)?;
+    let x = saddle_solve(&m, &g_force, Some(&b), &qv, &g, "initial acceleration system", t)?;
     for (a, &k) in active.iter().enumerate() {
         lambda[k] = x[nv + a];
     }

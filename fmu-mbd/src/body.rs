@@ -1,7 +1,8 @@
 //! Rigid bodies and markers: mass [kg], inertia tensor about the centre of mass in body axes
 //! [kg m2], initial pose and velocity of a body; markers are frames fixed on a body (or on the
 //! implicit fixed body "ground", whose frame is the world frame). Also the pose of a body in the
-//! integrator's absolute coordinates and the world kinematics of a marker computed from it.
+//! integrator's absolute coordinates, the poses with their rotation matrices computed once
+//! (`Kin`), and the world kinematics of a marker computed from them.
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -88,14 +89,74 @@ pub(crate) struct Frame {
     pub axes_w: Matrix3<f64>,
 }
 
+/// Where frames read the bodies' poses and rotation matrices from.
+pub(crate) trait PoseSource {
+    /// Pose of body `b`.
+    fn pose(&self, b: usize) -> &Pose;
+    /// Rotation matrix of body `b` (body axes → world).
+    fn rot(&self, b: usize) -> Matrix3<f64>;
+}
+
+impl PoseSource for [Pose] {
+    fn pose(&self, b: usize) -> &Pose {
+        &self[b]
+    }
+    fn rot(&self, b: usize) -> Matrix3<f64> {
+        self[b].q.to_rotation_matrix().into_inner()
+    }
+}
+
+impl PoseSource for Vec<Pose> {
+    fn pose(&self, b: usize) -> &Pose {
+        &self[b]
+    }
+    fn rot(&self, b: usize) -> Matrix3<f64> {
+        self[b].q.to_rotation_matrix().into_inner()
+    }
+}
+
+/// Poses with their rotation matrices computed once.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Kin {
+    pub poses: Vec<Pose>,
+    pub rots: Vec<Matrix3<f64>>,
+}
+
+impl Kin {
+    /// The poses with their rotation matrices.
+    pub fn new(poses: &[Pose]) -> Self {
+        let mut k = Self::default();
+        k.set_all(poses);
+        k
+    }
+
+    /// Replaces every pose.
+    pub fn set_all(&mut self, poses: &[Pose]) {
+        self.poses.clear();
+        self.poses.extend_from_slice(poses);
+        self.rots.clear();
+        self.rots.extend(poses.iter().map(|p| p.q.to_rotation_matrix().into_inner()));
+    }
+
+}
+
+impl PoseSource for Kin {
+    fn pose(&self, b: usize) -> &Pose {
+        &self.poses[b]
+    }
+    fn rot(&self, b: usize) -> Matrix3<f64> {
+        self.rots[b]
+    }
+}
+
 impl Frame {
     /// The kinematics of `m` with the bodies at `poses`.
-    pub fn of(m: &Marker, poses: &[Pose]) -> Self {
+    pub fn of<P: PoseSource + ?Sized>(m: &Marker, poses: &P) -> Self {
         match m.body {
             BodyId::Ground => Self { body: None, rot: Matrix3::identity(), s: m.position, axes_b: m.axes, p: m.position, axes_w: m.axes },
             BodyId::Body(b) => {
-                let rot = poses[b].q.to_rotation_matrix().into_inner();
-                Self { body: Some(b), rot, s: m.position, axes_b: m.axes, p: poses[b].r + rot * m.position, axes_w: rot * m.axes }
+                let rot = poses.rot(b);
+                Self { body: Some(b), rot, s: m.position, axes_b: m.axes, p: poses.pose(b).r + rot * m.position, axes_w: rot * m.axes }
             }
         }
     }
@@ -108,6 +169,26 @@ impl Frame {
                 let v = Vector3::new(vel[6 * b], vel[6 * b + 1], vel[6 * b + 2]);
                 let w = Vector3::new(vel[6 * b + 3], vel[6 * b + 4], vel[6 * b + 5]);
                 v + self.rot * w.cross(&self.s)
+            }
+        }
+    }
+
+    /// World angular velocity of the marker's body (zero on ground) [rad/s].
+    pub fn omega(&self, vel: &[f64]) -> Vector3<f64> {
+        match self.body {
+            None => Vector3::zeros(),
+            Some(b) => self.rot * Vector3::new(vel[6 * b + 3], vel[6 * b + 4], vel[6 * b + 5]),
+        }
+    }
+
+    /// World velocity of the point at world position `x` moving with the marker's body [m/s].
+    pub fn point_velocity(&self, vel: &[f64], x: &Vector3<f64>) -> Vector3<f64> {
+        match self.body {
+            None => Vector3::zeros(),
+            Some(b) => {
+                let v = Vector3::new(vel[6 * b], vel[6 * b + 1], vel[6 * b + 2]);
+                let com = self.p - self.rot * self.s;
+                v + self.omega(vel).cross(&(x - com))
             }
         }
     }

@@ -44,9 +44,9 @@ impl std::fmt::Display for DofReport {
 
 /// Analyses the rows evaluated at a configuration; returns the report and the indices of the
 /// independent rows.
-pub(crate) fn analyse(cons: &Constraints, rows: &[Row], nbodies: usize) -> (DofReport, Vec<usize>) {
+pub(crate) fn analyse(model: &crate::Model, cons: &Constraints, rows: &[Row], nbodies: usize) -> (DofReport, Vec<usize>) {
     let all: Vec<usize> = (0..cons.len()).collect();
-    let b = cons.jacobian(rows, &all, nbodies);
+    let b = cons.jacobian(model, rows, &all, nbodies, None);
     let nv = 6 * nbodies;
     let mut singular_values: Vec<f64> = if b.nrows() > 0 && nv > 0 { b.clone().svd(false, false).singular_values.iter().copied().collect() } else { Vec::new() };
     singular_values.sort_by(|a, b| b.total_cmp(a));

@@ -11,8 +11,11 @@
 //! - outputs, per coupled body: `NAME.pos.x|y|z` [m] (centre of mass), `NAME.quat.w|x|y|z`,
 //!   `NAME.vel.x|y|z` [m/s], `NAME.omega.x|y|z` [rad/s] (world frame); per spring-damper
 //!   `NAME.length` [m] and `NAME.force` [N] (tension positive); per revolute or prismatic joint
-//!   `NAME.q` [rad or m], and for a driven one `NAME.effort` [N.m or N]; `mbd.energy` [J],
-//!   `mbd.drift` [m].
+//!   `NAME.q` [rad or m], and for a driven one `NAME.effort` [N.m or N]; per torsion spring
+//!   `NAME.angle` [rad] and `NAME.torque` [N.m]; per bushing `NAME.force.x|y|z` [N] and
+//!   `NAME.torque.x|y|z` [N.m] on the body of marker j (world); per coupler `NAME.effort`
+//!   [N.m or N], its generalized force on the output joint; `mbd.energy` [J], `mbd.drift` [m].
+//!   (Models without torsion springs, bushings and couplers have the variables they had before.)
 //!
 //! A failed step (Newton not converging) leaves the state at t and reports fmi2Discard, so a
 //! master may retry with a smaller step.
@@ -44,6 +47,11 @@ enum Port {
     SpringForce(usize),
     JointQ(usize),
     JointEffort(usize),
+    TorsionAngle(usize),
+    TorsionTorque(usize),
+    BushingForce { i: usize, k: usize },
+    BushingTorque { i: usize, k: usize },
+    CouplerEffort(usize),
     Energy,
     Drift,
 }
@@ -139,6 +147,27 @@ impl MbdUnit {
                 }
             }
         }
+        for (i, s) in model.torsion_springs.iter().enumerate() {
+            vars.push(Variable::output(format!("{}.angle", s.name), Some("rad"), format!("angle of the joint of torsion spring {}", s.name)));
+            ports.push(Port::TorsionAngle(i));
+            vars.push(Variable::output(format!("{}.torque", s.name), Some("N.m"), format!("torque of torsion spring {} on the body of marker j", s.name)));
+            ports.push(Port::TorsionTorque(i));
+        }
+        for (i, b) in model.bushings.iter().enumerate() {
+            for (k, a) in XYZ.iter().enumerate() {
+                vars.push(Variable::output(format!("{}.force.{a}", b.name), Some("N"), format!("force of bushing {} on the body of marker j, world {a}", b.name)));
+                ports.push(Port::BushingForce { i, k });
+            }
+            for (k, a) in XYZ.iter().enumerate() {
+                vars.push(Variable::output(format!("{}.torque.{a}", b.name), Some("N.m"), format!("torque of bushing {} on the body of marker j, world {a}", b.name)));
+                ports.push(Port::BushingTorque { i, k });
+            }
+        }
+        for (i, c) in model.couplers.iter().enumerate() {
+            let u = if model.joints[c.output].kind == JointType::Revolute { "N.m" } else { "N" };
+            vars.push(Variable::output(format!("{}.effort", c.name), Some(u), format!("generalized force of coupler {} on its output joint", c.name)));
+            ports.push(Port::CouplerEffort(i));
+        }
         vars.push(Variable::output("mbd.energy", Some("J"), "mechanical energy: kinetic + gravitational + spring"));
         ports.push(Port::Energy);
         vars.push(Variable::output("mbd.drift", Some("m"), "largest constraint violation |Φ| (m or rad)"));
@@ -180,6 +209,14 @@ impl MbdUnit {
             Port::SpringForce(i) => sys.spring_force(i),
             Port::JointQ(i) => sys.joint_coordinate(i),
             Port::JointEffort(i) => sys.driver_effort(i).unwrap_or(0.0),
+            Port::TorsionAngle(i) => {
+                let s = &sys.model().torsion_springs[i];
+                sys.joint_coordinate(s.joint)
+            }
+            Port::TorsionTorque(i) => sys.torsion_torque(i),
+            Port::BushingForce { i, k } => sys.bushing_load(i).0[k],
+            Port::BushingTorque { i, k } => sys.bushing_load(i).1[k],
+            Port::CouplerEffort(i) => sys.coupler_efforts(i).1,
             Port::Energy => sys.energy(),
             Port::Drift => sys.constraint_drift(),
             Port::Param(_) | Port::Input { .. } => f64::NAN,

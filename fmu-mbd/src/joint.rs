@@ -1,19 +1,25 @@
 //! Joints as holonomic algebraic constraints Φ(q, t) = 0 between a marker i (base) and a marker
 //! j (follower), with their analytic Jacobian in the integrator's tangent coordinates
-//! (translation of the centre of mass in the world frame, rotation increment in body axes), and
-//! joint drivers: a prescribed joint coordinate s(t) at constant speed with an optional ramp-up
-//! of the speed by Adams' STEP5 polynomial, as an extra rheonomic constraint.
+//! (translation of the centre of mass in the world frame, rotation increment in body axes), the
+//! joint coordinates (revolute angle, prismatic translation) with their Jacobians, and the
+//! driver row s_joint(q) − s(t) = 0 of a driven joint (see `driver`).
 //!
-//! Conventions (as in Adams): the joint axis is the z axis of marker i. Revolute: origins
-//! coincide and z_j ∥ z_i; its coordinate is the angle of x_j from x_i about z_i [rad].
-//! Prismatic: i and j have the same orientation, translation along z_i; its coordinate is
-//! (p_j − p_i)·z_i [m]. Fixed: same origin and orientation. Spherical: same origin.
-//! Cylindrical: z axes on one line, free rotation and translation along it.
+//! Conventions (as in Adams): the joint axis is the z axis of marker i; d = p_j − p_i.
+//! - revolute: origins coincide and z_j ∥ z_i (5 rows); coordinate: angle of x_j from x_i about z_i [rad];
+//! - prismatic: same orientation, translation along z_i (5 rows); coordinate: d·z_i [m];
+//! - cylindrical: z axes on one line, free rotation about and translation along it (4 rows);
+//! - fixed: same origin and orientation (6 rows); spherical: same origin (3 rows);
+//! - universal (Hooke): same origin and z_i ⊥ z_j, the cross-pin axes fixed in each yoke (4 rows);
+//! - planar: p_j in the xy plane of i and z_j ∥ z_i, rotation about z_i (3 rows);
+//! - inplane (Adams JPRIM): p_j in the xy plane of i (1 row: d·z_i = 0);
+//! - inline (Adams JPRIM): p_j on the z axis of i (2 rows: d·x_i = d·y_i = 0).
+//!
 //! Orientation rows are dot products of unit axes: u·w = 0 for perpendicular axes.
 
 use nalgebra::Vector3;
 
 use crate::body::Frame;
+pub use crate::driver::{step, step5, Driver, MotionFn, Prescribed, Shape};
 
 /// The kind of a joint.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,16 +34,28 @@ pub enum JointType {
     Spherical,
     /// Rotation about and translation along the common z axis (4 constraints).
     Cylindrical,
+    /// Common origin with the z axes kept perpendicular (4 constraints).
+    Universal,
+    /// Motion in the xy plane of marker i with rotation about z_i (3 constraints).
+    Planar,
+    /// The origin of j stays in the xy plane of i (1 constraint).
+    Inplane,
+    /// The origin of j stays on the z axis of i (2 constraints).
+    Inline,
 }
 
 impl JointType {
     /// Every kind with its name in the model file.
-    pub const ALL: [(JointType, &'static str); 5] = [
+    pub const ALL: [(JointType, &'static str); 9] = [
         (Self::Revolute, "revolute"),
         (Self::Prismatic, "prismatic"),
         (Self::Fixed, "fixed"),
         (Self::Spherical, "spherical"),
         (Self::Cylindrical, "cylindrical"),
+        (Self::Universal, "universal"),
+        (Self::Planar, "planar"),
+        (Self::Inplane, "inplane"),
+        (Self::Inline, "inline"),
     ];
 
     /// The name in the model file.
@@ -59,10 +77,14 @@ impl JointType {
             Self::Cylindrical => &["x_i.d", "y_i.d", "z_i.x_j", "z_i.y_j"],
             Self::Prismatic => &["x_i.d", "y_i.d", "z_i.x_j", "z_i.y_j", "x_i.y_j"],
             Self::Fixed => &["point x", "point y", "point z", "z_i.x_j", "z_i.y_j", "x_i.y_j"],
+            Self::Universal => &["point x", "point y", "point z", "z_i.z_j"],
+            Self::Planar => &["z_i.d", "z_i.x_j", "z_i.y_j"],
+            Self::Inplane => &["z_i.d"],
+            Self::Inline => &["x_i.d", "y_i.d"],
         }
     }
 
-    /// Whether the joint has a scalar coordinate (and so may carry a driver).
+    /// Whether the joint has a scalar coordinate (and so may carry a driver or a coupler).
     pub fn has_coordinate(self) -> bool {
         matches!(self, Self::Revolute | Self::Prismatic)
     }
@@ -72,56 +94,6 @@ impl JointType {
         match self {
             Self::Revolute => ("rad", "rad/s"),
             _ => ("m", "m/s"),
-        }
-    }
-}
-
-/// Prescribed motion of a joint coordinate: ṡ(t) = speed · STEP5(t, t0, 0, t1, 1) with a ramp,
-/// ṡ = speed without one.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Driver {
-    /// Speed after the ramp [m/s for prismatic, rad/s for revolute].
-    pub speed: f64,
-    /// Ramp-up of the speed from 0 at t0 to `speed` at t1 [s], smoothed by STEP5.
-    pub ramp: Option<(f64, f64)>,
-    /// Joint coordinate at the start time [m or rad]; `None`: as measured at the given initial poses.
-    pub initial: Option<f64>,
-}
-
-/// Adams STEP5(x, x0, h0, x1, h1) = h0 + (h1 − h0) Δ³ (10 − 15Δ + 6Δ²), Δ = (x − x0)/(x1 − x0)
-/// clamped to [0, 1].
-pub fn step5(x: f64, x0: f64, h0: f64, x1: f64, h1: f64) -> f64 {
-    if x <= x0 {
-        return h0;
-    }
-    if x >= x1 {
-        return h1;
-    }
-    let d = (x - x0) / (x1 - x0);
-    h0 + (h1 - h0) * d * d * d * (10.0 + d * (-15.0 + 6.0 * d))
-}
-
-impl Driver {
-    /// The speed profile's integral G(t) = ∫₀ᵗ r(τ) dτ [s], r(t) [-] and ṙ(t) [1/s], where the
-    /// driver speed is `speed · r(t)`.
-    pub fn profile(&self, t: f64) -> (f64, f64, f64) {
-        match self.ramp {
-            None => (t, 1.0, 0.0),
-            Some((t0, t1)) => {
-                if t <= t0 {
-                    (0.0, 0.0, 0.0)
-                } else if t >= t1 {
-                    (0.5 * (t1 - t0) + (t - t1), 1.0, 0.0)
-                } else {
-                    let w = t1 - t0;
-                    let d = (t - t0) / w;
-                    let d2 = d * d;
-                    let g = w * d2 * d2 * (2.5 + d * (-3.0 + d));
-                    let r = d2 * d * (10.0 + d * (-15.0 + 6.0 * d));
-                    let rd = 30.0 * d2 * (1.0 - d) * (1.0 - d) / w;
-                    (g, r, rd)
-                }
-            }
         }
     }
 }
@@ -141,13 +113,14 @@ pub struct Joint {
     pub driver: Option<Driver>,
 }
 
-/// One scalar constraint row: value, partials with respect to the tangent coordinates of the
-/// body of marker i and of marker j (3 translations world, 3 rotations body), and ∂Φ/∂t.
+/// One scalar constraint row: value, partials with respect to the tangent coordinates (3
+/// translations world, 3 rotations body axes) of up to four bodies, in the slots given by the
+/// row's layout (joints: slot 0 = body of marker i, slot 1 = body of marker j; couplers: slots
+/// 0, 1 = the input joint's, 2, 3 = the output joint's), and ∂Φ/∂t.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Row {
     pub phi: f64,
-    pub di: [f64; 6],
-    pub dj: [f64; 6],
+    pub d: [[f64; 6]; 4],
     pub dt: f64,
 }
 
@@ -155,49 +128,64 @@ fn pack(t: Vector3<f64>, r: Vector3<f64>) -> [f64; 6] {
     [t.x, t.y, t.z, r.x, r.y, r.z]
 }
 
-/// Row k of p_j − p_i.
-fn point_row(fi: &Frame, fj: &Frame, k: usize) -> Row {
-    let e = Vector3::ith(k, 1.0);
-    Row {
-        phi: fj.p[k] - fi.p[k],
-        di: pack(-e, -fi.s.cross(&(fi.rot.transpose() * e))),
-        dj: pack(e, fj.s.cross(&(fj.rot.transpose() * e))),
-        dt: 0.0,
+/// A row over the two bodies of a joint (slots 0 and 1), the compact form used inside this
+/// file; `put` copies it into a [`Row`] (whose slots 2 and 3 joints never write: they stay zero).
+#[derive(Clone, Copy, Debug, Default)]
+struct Row2 {
+    phi: f64,
+    d: [[f64; 6]; 2],
+    dt: f64,
+}
+
+fn row2(phi: f64, di: [f64; 6], dj: [f64; 6]) -> Row2 {
+    Row2 { phi, d: [di, dj], dt: 0.0 }
+}
+
+#[inline]
+fn put(out: &mut Row, r: Row2) {
+    out.phi = r.phi;
+    out.d[0] = r.d[0];
+    out.d[1] = r.d[1];
+    out.dt = r.dt;
+}
+
+impl Row2 {
+    fn full(self) -> Row {
+        let mut r = Row::default();
+        put(&mut r, self);
+        r
     }
 }
 
+/// Row k of p_j − p_i.
+fn point_row(fi: &Frame, fj: &Frame, k: usize) -> Row2 {
+    let e = Vector3::ith(k, 1.0);
+    row2(fj.p[k] - fi.p[k], pack(-e, -fi.s.cross(&(fi.rot.transpose() * e))), pack(e, fj.s.cross(&(fj.rot.transpose() * e))))
+}
+
 /// Row u·w, u = axis `a` of marker i, w = axis `b` of marker j.
-fn axis_axis_row(fi: &Frame, a: usize, fj: &Frame, b: usize) -> Row {
+fn axis_axis_row(fi: &Frame, a: usize, fj: &Frame, b: usize) -> Row2 {
     let u = fi.axes_w.column(a).into_owned();
     let w = fj.axes_w.column(b).into_owned();
     let ab = fi.axes_b.column(a).into_owned();
     let bb = fj.axes_b.column(b).into_owned();
-    Row {
-        phi: u.dot(&w),
-        di: pack(Vector3::zeros(), ab.cross(&(fi.rot.transpose() * w))),
-        dj: pack(Vector3::zeros(), bb.cross(&(fj.rot.transpose() * u))),
-        dt: 0.0,
-    }
+    row2(u.dot(&w), pack(Vector3::zeros(), ab.cross(&(fi.rot.transpose() * w))), pack(Vector3::zeros(), bb.cross(&(fj.rot.transpose() * u))))
 }
 
 /// Row d·u, d = p_j − p_i, u = axis `a` of marker i.
-fn sep_axis_row(fi: &Frame, a: usize, fj: &Frame) -> Row {
+fn sep_axis_row(fi: &Frame, a: usize, fj: &Frame) -> Row2 {
     let u = fi.axes_w.column(a).into_owned();
     let ab = fi.axes_b.column(a).into_owned();
     let d = fj.p - fi.p;
-    Row {
-        phi: d.dot(&u),
-        di: pack(-u, ab.cross(&(fi.s + fi.rot.transpose() * d))),
-        dj: pack(u, fj.s.cross(&(fj.rot.transpose() * u))),
-        dt: 0.0,
-    }
+    row2(d.dot(&u), pack(-u, ab.cross(&(fi.s + fi.rot.transpose() * d))), pack(u, fj.s.cross(&(fj.rot.transpose() * u))))
 }
 
-fn combine(ca: f64, a: &Row, cb: f64, b: &Row) -> Row {
-    let mut r = Row { phi: ca * a.phi + cb * b.phi, dt: ca * a.dt + cb * b.dt, ..Row::default() };
-    for k in 0..6 {
-        r.di[k] = ca * a.di[k] + cb * b.di[k];
-        r.dj[k] = ca * a.dj[k] + cb * b.dj[k];
+fn combine(ca: f64, a: &Row2, cb: f64, b: &Row2) -> Row2 {
+    let mut r = Row2 { phi: ca * a.phi + cb * b.phi, dt: ca * a.dt + cb * b.dt, ..Row2::default() };
+    for s in 0..2 {
+        for k in 0..6 {
+            r.d[s][k] = ca * a.d[s][k] + cb * b.d[s][k];
+        }
     }
     r
 }
@@ -215,38 +203,54 @@ impl Joint {
         match self.kind {
             JointType::Spherical => {
                 for k in 0..3 {
-                    out[k] = point_row(fi, fj, k);
+                    put(&mut out[k], point_row(fi, fj, k));
                 }
             }
             JointType::Revolute => {
                 for k in 0..3 {
-                    out[k] = point_row(fi, fj, k);
+                    put(&mut out[k], point_row(fi, fj, k));
                 }
-                out[3] = axis_axis_row(fi, z, fj, x);
-                out[4] = axis_axis_row(fi, z, fj, y);
+                put(&mut out[3], axis_axis_row(fi, z, fj, x));
+                put(&mut out[4], axis_axis_row(fi, z, fj, y));
             }
             JointType::Cylindrical | JointType::Prismatic => {
-                out[0] = sep_axis_row(fi, x, fj);
-                out[1] = sep_axis_row(fi, y, fj);
-                out[2] = axis_axis_row(fi, z, fj, x);
-                out[3] = axis_axis_row(fi, z, fj, y);
+                put(&mut out[0], sep_axis_row(fi, x, fj));
+                put(&mut out[1], sep_axis_row(fi, y, fj));
+                put(&mut out[2], axis_axis_row(fi, z, fj, x));
+                put(&mut out[3], axis_axis_row(fi, z, fj, y));
                 if self.kind == JointType::Prismatic {
-                    out[4] = axis_axis_row(fi, x, fj, y);
+                    put(&mut out[4], axis_axis_row(fi, x, fj, y));
                 }
             }
             JointType::Fixed => {
                 for k in 0..3 {
-                    out[k] = point_row(fi, fj, k);
+                    put(&mut out[k], point_row(fi, fj, k));
                 }
-                out[3] = axis_axis_row(fi, z, fj, x);
-                out[4] = axis_axis_row(fi, z, fj, y);
-                out[5] = axis_axis_row(fi, x, fj, y);
+                put(&mut out[3], axis_axis_row(fi, z, fj, x));
+                put(&mut out[4], axis_axis_row(fi, z, fj, y));
+                put(&mut out[5], axis_axis_row(fi, x, fj, y));
+            }
+            JointType::Universal => {
+                for k in 0..3 {
+                    put(&mut out[k], point_row(fi, fj, k));
+                }
+                put(&mut out[3], axis_axis_row(fi, z, fj, z));
+            }
+            JointType::Planar => {
+                put(&mut out[0], sep_axis_row(fi, z, fj));
+                put(&mut out[1], axis_axis_row(fi, z, fj, x));
+                put(&mut out[2], axis_axis_row(fi, z, fj, y));
+            }
+            JointType::Inplane => put(&mut out[0], sep_axis_row(fi, z, fj)),
+            JointType::Inline => {
+                put(&mut out[0], sep_axis_row(fi, x, fj));
+                put(&mut out[1], sep_axis_row(fi, y, fj));
             }
         }
         if self.driver.is_some() {
             let (s, sd) = target.expect("driver target given for a driven joint");
             let n = self.kind.row_labels().len();
-            out[n] = match self.kind {
+            let r = match self.kind {
                 JointType::Prismatic => {
                     let mut r = sep_axis_row(fi, z, fj);
                     r.phi -= s;
@@ -264,6 +268,7 @@ impl Joint {
                 }
                 _ => unreachable!("drivers are refused on joints without a coordinate"),
             };
+            put(&mut out[n], r);
         }
     }
 
@@ -278,6 +283,25 @@ impl Joint {
             _ => 0.0,
         }
     }
+
+    /// The joint coordinate as a row (value and Jacobian in slots 0 and 1): d·z_i for a
+    /// prismatic; for a revolute θ = atan2(y_i·x_j, x_i·x_j), unwrapped next to `reference`
+    /// [rad], with dθ = (c ds − s dc)/(c² + s²).
+    pub(crate) fn coordinate_row(&self, fi: &Frame, fj: &Frame, reference: f64) -> Row {
+        match self.kind {
+            JointType::Prismatic => sep_axis_row(fi, 2, fj).full(),
+            JointType::Revolute => {
+                let c = axis_axis_row(fi, 0, fj, 0);
+                let s = axis_axis_row(fi, 1, fj, 0);
+                let n2 = c.phi * c.phi + s.phi * s.phi;
+                let mut r = combine(c.phi / n2, &s, -s.phi / n2, &c).full();
+                let raw = s.phi.atan2(c.phi);
+                r.phi = reference + crate::math::wrap_angle(raw - reference);
+                r
+            }
+            _ => Row::default(),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -285,7 +309,7 @@ mod tests {
     use super::*;
     use crate::body::{BodyId, Marker, Pose};
     use crate::math::exp_so3;
-    use nalgebra::{Matrix3, UnitQuaternion};
+    use nalgebra::UnitQuaternion;
 
     fn marker(body: usize, s: [f64; 3], rot: [f64; 3]) -> Marker {
         Marker {
@@ -296,16 +320,32 @@ mod tests {
         }
     }
 
+    fn perturbed(poses: &[Pose], b: usize, k: usize, e: f64) -> Vec<Pose> {
+        let mut p = poses.to_vec();
+        if k < 3 {
+            p[b].r[k] += e;
+        } else {
+            let mut d = Vector3::zeros();
+            d[k - 3] = e;
+            p[b].q *= exp_so3(&d);
+        }
+        p
+    }
+
+    fn poses() -> Vec<Pose> {
+        vec![
+            Pose { r: Vector3::new(0.1, 0.2, -0.3), q: UnitQuaternion::from_euler_angles(0.3, -0.2, 0.9) },
+            Pose { r: Vector3::new(-0.4, 0.5, 0.6), q: UnitQuaternion::from_euler_angles(-0.7, 0.4, 0.1) },
+        ]
+    }
+
     /// The analytic Jacobian of every joint kind equals central finite differences of Φ.
     #[test]
     fn jacobians_match_finite_differences() {
-        let poses = vec![
-            Pose { r: Vector3::new(0.1, 0.2, -0.3), q: UnitQuaternion::from_euler_angles(0.3, -0.2, 0.9) },
-            Pose { r: Vector3::new(-0.4, 0.5, 0.6), q: UnitQuaternion::from_euler_angles(-0.7, 0.4, 0.1) },
-        ];
+        let poses = poses();
         let mi = marker(0, [0.3, -0.1, 0.2], [0.2, 0.1, -0.4]);
         let mj = marker(1, [-0.2, 0.25, 0.1], [-0.3, 0.5, 0.2]);
-        let drivers = [None, Some(Driver { speed: 1.0, ramp: None, initial: None })];
+        let drivers = [None, Some(Driver::constant_speed(1.0, None, None))];
         for (kind, _) in JointType::ALL {
             for drv in drivers.iter() {
                 if drv.is_some() && !kind.has_coordinate() {
@@ -321,42 +361,37 @@ mod tests {
                 let base = eval(&poses);
                 for b in 0..2 {
                     for k in 0..6 {
-                        let pert = |e: f64| {
-                            let mut p = poses.clone();
-                            if k < 3 {
-                                p[b].r[k] += e;
-                            } else {
-                                let mut d = Vector3::zeros();
-                                d[k - 3] = e;
-                                p[b].q *= exp_so3(&d);
-                            }
-                            eval(&p)
-                        };
-                        let (hi, lo) = (pert(1e-6), pert(-1e-6));
+                        let (hi, lo) = (eval(&perturbed(&poses, b, k, 1e-6)), eval(&perturbed(&poses, b, k, -1e-6)));
                         for r in 0..n {
                             let fd = (hi[r].phi - lo[r].phi) / 2e-6;
-                            let an = if b == 0 { base[r].di[k] } else { base[r].dj[k] };
+                            let an = base[r].d[b][k];
                             assert!((fd - an).abs() < 1e-7, "{kind:?} row {r} body {b} dof {k}: fd {fd} analytic {an}");
                         }
                     }
                 }
             }
         }
-        let _ = Matrix3::<f64>::identity();
     }
 
+    /// The coordinate rows' Jacobians equal finite differences of the coordinates.
     #[test]
-    fn step5_and_its_integral() {
-        assert_eq!(step5(0.5, 0.0, 0.0, 1.0, 2.0), 1.0);
-        let d = Driver { speed: 1.0, ramp: Some((1.0, 3.0)), initial: None };
-        // Midpoint-rule integral of r over [0, 4] equals G(4) = 1 + 1 = 2.
-        let n = 40_000;
-        let h = 4.0 / n as f64;
-        let integral: f64 = (0..n).map(|k| d.profile((k as f64 + 0.5) * h).1 * h).sum();
-        assert!((integral - d.profile(4.0).0).abs() < 1e-8);
-        assert!((d.profile(4.0).0 - 2.0).abs() < 1e-14);
-        let (_, r1, _) = d.profile(2.0 + 1e-6);
-        let (_, r0, rd) = d.profile(2.0 - 1e-6);
-        assert!(((r1 - r0) / 2e-6 - rd).abs() < 1e-6);
+    fn coordinate_jacobians_match_finite_differences() {
+        let poses = poses();
+        let mi = marker(0, [0.3, -0.1, 0.2], [0.2, 0.1, -0.4]);
+        let mj = marker(1, [-0.2, 0.25, 0.1], [-0.3, 0.5, 0.2]);
+        for kind in [JointType::Revolute, JointType::Prismatic] {
+            let jt = Joint { name: "j".into(), kind, i: 0, j: 1, driver: None };
+            let coord = |p: &[Pose]| jt.coordinate_row(&Frame::of(&mi, p), &Frame::of(&mj, p), 10.0).phi;
+            let base = jt.coordinate_row(&Frame::of(&mi, &poses), &Frame::of(&mj, &poses), 10.0);
+            if kind == JointType::Revolute {
+                assert!((base.phi - 10.0).abs() <= std::f64::consts::PI);
+            }
+            for b in 0..2 {
+                for k in 0..6 {
+                    let fd = (coord(&perturbed(&poses, b, k, 1e-6)) - coord(&perturbed(&poses, b, k, -1e-6))) / 2e-6;
+                    assert!((fd - base.d[b][k]).abs() < 1e-7, "{kind:?} body {b} dof {k}: fd {fd} analytic {}", base.d[b][k]);
+                }
+            }
+        }
     }
 }

@@ -1,7 +1,8 @@
-//! Multibody dynamics of the toolkit: rigid bodies in absolute coordinates, joints and drivers
-//! as algebraic constraints, spring-dampers and loads, initial assembly, rank analysis and a
-//! Lie-group generalized-α index-3 integrator; the [`fmu`] module maps it onto the FMI 2.0
-//! co-simulation interface of `fmu-core`.
+//! Multibody dynamics of the toolkit: rigid bodies in absolute coordinates, joints, drivers and
+//! couplers (gears, rack and pinion, chains, non-circular gears) as algebraic constraints,
+//! spring-dampers (linear or tabulated), torsion springs, bushings and loads, initial assembly,
+//! rank analysis and a Lie-group generalized-α index-3 integrator with block-sparse Newton
+//! matrices; the [`fmu`] module maps it onto the FMI 2.0 co-simulation interface of `fmu-core`.
 //!
 //! ```no_run
 //! use fmu_mbd::{Model, System};
@@ -26,7 +27,10 @@
 pub mod assembly;
 pub mod body;
 mod constraint;
+pub mod coupler;
+pub mod curve;
 pub mod dof;
+pub mod driver;
 pub mod error;
 mod fmi2_exports;
 pub mod fmu;
@@ -36,6 +40,7 @@ pub mod joint;
 mod linalg;
 mod math;
 pub mod model;
+mod sparse;
 pub mod system;
 
 pub use body::{Body, BodyId, Marker, Pose};
@@ -43,7 +48,10 @@ pub use constraint::DriveState;
 pub use dof::DofReport;
 pub use error::MbdError;
 pub use fmu::MbdUnit;
-pub use force::{ConstantLoad, ExternalLoad, SpringDamper};
+pub use coupler::{Coupler, CouplerLaw, CouplerType};
+pub use curve::{Curve, Extrapolation, Interpolation};
+pub use driver::{MotionFn, Prescribed, Shape};
+pub use force::{Bushing, ConstantLoad, ExternalLoad, SpringDamper, TorsionSpring};
 pub use integrator::{GenAlpha, State};
 pub use joint::{Driver, Joint, JointType};
 pub use model::{Model, ParamInfo, SolverSettings};

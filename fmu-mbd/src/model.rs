@@ -28,10 +28,20 @@
 //! z_axis = [0.0, 1.0, 0.0]
 //! [[joint]]
 //! name = "hinge"
-//! type = "revolute"                  # revolute, prismatic, fixed, spherical, cylindrical
+//! type = "revolute"                  # revolute, prismatic, fixed, spherical, cylindrical,
+//!                                    # universal, planar, inplane, inline (see `joint`)
 //! i = "ground.pin"                   # "body.marker", or "body" for the body's own frame
 //! j = "arm.pivot"
-//! driver = { speed = 1.0, ramp = [0.0, 0.5] }   # optional; initial = … [m or rad] optional
+//! driver = { speed = 1.0, ramp = [0.0, 0.5] }   # optional: constant speed [m/s or rad/s]
+//!                                    # reached by STEP5 over `ramp` [s]; initial = … [m or rad]
+//! # other drivers (revolute and prismatic), `of` = "position" [m, rad] or "velocity" [m/s, rad/s]:
+//! # driver = { type = "constant", of = "velocity", value = 1.25 }
+//! # driver = { type = "ramp", of = "velocity", t = [0.6, 0.7], value = [0.0, 1.25] }  # linear, held outside
+//! # driver = { type = "step", of = "position", t = [0.0, 1.0], value = [0.0, 0.5] }   # Adams STEP (cubic)
+//! # driver = { type = "step5", of = "position", t = [0.0, 1.0], value = [0.0, 0.5] }  # Adams STEP5
+//! # driver = { type = "table", of = "velocity", points = [[0.0, 0.0], [0.6, 0.0], [0.7, 1.25]],
+//! #            interpolation = "linear", extrapolation = "hold" }   # or "cubic"; or "linear"
+//! # velocity drivers take `initial` too; their FMU parameter is NAME.scale (multiplier, 1)
 //! [[spring_damper]]
 //! name = "spring"
 //! i = "ground.pin"
@@ -40,6 +50,40 @@
 //! damping = 1.0                      # [N s/m], default 0
 //! free_length = 0.4                  # [m], default: the distance at the given initial poses
 //! preload = 0.0                      # [N], positive = tension, default 0
+//! # instead of stiffness: force_table = [[-0.01, -120.0], [0.0, 0.0], [0.02, 400.0]]
+//! #   (deflection L − L0 [m], elastic force [N] tension positive), interpolation = "linear" | "cubic";
+//! #   continued along the end tangents beyond the table
+//! [[torsion_spring]]
+//! name = "return"
+//! joint = "hinge"                    # a revolute: torque about z_i on the body of marker j
+//! stiffness = 5.0                    # [N m/rad]
+//! damping = 0.0                      # [N m s/rad], default 0
+//! free_angle = 0.0                   # [rad], default: the joint angle at the given poses
+//! preload = 0.0                      # [N m] at the free angle, default 0
+//! [[bushing]]
+//! name = "mount"
+//! i = "ground.pin"
+//! j = "arm.pivot"
+//! stiffness = [1e5, 1e5, 1e5]        # [N/m] along the marker-i axes
+//! damping = [10.0, 10.0, 10.0]       # [N s/m], default 0
+//! torsional_stiffness = [1e3, 1e3, 1e3]   # [N m/rad]
+//! torsional_damping = [1.0, 1.0, 1.0]     # [N m s/rad], default 0
+//! preload = [0.0, 0.0, 0.0]          # force on j [N], marker-i axes, default 0
+//! torque_preload = [0.0, 0.0, 0.0]   # [N m], default 0
+//! [[coupler]]
+//! name = "mesh"
+//! type = "gear"                      # gear, chain, rack_pinion, ratio, noncircular
+//! input = "hinge"                    # joint names (revolute; the rack of rack_pinion: prismatic)
+//! output = "wheel"
+//! pitch_diameters = [0.18, 0.22]     # gear: ratio −D_in/D_out ("external", default) or +
+//! mesh = "external"                  #   ("internal"); chain: sprocket_diameters (ratio +D_in/D_out);
+//! # rack_pinion: pitch_radius [m] (s = r θ); all but noncircular: ratio = … (d output / d
+//! #   input) instead of the geometry (type "ratio": any two revolute or prismatic joints)
+//! # noncircular: table = [[θ_in, θ_out], …] over one input period [rad] (θ_out advancing by its
+//! #   turn), phase = table abscissa of the input at the start (default: the first); the output
+//! #   angle is a periodic cubic spline law of the input (see `coupler`)
+//! efficiency = 1.0                   # (0, 1], applied on the driven side
+//! # offsets: the joint coordinates at the given initial poses (override: offset_in, offset_out)
 //! [[force]]
 //! name = "push"
 //! at = "arm"                         # marker where the force acts (on a moving body)
@@ -55,7 +99,10 @@ use serde::Deserialize;
 
 use crate::body::{validate_inertia, Body, BodyId, Frame, Marker, Pose, GROUND};
 use crate::error::MbdError;
-use crate::force::{ConstantLoad, SpringDamper};
+use crate::coupler::{Coupler, CouplerLaw, CouplerType};
+use crate::curve::{Curve, Extrapolation, Interpolation};
+use crate::driver::{MotionFn, Prescribed, Shape};
+use crate::force::{Bushing, ConstantLoad, Element, SpringDamper, TorsionSpring};
 use crate::joint::{Driver, Joint, JointType};
 
 /// Settings of the integrator and of the initial assembly.
@@ -113,6 +160,14 @@ pub struct Model {
     pub springs: Vec<SpringDamper>,
     /// Constant loads.
     pub loads: Vec<ConstantLoad>,
+    /// Torsional spring-dampers.
+    pub torsion_springs: Vec<TorsionSpring>,
+    /// Bushings.
+    pub bushings: Vec<Bushing>,
+    /// Couplers between joint coordinates.
+    pub couplers: Vec<Coupler>,
+    /// The force elements in summation order (derived).
+    pub(crate) elements: Vec<Element>,
     /// Indices of the coupled bodies, in the order of `coupled`.
     pub coupled: Vec<usize>,
     /// Solver settings.
@@ -139,6 +194,12 @@ struct RawTop {
     spring_damper: Vec<toml::Table>,
     #[serde(default)]
     force: Vec<toml::Table>,
+    #[serde(default)]
+    torsion_spring: Vec<toml::Table>,
+    #[serde(default)]
+    bushing: Vec<toml::Table>,
+    #[serde(default)]
+    coupler: Vec<toml::Table>,
 }
 
 #[derive(Deserialize)]
@@ -190,6 +251,73 @@ struct RawDriver {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+struct RawMotionDriver {
+    #[serde(rename = "type")]
+    kind: String,
+    of: String,
+    value: Option<toml::Value>,
+    t: Option<[f64; 2]>,
+    points: Option<Vec<[f64; 2]>>,
+    interpolation: Option<String>,
+    extrapolation: Option<String>,
+    initial: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTorsion {
+    name: String,
+    joint: String,
+    stiffness: f64,
+    #[serde(default)]
+    damping: f64,
+    free_angle: Option<f64>,
+    #[serde(default)]
+    preload: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBushing {
+    name: String,
+    i: String,
+    j: String,
+    #[serde(default)]
+    stiffness: [f64; 3],
+    #[serde(default)]
+    damping: [f64; 3],
+    #[serde(default)]
+    torsional_stiffness: [f64; 3],
+    #[serde(default)]
+    torsional_damping: [f64; 3],
+    #[serde(default)]
+    preload: [f64; 3],
+    #[serde(default)]
+    torque_preload: [f64; 3],
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCoupler {
+    name: String,
+    #[serde(rename = "type")]
+    kind: String,
+    input: String,
+    output: String,
+    ratio: Option<f64>,
+    pitch_diameters: Option<[f64; 2]>,
+    mesh: Option<String>,
+    sprocket_diameters: Option<[f64; 2]>,
+    pitch_radius: Option<f64>,
+    table: Option<Vec<[f64; 2]>>,
+    phase: Option<f64>,
+    efficiency: Option<f64>,
+    offset_in: Option<f64>,
+    offset_out: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct RawJoint {
     name: String,
     #[serde(rename = "type")]
@@ -205,7 +333,9 @@ struct RawSpring {
     name: String,
     i: String,
     j: String,
-    stiffness: f64,
+    stiffness: Option<f64>,
+    force_table: Option<Vec<[f64; 2]>>,
+    interpolation: Option<String>,
     #[serde(default)]
     damping: f64,
     free_length: Option<f64>,
@@ -331,6 +461,208 @@ fn marker_axes(entry: &str, m: &RawMarker) -> Result<Matrix3<f64>, MbdError> {
             Ok(Matrix3::from_columns(&[x, y, z]))
         }
     }
+}
+
+fn interpolation(entry: &str, field: &str, s: Option<&str>) -> Result<Interpolation, MbdError> {
+    match s.unwrap_or("linear") {
+        "linear" => Ok(Interpolation::Linear),
+        "cubic" => Ok(Interpolation::Cubic),
+        o => Err(MbdError::entry(entry, field, format!("unknown interpolation '{o}'; expected linear or cubic"))),
+    }
+}
+
+fn extrapolation(entry: &str, field: &str, s: Option<&str>) -> Result<Extrapolation, MbdError> {
+    match s.unwrap_or("hold") {
+        "hold" => Ok(Extrapolation::Hold),
+        "linear" => Ok(Extrapolation::Linear),
+        o => Err(MbdError::entry(entry, field, format!("unknown extrapolation '{o}'; expected hold or linear"))),
+    }
+}
+
+/// A driver written with `type` (see the header of this file).
+fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
+    let rd: RawMotionDriver = parse_entry(de, t)?;
+    let of = match rd.of.as_str() {
+        "position" => Prescribed::Position,
+        "velocity" => Prescribed::Velocity,
+        o => return Err(MbdError::entry(de, "of", format!("'{o}': expected position or velocity"))),
+    };
+    let refuse = |field: &str, given: bool| -> Result<(), MbdError> {
+        if given {
+            Err(MbdError::entry(de, field, format!("does not apply to a '{}' driver", rd.kind)))
+        } else {
+            Ok(())
+        }
+    };
+    let pair = |v: &toml::Value| -> Option<(f64, f64)> {
+        let a = v.as_array()?;
+        let num = |x: &toml::Value| x.as_float().or_else(|| x.as_integer().map(|i| i as f64));
+        (a.len() == 2).then_some((num(&a[0])?, num(&a[1])?))
+    };
+    let motion = match rd.kind.as_str() {
+        "constant" => {
+            refuse("t", rd.t.is_some())?;
+            refuse("points", rd.points.is_some())?;
+            let v = rd.value.as_ref().and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)));
+            MotionFn::Constant(finite(de, "value", v.ok_or_else(|| MbdError::entry(de, "value", "missing or not a number"))?)?)
+        }
+        k @ ("ramp" | "step" | "step5") => {
+            refuse("points", rd.points.is_some())?;
+            let shape = match k {
+                "ramp" => Shape::Linear,
+                "step" => Shape::Step,
+                _ => Shape::Step5,
+            };
+            let [t0, t1] = rd.t.ok_or_else(|| MbdError::entry(de, "t", "missing: [start, end] [s]"))?;
+            if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+                return Err(MbdError::entry(de, "t", format!("[{t0}, {t1}] must be finite with end > start [s]")));
+            }
+            let (h0, h1) = rd.value.as_ref().and_then(pair).ok_or_else(|| MbdError::entry(de, "value", "missing or not [before, after]"))?;
+            MotionFn::Transition { shape, t: (t0, t1), h: (finite(de, "value", h0)?, finite(de, "value", h1)?) }
+        }
+        "table" => {
+            refuse("t", rd.t.is_some())?;
+            refuse("value", rd.value.is_some())?;
+            let pts = rd.points.ok_or_else(|| MbdError::entry(de, "points", "missing: [[t, value], …]"))?;
+            let (x, y) = pts.iter().map(|p| (p[0], p[1])).unzip();
+            let c = Curve::new(x, y, interpolation(de, "interpolation", rd.interpolation.as_deref())?, extrapolation(de, "extrapolation", rd.extrapolation.as_deref())?)
+                .map_err(|e| MbdError::entry(de, "points", e))?;
+            MotionFn::Table(c)
+        }
+        o => return Err(MbdError::entry(de, "type", format!("unknown driver type '{o}'; expected constant, ramp, step, step5 or table"))),
+    };
+    if rd.kind != "table" {
+        refuse("interpolation", rd.interpolation.is_some())?;
+        refuse("extrapolation", rd.extrapolation.is_some())?;
+    }
+    if of == Prescribed::Position && rd.initial.is_some() {
+        return Err(MbdError::entry(de, "initial", "a position driver prescribes the coordinate itself"));
+    }
+    Ok(Driver { motion, of, scale: 1.0, initial: rd.initial.map(|v| finite(de, "initial", v)).transpose()?, legacy: false })
+}
+
+fn parse_coupler(
+    entry: &str,
+    rc: RawCoupler,
+    joints: &[Joint],
+    find_joint: &dyn Fn(&str, &str, &str) -> Result<usize, MbdError>,
+    coordinate_at_start: &dyn Fn(usize) -> f64,
+) -> Result<Coupler, MbdError> {
+    let kind = CouplerType::parse(&rc.kind).ok_or_else(|| {
+        let names: Vec<_> = CouplerType::ALL.iter().map(|(_, n)| *n).collect();
+        MbdError::entry(entry, "type", format!("unknown coupler type '{}'; expected one of {}", rc.kind, names.join(", ")))
+    })?;
+    let input = find_joint(entry, "input", &rc.input)?;
+    let output = find_joint(entry, "output", &rc.output)?;
+    if input == output {
+        return Err(MbdError::entry(entry, "output", "is the input joint"));
+    }
+    let (ki, ko) = (joints[input].kind, joints[output].kind);
+    let need = |field: &str, name: &str, k: JointType, want: JointType| -> Result<(), MbdError> {
+        if k == want {
+            Ok(())
+        } else {
+            Err(MbdError::entry(entry, field, format!("'{name}' is a {} joint; a {} coupler needs a {}", k.as_str(), kind.as_str(), want.as_str())))
+        }
+    };
+    match kind {
+        CouplerType::RackPinion => {
+            need("input", &rc.input, ki, JointType::Revolute)?;
+            need("output", &rc.output, ko, JointType::Prismatic)?;
+        }
+        CouplerType::Ratio => {
+            for (f, n, k) in [("input", &rc.input, ki), ("output", &rc.output, ko)] {
+                if !k.has_coordinate() {
+                    return Err(MbdError::entry(entry, f, format!("'{n}' is a {} joint, which has no coordinate", k.as_str())));
+                }
+            }
+        }
+        _ => {
+            need("input", &rc.input, ki, JointType::Revolute)?;
+            need("output", &rc.output, ko, JointType::Revolute)?;
+        }
+    }
+    let pos = |field: &str, v: f64| -> Result<f64, MbdError> {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(MbdError::entry(entry, field, format!("{v} must be finite and > 0 [m]")))
+        }
+    };
+    let only = |field: &str, given: bool, kinds: &str| -> Result<(), MbdError> {
+        if given {
+            Err(MbdError::entry(entry, field, format!("applies to {kinds} couplers only")))
+        } else {
+            Ok(())
+        }
+    };
+    if kind != CouplerType::Gear {
+        only("pitch_diameters", rc.pitch_diameters.is_some(), "gear")?;
+        only("mesh", rc.mesh.is_some(), "gear")?;
+    }
+    if kind != CouplerType::Chain {
+        only("sprocket_diameters", rc.sprocket_diameters.is_some(), "chain")?;
+    }
+    if kind != CouplerType::RackPinion {
+        only("pitch_radius", rc.pitch_radius.is_some(), "rack_pinion")?;
+    }
+    if kind != CouplerType::NonCircular {
+        only("table", rc.table.is_some(), "noncircular")?;
+        only("phase", rc.phase.is_some(), "noncircular")?;
+    }
+    let geometric = rc.pitch_diameters.is_some() || rc.sprocket_diameters.is_some() || rc.pitch_radius.is_some();
+    if rc.ratio.is_some() && geometric {
+        return Err(MbdError::entry(entry, "ratio", "give either ratio or the gear geometry, not both"));
+    }
+    let law = if kind == CouplerType::NonCircular {
+        if rc.ratio.is_some() {
+            return Err(MbdError::entry(entry, "ratio", "a noncircular coupler takes a table"));
+        }
+        let pts = rc.table.as_ref().ok_or_else(|| MbdError::entry(entry, "table", "missing: [[input angle, output angle], …] over one input period [rad]"))?;
+        let (x, y) = pts.iter().map(|p| (p[0], p[1])).unzip();
+        CouplerLaw::periodic(x, y).map_err(|e| MbdError::entry(entry, "table", e))?
+    } else {
+        let r = match (rc.ratio, kind) {
+            (Some(r), _) => r,
+            (None, CouplerType::Gear) => {
+                let [a, b] = rc.pitch_diameters.ok_or_else(|| MbdError::entry(entry, "pitch_diameters", "missing: [D_in, D_out] [m] (or ratio)"))?;
+                let r = pos("pitch_diameters", a)? / pos("pitch_diameters", b)?;
+                match rc.mesh.as_deref().unwrap_or("external") {
+                    "external" => -r,
+                    "internal" => r,
+                    o => return Err(MbdError::entry(entry, "mesh", format!("'{o}': expected external or internal"))),
+                }
+            }
+            (None, CouplerType::Chain) => {
+                let [a, b] = rc.sprocket_diameters.ok_or_else(|| MbdError::entry(entry, "sprocket_diameters", "missing: [D_in, D_out] [m] (or ratio)"))?;
+                pos("sprocket_diameters", a)? / pos("sprocket_diameters", b)?
+            }
+            (None, CouplerType::RackPinion) => pos("pitch_radius", rc.pitch_radius.ok_or_else(|| MbdError::entry(entry, "pitch_radius", "missing [m] (or ratio)"))?)?,
+            (None, _) => return Err(MbdError::entry(entry, "ratio", "missing")),
+        };
+        if !(r.is_finite() && r != 0.0) {
+            return Err(MbdError::entry(entry, "ratio", format!("{r} must be finite and non-zero")));
+        }
+        CouplerLaw::Linear(r)
+    };
+    let efficiency = rc.efficiency.unwrap_or(1.0);
+    if !(efficiency > 0.0 && efficiency <= 1.0) {
+        return Err(MbdError::entry(entry, "efficiency", format!("{efficiency} must lie in (0, 1]")));
+    }
+    let phase = match (&law, rc.phase) {
+        (CouplerLaw::Periodic { x0, .. }, None) => *x0,
+        (_, Some(p)) => finite(entry, "phase", p)?,
+        (_, None) => 0.0,
+    };
+    let offset_in = match rc.offset_in {
+        Some(v) => finite(entry, "offset_in", v)?,
+        None => coordinate_at_start(input) - phase,
+    };
+    let offset_out = match rc.offset_out {
+        Some(v) => finite(entry, "offset_out", v)?,
+        None => coordinate_at_start(output) - law.eval(phase).0,
+    };
+    Ok(Coupler { name: rc.name, kind, input, output, law, offset_in, offset_out, efficiency })
 }
 
 impl Model {
@@ -493,21 +825,21 @@ impl Model {
                     if !kind.has_coordinate() {
                         return Err(MbdError::entry(&entry, "driver", format!("a {} joint has no coordinate to drive (only revolute and prismatic)", kind.as_str())));
                     }
-                    let rd: RawDriver = parse_entry(&de, dt)?;
-                    let ramp = match rd.ramp {
-                        None => None,
-                        Some([t0, t1]) => {
-                            if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
-                                return Err(MbdError::entry(&de, "ramp", format!("[{t0}, {t1}] must be finite with end > start [s]")));
+                    if dt.contains_key("type") {
+                        Some(parse_motion_driver(&de, dt)?)
+                    } else {
+                        let rd: RawDriver = parse_entry(&de, dt)?;
+                        let ramp = match rd.ramp {
+                            None => None,
+                            Some([t0, t1]) => {
+                                if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
+                                    return Err(MbdError::entry(&de, "ramp", format!("[{t0}, {t1}] must be finite with end > start [s]")));
+                                }
+                                Some((t0, t1))
                             }
-                            Some((t0, t1))
-                        }
-                    };
-                    Some(Driver {
-                        speed: finite(&de, "speed", rd.speed)?,
-                        ramp,
-                        initial: rd.initial.map(|v| finite(&de, "initial", v)).transpose()?,
-                    })
+                        };
+                        Some(Driver::constant_speed(finite(&de, "speed", rd.speed)?, ramp, rd.initial.map(|v| finite(&de, "initial", v)).transpose()?))
+                    }
                 }
             };
             joints.push(Joint { name: rj.name, kind, i, j, driver });
@@ -527,14 +859,31 @@ impl Model {
                 Some(l) => nonneg(&entry, "free_length", l)?,
                 None => (Frame::of(&markers[j], &poses).p - Frame::of(&markers[i], &poses).p).norm(),
             };
+            let (stiffness, table) = match (rs.stiffness, rs.force_table) {
+                (Some(_), Some(_)) => return Err(MbdError::entry(&entry, "force_table", "give either stiffness or force_table, not both")),
+                (None, None) => return Err(MbdError::entry(&entry, "stiffness", "missing: give stiffness [N/m] or force_table")),
+                (Some(k), None) => {
+                    if rs.interpolation.is_some() {
+                        return Err(MbdError::entry(&entry, "interpolation", "applies to force_table only"));
+                    }
+                    (nonneg(&entry, "stiffness", k)?, None)
+                }
+                (None, Some(pts)) => {
+                    let interp = interpolation(&entry, "interpolation", rs.interpolation.as_deref())?;
+                    let (x, y) = pts.iter().map(|p| (p[0], p[1])).unzip();
+                    let c = Curve::new(x, y, interp, Extrapolation::Linear).map_err(|e| MbdError::entry(&entry, "force_table", e))?;
+                    (0.0, Some(c))
+                }
+            };
             springs.push(SpringDamper {
                 name: rs.name,
                 i,
                 j,
-                stiffness: nonneg(&entry, "stiffness", rs.stiffness)?,
+                stiffness,
                 damping: nonneg(&entry, "damping", rs.damping)?,
                 free_length,
                 preload: finite(&entry, "preload", rs.preload)?,
+                table,
             });
         }
 
@@ -555,6 +904,74 @@ impl Model {
             });
         }
 
+        let find_joint = |entry: &str, field: &str, name: &str| -> Result<usize, MbdError> {
+            joints.iter().position(|j| j.name == name).ok_or_else(|| MbdError::entry(entry, field, format!("no joint named '{name}'")))
+        };
+        let coordinate_at_start = |k: usize| -> f64 {
+            let j = &joints[k];
+            j.coordinate(&Frame::of(&markers[j.i], &poses), &Frame::of(&markers[j.j], &poses))
+        };
+
+        let mut torsion_springs = Vec::new();
+        for (k, t) in top.torsion_spring.iter().enumerate() {
+            let entry = label("torsion_spring", t, k);
+            let rt: RawTorsion = parse_entry(&entry, t)?;
+            claim(&entry, &rt.name)?;
+            let joint = find_joint(&entry, "joint", &rt.joint)?;
+            if joints[joint].kind != JointType::Revolute {
+                return Err(MbdError::entry(&entry, "joint", format!("'{}' is a {} joint; a torsion spring acts about a revolute's axis", rt.joint, joints[joint].kind.as_str())));
+            }
+            torsion_springs.push(TorsionSpring {
+                name: rt.name,
+                joint,
+                stiffness: nonneg(&entry, "stiffness", rt.stiffness)?,
+                damping: nonneg(&entry, "damping", rt.damping)?,
+                free_angle: match rt.free_angle {
+                    Some(a) => finite(&entry, "free_angle", a)?,
+                    None => coordinate_at_start(joint),
+                },
+                preload: finite(&entry, "preload", rt.preload)?,
+            });
+        }
+
+        let mut bushings = Vec::new();
+        for (k, t) in top.bushing.iter().enumerate() {
+            let entry = label("bushing", t, k);
+            let rb: RawBushing = parse_entry(&entry, t)?;
+            claim(&entry, &rb.name)?;
+            let i = find_marker(&entry, "i", &rb.i)?;
+            let j = find_marker(&entry, "j", &rb.j)?;
+            if markers[i].body == markers[j].body {
+                return Err(MbdError::entry(&entry, "j", format!("'{}' is on the same body as i ('{}')", rb.j, rb.i)));
+            }
+            let nonneg3 = |field: &str, a: [f64; 3]| -> Result<Vector3<f64>, MbdError> {
+                if a.iter().all(|x| x.is_finite() && *x >= 0.0) {
+                    Ok(Vector3::from(a))
+                } else {
+                    Err(MbdError::entry(&entry, field, format!("{a:?} must be finite and ≥ 0")))
+                }
+            };
+            bushings.push(Bushing {
+                stiffness: nonneg3("stiffness", rb.stiffness)?,
+                damping: nonneg3("damping", rb.damping)?,
+                torsional_stiffness: nonneg3("torsional_stiffness", rb.torsional_stiffness)?,
+                torsional_damping: nonneg3("torsional_damping", rb.torsional_damping)?,
+                preload: finite_vec(&entry, "preload", rb.preload)?,
+                torque_preload: finite_vec(&entry, "torque_preload", rb.torque_preload)?,
+                name: rb.name,
+                i,
+                j,
+            });
+        }
+
+        let mut couplers = Vec::new();
+        for (k, t) in top.coupler.iter().enumerate() {
+            let entry = label("coupler", t, k);
+            let rc: RawCoupler = parse_entry(&entry, t)?;
+            claim(&entry, &rc.name)?;
+            couplers.push(parse_coupler(&entry, rc, &joints, &find_joint, &coordinate_at_start)?);
+        }
+
         let mut coupled = Vec::new();
         let mut seen = BTreeSet::new();
         for c in &top.coupled {
@@ -564,7 +981,9 @@ impl Model {
             }
             coupled.push(k);
         }
-        Ok(Self { gravity, bodies, markers, joints, springs, loads, coupled, solver })
+        let mut model = Self { gravity, bodies, markers, joints, springs, loads, torsion_springs, bushings, couplers, elements: Vec::new(), coupled, solver };
+        model.elements = Element::all(&model);
+        Ok(model)
     }
 
     /// Reads a model file; errors name the file.
@@ -589,6 +1008,21 @@ impl Model {
         self.springs.iter().position(|s| s.name == name)
     }
 
+    /// Index of the coupler named `name`.
+    pub fn coupler_index(&self, name: &str) -> Option<usize> {
+        self.couplers.iter().position(|c| c.name == name)
+    }
+
+    /// Index of the torsion spring named `name`.
+    pub fn torsion_index(&self, name: &str) -> Option<usize> {
+        self.torsion_springs.iter().position(|s| s.name == name)
+    }
+
+    /// Index of the bushing named `name`.
+    pub fn bushing_index(&self, name: &str) -> Option<usize> {
+        self.bushings.iter().position(|b| b.name == name)
+    }
+
     /// Every numeric parameter a user may sweep, with unit, description, current value and range.
     pub fn param_names(&self) -> Vec<ParamInfo> {
         let inf = f64::INFINITY;
@@ -607,11 +1041,17 @@ impl Model {
         for j in &self.joints {
             if let Some(d) = &j.driver {
                 let (_, u) = j.kind.coordinate_units();
-                p(format!("{}.speed", j.name), Some(u), format!("driven speed of joint {} after its ramp", j.name), d.speed, -inf, inf);
+                if d.legacy {
+                    p(format!("{}.speed", j.name), Some(u), format!("driven speed of joint {} after its ramp", j.name), d.scale, -inf, inf);
+                } else if d.of == Prescribed::Velocity {
+                    p(format!("{}.scale", j.name), None, format!("multiplier of the prescribed velocity of joint {}", j.name), d.scale, -inf, inf);
+                }
             }
         }
         for s in &self.springs {
-            p(format!("{}.stiffness", s.name), Some("N/m"), format!("stiffness of spring-damper {}", s.name), s.stiffness, 0.0, inf);
+            if s.table.is_none() {
+                p(format!("{}.stiffness", s.name), Some("N/m"), format!("stiffness of spring-damper {}", s.name), s.stiffness, 0.0, inf);
+            }
             p(format!("{}.damping", s.name), Some("N.s/m"), format!("damping of spring-damper {}", s.name), s.damping, 0.0, inf);
             p(format!("{}.free_length", s.name), Some("m"), format!("free length of spring-damper {}", s.name), s.free_length, 0.0, inf);
             p(format!("{}.preload", s.name), Some("N"), format!("preload of spring-damper {} (positive = tension)", s.name), s.preload, -inf, inf);
@@ -623,6 +1063,15 @@ impl Model {
             for (k, axis) in ["x", "y", "z"].iter().enumerate() {
                 p(format!("{}.torque.{axis}", l.name), Some("N.m"), format!("constant torque {}, world {axis}", l.name), l.torque[k], -inf, inf);
             }
+        }
+        for s in &self.torsion_springs {
+            p(format!("{}.stiffness", s.name), Some("N.m/rad"), format!("stiffness of torsion spring {}", s.name), s.stiffness, 0.0, inf);
+            p(format!("{}.damping", s.name), Some("N.m.s/rad"), format!("damping of torsion spring {}", s.name), s.damping, 0.0, inf);
+            p(format!("{}.free_angle", s.name), Some("rad"), format!("free angle of torsion spring {}", s.name), s.free_angle, -inf, inf);
+            p(format!("{}.preload", s.name), Some("N.m"), format!("preload torque of torsion spring {}", s.name), s.preload, -inf, inf);
+        }
+        for c in &self.couplers {
+            p(format!("{}.efficiency", c.name), None, format!("efficiency of coupler {} (driven side)", c.name), c.efficiency, 0.0, 1.0);
         }
         v
     }
@@ -636,7 +1085,7 @@ impl Model {
     /// values (mass and dt_max must be > 0).
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), MbdError> {
         let info = self.param_names().into_iter().find(|p| p.name == name).ok_or_else(|| MbdError::UnknownParam(name.to_owned()))?;
-        let strict = name.ends_with(".mass") || name == "mbd.dt_max";
+        let strict = name.ends_with(".mass") || name == "mbd.dt_max" || name.ends_with(".efficiency");
         if !value.is_finite() || value < info.min || value > info.max || (strict && value <= 0.0) {
             let lo = if strict { "(0" } else { "[" };
             return Err(MbdError::input(format!("parameter `{name}`"), format!("{value} is outside its range {lo}{}, {}]", info.min, info.max)));
@@ -657,7 +1106,7 @@ impl Model {
             b.mass = value;
         } else if let Some(j) = self.joints.iter_mut().find(|j| j.name == entity) {
             if let Some(d) = &mut j.driver {
-                d.speed = value;
+                d.scale = value;
             }
         } else if let Some(s) = self.springs.iter_mut().find(|s| s.name == entity) {
             match field {
@@ -672,6 +1121,15 @@ impl Model {
                 Some((_, a)) => l.torque[axis(a)] = value,
                 None => unreachable!("load parameters have an axis"),
             }
+        } else if let Some(s) = self.torsion_springs.iter_mut().find(|s| s.name == entity) {
+            match field {
+                "stiffness" => s.stiffness = value,
+                "damping" => s.damping = value,
+                "free_angle" => s.free_angle = value,
+                _ => s.preload = value,
+            }
+        } else if let Some(c) = self.couplers.iter_mut().find(|c| c.name == entity) {
+            c.efficiency = value;
         }
         Ok(())
     }

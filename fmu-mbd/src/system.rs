@@ -1,18 +1,18 @@
 //! The simulated system: a model with its assembled state, advanced over communication steps by
-//! equal internal sub-steps, and the outputs the co-simulation reads (poses, velocities, spring
-//! and joint quantities, reactions, constraint drift, mechanical energy). This is the API the
-//! FMU layer calls.
+//! equal internal sub-steps, and the outputs the co-simulation reads (poses, velocities, spring,
+//! torsion-spring, bushing, joint and coupler quantities, reactions, constraint drift,
+//! mechanical energy). This is the API the FMU layer calls.
 
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::assembly::{assemble_positions, initial_accelerations, project_velocities};
-use crate::body::{Frame, Pose};
-use crate::constraint::{Constraints, DriveState};
+use crate::body::{Frame, Kin, Pose};
+use crate::constraint::{initial_flow, Constraints, DriveState};
 use crate::dof::{analyse, DofReport};
 use crate::error::MbdError;
 use crate::force::ExternalLoad;
-use crate::integrator::{reconcile, step, Ctx, Factor, State};
+use crate::integrator::{reconcile, step, Ctx, Factor, Scratch, State, Structure};
 use crate::joint::JointType;
 use crate::math::wrap_angle;
 use crate::model::Model;
@@ -24,7 +24,8 @@ pub struct Energy {
     pub kinetic: f64,
     /// Gravitational potential −Σ m g·r [J].
     pub gravity: f64,
-    /// Spring potential Σ ½ k (L − L0)² + F0 (L − L0) [J].
+    /// Elastic potential of the translational springs (Σ ½ k (L − L0)² + F0 (L − L0), or the
+    /// integral of the force table), torsion springs and bushings [J].
     pub spring: f64,
 }
 
@@ -48,8 +49,12 @@ pub struct System {
     cons: Constraints,
     active: Vec<usize>,
     dof: DofReport,
+    structure: Structure,
     state: State,
     factor: Option<Factor>,
+    /// The factor of `State::reconcile`.
+    rfactor: Option<Factor>,
+    scratch: Scratch,
 }
 
 fn finite3(what: &str, v: [f64; 3]) -> Result<Vector3<f64>, MbdError> {
@@ -63,7 +68,17 @@ fn finite3(what: &str, v: [f64; 3]) -> Result<Vector3<f64>, MbdError> {
 impl Clone for System {
     fn clone(&self) -> Self {
         // The cached factorization is derived from the state; the clone recomputes it.
-        Self { model: self.model.clone(), cons: self.cons.clone(), active: self.active.clone(), dof: self.dof.clone(), state: self.state.clone(), factor: None }
+        Self {
+            model: self.model.clone(),
+            cons: self.cons.clone(),
+            active: self.active.clone(),
+            dof: self.dof.clone(),
+            structure: self.structure.clone(),
+            state: self.state.clone(),
+            factor: None,
+            rfactor: None,
+            scratch: Scratch::default(),
+        }
     }
 }
 
@@ -95,16 +110,20 @@ impl System {
         let nb = model.bodies.len();
         let mut poses: Vec<Pose> = model.bodies.iter().map(|b| Pose { r: b.position, q: b.orientation }).collect();
         let mut drives = vec![DriveState::default(); model.joints.len()];
+        let mut raw_angles = vec![0.0; model.joints.len()];
         for (k, j) in model.joints.iter().enumerate() {
+            let measured = j.coordinate(&Frame::of(&model.markers[j.i], &poses), &Frame::of(&model.markers[j.j], &poses));
+            if j.kind == JointType::Revolute {
+                raw_angles[k] = measured;
+            }
             if let Some(d) = &j.driver {
-                let measured = j.coordinate(&Frame::of(&model.markers[j.i], &poses), &Frame::of(&model.markers[j.j], &poses));
                 drives[k] = DriveState { s_ref: d.initial.unwrap_or(measured), t_ref: t0 };
             }
         }
-        assemble_positions(&model, &cons, &mut poses, t0, &drives)?;
+        assemble_positions(&model, &cons, &mut poses, t0, &drives, &raw_angles)?;
         let mut rows = Vec::new();
-        cons.eval(&model, &poses, t0, &drives, &mut rows);
-        let (dof, active) = analyse(&cons, &rows, nb);
+        cons.eval(&model, &poses, t0, &drives, &raw_angles, &mut rows);
+        let (dof, active) = analyse(&model, &cons, &rows, nb);
 
         let mut vel = vec![0.0; 6 * nb];
         for (b, body) in model.bodies.iter().enumerate() {
@@ -114,21 +133,24 @@ impl System {
                 vel[6 * b + 3 + k] = w[k];
             }
         }
-        project_velocities(&model, &cons, &active, &poses, &mut vel, t0, &drives)?;
+        project_velocities(&model, &cons, &active, &poses, &mut vel, t0, &drives, &raw_angles)?;
         let ext = vec![ExternalLoad { t_ref: t0, ..ExternalLoad::default() }; nb];
-        let (acc, lambda) = initial_accelerations(&model, &cons, &active, &poses, &vel, t0, &drives, &ext)?;
         let mut angles = vec![0.0; model.joints.len()];
         for (k, j) in model.joints.iter().enumerate() {
             if j.kind == JointType::Revolute {
                 let th = j.coordinate(&Frame::of(&model.markers[j.i], &poses), &Frame::of(&model.markers[j.j], &poses));
                 angles[k] = match Constraints::target(&model, k, &drives, t0) {
                     Some((s, _)) => s + wrap_angle(th - s),
-                    None => th,
+                    None => raw_angles[k] + wrap_angle(th - raw_angles[k]),
                 };
             }
         }
-        let state = State { time: t0, poses, alg: acc.clone(), acc, vel, lambda, previous: None, ext, drives, angles, steps: 0, iterations: 0, matrix_builds: 0, newton: None };
-        Ok(Self { model, cons, active, dof, state, factor: None })
+        let flow = initial_flow(&model);
+        let (acc, lambda) = initial_accelerations(&model, &cons, &active, &poses, &vel, t0, &drives, &ext, &angles, &flow)?;
+        let state =
+            State { time: t0, poses, alg: acc.clone(), acc, vel, lambda, previous: None, ext, drives, angles, flow, steps: 0, iterations: 0, matrix_builds: 0, newton: None, reconcile: None };
+        let structure = Structure::new(&model, &cons, &active);
+        Ok(Self { model, cons, active, dof, structure, state, factor: None, rfactor: None, scratch: Scratch::default() })
     }
 
     /// The model (with any parameter overrides).
@@ -164,6 +186,26 @@ impl System {
     /// Index of the spring-damper named `name`.
     pub fn spring_index(&self, name: &str) -> Option<usize> {
         self.model.spring_index(name)
+    }
+
+    /// Index of the coupler named `name`.
+    pub fn coupler_index(&self, name: &str) -> Option<usize> {
+        self.model.coupler_index(name)
+    }
+
+    /// Index of the torsion spring named `name`.
+    pub fn torsion_index(&self, name: &str) -> Option<usize> {
+        self.model.torsion_index(name)
+    }
+
+    /// Index of the bushing named `name`.
+    pub fn bushing_index(&self, name: &str) -> Option<usize> {
+        self.model.bushing_index(name)
+    }
+
+    #[cfg(test)]
+    pub(crate) fn parts(&self) -> (&Model, &Constraints, &[usize], &Structure, &State) {
+        (&self.model, &self.cons, &self.active, &self.structure, &self.state)
     }
 
     fn check_body(&self, what: &str, idx: usize) -> Result<(), MbdError> {
@@ -221,19 +263,20 @@ impl System {
         let nearest = ratio.round();
         let snapped = nearest >= 1.0 && (ratio - nearest).abs() <= 1e-9 * nearest;
         let (n, dt) = if snapped { (nearest as u64, dt_max) } else { (ratio.ceil().max(1.0) as u64, h / ratio.ceil().max(1.0)) };
-        let ctx = Ctx { model: &self.model, cons: &self.cons, active: &self.active };
+        let ctx = Ctx { model: &self.model, cons: &self.cons, active: &self.active, structure: &self.structure };
         let before = self.state.clone();
-        let run = |state: &mut State, factor: &mut Option<Factor>| -> Result<(), MbdError> {
-            reconcile(&ctx, state)?;
+        let run = |state: &mut State, factor: &mut Option<Factor>, rfactor: &mut Option<Factor>, scratch: &mut Scratch| -> Result<(), MbdError> {
+            reconcile(&ctx, state, rfactor)?;
             for _ in 0..n {
-                step(&ctx, state, factor, dt)?;
+                step(&ctx, state, factor, scratch, dt)?;
                 unwrap_angles(ctx.model, state);
             }
             Ok(())
         };
-        if let Err(e) = run(&mut self.state, &mut self.factor) {
+        if let Err(e) = run(&mut self.state, &mut self.factor, &mut self.rfactor, &mut self.scratch) {
             self.state = before;
             self.factor = None;
+            self.rfactor = None;
             return Err(e);
         }
         let k0 = (t0 / dt_max).round();
@@ -310,7 +353,7 @@ impl System {
             let b = if on_j { self.model.markers[j.j].body.index()? } else { self.model.markers[j.i].body.index()? };
             let mut g = [0.0; 6];
             for r in o..o + j.n_rows() {
-                let d = if on_j { rows[r].dj } else { rows[r].di };
+                let d = if on_j { rows[r].d[1] } else { rows[r].d[0] };
                 for c in 0..6 {
                     g[c] -= d[c] * self.state.lambda[r];
                 }
@@ -336,8 +379,42 @@ impl System {
 
     fn rows(&self) -> Vec<crate::joint::Row> {
         let mut rows = Vec::new();
-        self.cons.eval(&self.model, &self.state.poses, self.state.time, &self.state.drives, &mut rows);
+        self.cons.eval(&self.model, &Kin::new(&self.state.poses), self.state.time, &self.state.drives, &self.state.angles, &mut rows);
         rows
+    }
+
+    /// The generalized forces coupler `i` applies on its input and output joint coordinates:
+    /// torques [N m] on revolutes, a force [N] on a prismatic (positive along the coordinate,
+    /// on the body of marker j). Without losses T_in = −f' T_out.
+    pub fn coupler_efforts(&self, i: usize) -> (f64, f64) {
+        let c = &self.model.couplers[i];
+        let l = self.state.lambda[self.cons.coupler_rows[i]];
+        let sc = c.scales(self.state.flow[i]);
+        let j = &self.model.joints[c.input];
+        let cin = j.coordinate_row(&self.frame(j.i), &self.frame(j.j), self.state.angles[c.input]).phi;
+        (l * c.ratio_at(cin) * sc[0], -l * sc[2])
+    }
+
+    /// The current ratio f' = d c_out / d c_in of coupler `i`.
+    pub fn coupler_ratio(&self, i: usize) -> f64 {
+        let c = &self.model.couplers[i];
+        let j = &self.model.joints[c.input];
+        c.ratio_at(j.coordinate_row(&self.frame(j.i), &self.frame(j.j), self.state.angles[c.input]).phi)
+    }
+
+    /// Torque of torsion spring `i` on the body of its joint's marker j about z_i [N m].
+    pub fn torsion_torque(&self, i: usize) -> f64 {
+        let s = &self.model.torsion_springs[i];
+        let j = &self.model.joints[s.joint];
+        s.eval(&self.model, &self.frame(j.i), &self.frame(j.j), &self.state.vel, self.state.angles[s.joint]).torque
+    }
+
+    /// Force [N] and torque [N m] of bushing `i` on the body of marker j, world frame.
+    pub fn bushing_load(&self, i: usize) -> ([f64; 3], [f64; 3]) {
+        let b = &self.model.bushings[i];
+        let fi = self.frame(b.i);
+        let ev = b.eval(&fi, &self.frame(b.j), &self.state.vel);
+        ((fi.axes_w * ev.force).into(), (fi.axes_w * ev.torque).into())
     }
 
     /// Largest constraint violation |Φ| over all rows, redundant ones included [m or rad].
@@ -350,7 +427,7 @@ impl System {
     pub fn velocity_drift(&self) -> f64 {
         let rows = self.rows();
         let all: Vec<usize> = (0..rows.len()).collect();
-        let b = self.cons.jacobian(&rows, &all, self.model.bodies.len());
+        let b = self.cons.jacobian(&self.model, &rows, &all, self.model.bodies.len(), None);
         let bv = b * nalgebra::DVector::from_column_slice(&self.state.vel);
         rows.iter().zip(bv.iter()).fold(0.0, |m, (r, v)| m.max((v + r.dt).abs()))
     }
@@ -366,7 +443,15 @@ impl System {
             kinetic += 0.5 * body.mass * lin.norm_squared() + 0.5 * w.dot(&(body.inertia * w));
             gravity -= body.mass * self.model.gravity.dot(&self.state.poses[b].r);
         }
-        let spring = (0..self.model.springs.len()).map(|i| self.model.springs[i].potential(self.spring_length(i))).sum();
+        let mut spring: f64 = (0..self.model.springs.len()).map(|i| self.model.springs[i].potential(self.spring_length(i))).sum();
+        for s in &self.model.torsion_springs {
+            let j = &self.model.joints[s.joint];
+            let ev = s.eval(&self.model, &self.frame(j.i), &self.frame(j.j), &self.state.vel, self.state.angles[s.joint]);
+            spring += s.potential(ev.angle);
+        }
+        for b in &self.model.bushings {
+            spring += b.potential(&b.eval(&self.frame(b.i), &self.frame(b.j), &self.state.vel));
+        }
         Energy { kinetic, gravity, spring }
     }
 
@@ -412,6 +497,9 @@ impl System {
             || s.previous.as_ref().is_some_and(|(_, a, l)| a.len() != 6 * nb || l.len() != self.cons.len())
             || s.drives.len() != self.model.joints.len()
             || s.angles.len() != self.model.joints.len()
+            || s.flow.len() != self.model.couplers.len()
+            || s.newton.as_ref().is_some_and(|n| n.values.len() != self.structure.layout.nvalues())
+            || s.reconcile.as_ref().is_some_and(|v| v.len() != self.structure.layout.nvalues())
             || snap.params.len() != names.len()
         {
             return Err(MbdError::State(format!("the saved state is of another model (bodies {} here {nb}, rows {} here {})", s.poses.len(), s.lambda.len(), self.cons.len())));
@@ -423,6 +511,7 @@ impl System {
         }
         self.state = snap.state;
         self.factor = None;
+        self.rfactor = None;
         for p in &mut self.state.poses {
             p.q = UnitQuaternion::new_unchecked(*p.q.quaternion());
         }

@@ -115,3 +115,40 @@ fn load_error_names_the_file() {
     let e = MbdUnit::load(&dir).err().unwrap().to_string();
     assert!(e.contains("model.toml"), "{e}");
 }
+
+/// The press-roller example's model still loads unchanged and gives exactly the checked-in
+/// modelDescription (same variables, value references, units, GUID).
+#[test]
+fn press_roller_example_model_description_is_unchanged() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let resources = root.join("examples/press-roller/mbd");
+    let checked_in = root.join("modelDescription/press-roller/mbd.xml");
+    if !resources.join("model.toml").exists() || !checked_in.exists() {
+        eprintln!("press-roller example not present; skipped");
+        return;
+    }
+    let u = MbdUnit::load(&resources).unwrap();
+    let xml = fmu_core::ModelDescription::generate(&MbdUnit::info(), u.variables()).to_xml();
+    assert_eq!(xml, std::fs::read_to_string(checked_in).unwrap());
+}
+
+/// New elements add their variables; a model without them has the variables it had before.
+#[test]
+fn new_elements_have_their_variables() {
+    let text = format!(
+        "{}\n[[torsion_spring]]\nname = \"coil\"\njoint = \"axle\"\nstiffness = 3.0\n[[bushing]]\nname = \"mount\"\ni = \"carriage\"\nj = \"slide\"\nstiffness = [1e4, 1e4, 1e4]\n",
+        crate::press_roller::PRESS_ROLLER
+    );
+    let u = MbdUnit::from_model(Model::from_toml_str(&text).unwrap()).unwrap();
+    let names: Vec<&str> = u.variables().iter().map(|v| v.name.as_str()).collect();
+    for n in ["coil.stiffness", "coil.damping", "coil.free_angle", "coil.preload", "coil.angle", "coil.torque", "mount.force.z", "mount.torque.x"] {
+        assert!(names.contains(&n), "{n} missing");
+    }
+    let base = MbdUnit::from_model(Model::from_toml_str(crate::press_roller::PRESS_ROLLER).unwrap()).unwrap();
+    let old: Vec<&str> = base.variables().iter().map(|v| v.name.as_str()).collect();
+    // The old variables all remain, in their order (new parameters join the parameters, new
+    // outputs come before mbd.energy and mbd.drift).
+    let mut it = names.iter();
+    assert!(old.iter().all(|o| it.any(|n| n == o)), "{old:?} not a subsequence of {names:?}");
+    assert_eq!(names.len(), old.len() + 4 + 2 + 6);
+}

@@ -62,3 +62,34 @@ fn input_derivatives_extrapolate_the_load() {
     assert!(s.set_external_load(0, [f64::NAN, 0.0, 0.0], [0.0; 3]).unwrap_err().to_string().contains("body 'b'"));
     assert!(s.set_external_load(5, [0.0; 3], [0.0; 3]).is_err());
 }
+
+/// The new state (coupler power-flow directions, the stored load-change matrix) survives a
+/// save/restore: a lossy gear train with a torsion spring and a bushing, its load reversing so
+/// the power flow flips, continues bit-identically in a fresh system.
+#[test]
+fn couplers_and_new_elements_restore_bit_identically() {
+    let text = include_str!("../data/lossy_gear_bushing.toml");
+    let run = |sys: &mut System, k0: usize, n: usize| -> Vec<u64> {
+        let mut out = Vec::new();
+        for k in k0..k0 + n {
+            let t = (k as f64 * 0.37).sin();
+            sys.set_external_load(1, [0.0, 0.0, 5.0 * t], [0.0, 0.0, 2.0 * t]).unwrap();
+            sys.advance(0.01).unwrap();
+            out.extend(sys.body_pose(1).1.map(f64::to_bits));
+            out.push(sys.driver_effort(0).unwrap().to_bits());
+            out.push(sys.coupler_efforts(0).1.to_bits());
+        }
+        out
+    };
+    let model = Model::from_toml_str(text).unwrap();
+    let mut a = System::new(model.clone()).unwrap();
+    run(&mut a, 0, 40);
+    let saved = a.save_state().unwrap();
+    let flow_before = a.state().flow.clone();
+    let end_a = run(&mut a, 40, 60);
+    let mut b = System::new(model).unwrap();
+    b.restore_state(&saved).unwrap();
+    assert_eq!(b.state().flow, flow_before);
+    assert_eq!(run(&mut b, 40, 60), end_a, "continuation differs");
+    assert!(a.state().reconcile.is_some());
+}
