@@ -104,7 +104,11 @@ fn fmpy_equals_host(component: &str, inputs: &[(&str, f64)], step: f64, stop: f6
             compared += 1;
         }
     }
-    println!("{component}: fmpy and host agree bitwise on {} outputs x {} points ({compared} values)", header.len() - 1, rows.len());
+    println!(
+        "{component}: fmpy and host agree bitwise on {} outputs x {} points ({compared} values)",
+        header.len() - 1,
+        rows.len()
+    );
 }
 
 #[test]
@@ -115,7 +119,13 @@ fn fmpy_and_host_agree_bitwise_on_the_multibody_unit() {
 #[test]
 fn fmpy_and_host_agree_bitwise_on_the_dem_unit() {
     // The roller held 2.3 mm into the settled bed (surface 0.0523 m), turning slowly.
-    let inputs = [("roller.pos.x", 0.10), ("roller.pos.y", 0.08), ("roller.pos.z", 0.11), ("roller.quat.w", 1.0), ("roller.omega.y", 0.5)];
+    let inputs = [
+        ("roller.pos.x", 0.10),
+        ("roller.pos.y", 0.08),
+        ("roller.pos.z", 0.11),
+        ("roller.quat.w", 1.0),
+        ("roller.omega.y", 0.5),
+    ];
     fmpy_equals_host("dem", &inputs, 1e-3, 0.01);
 }
 
@@ -125,7 +135,16 @@ fn libcosim_matches_the_host_jacobi_run() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("libcosim.csv");
     let system_file = packed_press_roller().path.clone();
-    let out = python(&[&script("libcosim_run.py"), &system_file, &"--out", &csv, &"--step", &format!("{step:?}"), &"--stop", &format!("{stop:?}")]);
+    let out = python(&[
+        &script("libcosim_run.py"),
+        &system_file,
+        &"--out",
+        &csv,
+        &"--step",
+        &format!("{step:?}"),
+        &"--stop",
+        &format!("{stop:?}"),
+    ]);
     println!("{out}");
     let (header, rows) = read_csv(&csv).unwrap_or_else(|e| panic!("{e}"));
     let run = run_variant(AlgorithmKind::Jacobi, step, stop, &[]);
@@ -133,7 +152,11 @@ fn libcosim_matches_the_host_jacobi_run() {
     for (k, name) in header.iter().enumerate().skip(1) {
         let ours = signal(&run, name);
         for row in &rows {
-            let i = run.times.iter().position(|t| (t - row[0]).abs() < 1e-9).unwrap_or_else(|| panic!("no host point at t = {}", row[0]));
+            let i = run
+                .times
+                .iter()
+                .position(|t| (t - row[0]).abs() < 1e-9)
+                .unwrap_or_else(|| panic!("no host point at t = {}", row[0]));
             let (a, b) = (row[k], ours[i]);
             let rel = (a - b).abs() / a.abs().max(b.abs()).max(1e-6);
             if rel > worst.0 {
@@ -141,7 +164,13 @@ fn libcosim_matches_the_host_jacobi_run() {
             }
         }
     }
-    println!("libcosim vs host Jacobi over {} signals x {} steps: largest relative difference {:.3e} ({})", header.len() - 1, rows.len(), worst.0, worst.1);
+    println!(
+        "libcosim vs host Jacobi over {} signals x {} steps: largest relative difference {:.3e} ({})",
+        header.len() - 1,
+        rows.len(),
+        worst.0,
+        worst.1
+    );
     assert!(worst.0 <= 1e-9, "libcosim and the host differ: {}", worst.1);
     // The run did something: the roller reached the soil.
     assert!(rows.iter().any(|r| r[header.iter().position(|h| h == "dem.roller.force.z").unwrap()] > 1.0));
@@ -193,9 +222,17 @@ fn a_c_program_links_and_steps_the_multibody_unit() {
     let zeta = c / (2.0 * (k * m).sqrt());
     let wd = w * (1.0 - zeta * zeta).sqrt();
     let t = 0.1;
-    let z = z_eq + (z0 - z_eq) * (-zeta * w * t).exp() * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
+    let z = z_eq
+        + (z0 - z_eq) * (-zeta * w * t).exp() * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
     let res = workspace().join("examples/press-roller/mbd");
-    let args = [res.display().to_string(), "1e-3".into(), "100".into(), "roller.pos.z".into(), format!("{}", z - 5e-5), format!("{}", z + 5e-5)];
+    let args = [
+        res.display().to_string(),
+        "1e-3".into(),
+        "100".into(),
+        "roller.pos.z".into(),
+        format!("{}", z - 5e-5),
+        format!("{}", z + 5e-5),
+    ];
     let text = c_smoke("mbd", "fmu_mbd.h", "fmu-mbd/include", &args);
     println!("{text}analytic z(0.1 s) = {z:.6} m");
 }
@@ -204,7 +241,8 @@ fn a_c_program_links_and_steps_the_multibody_unit() {
 fn a_c_program_links_and_steps_the_dem_unit() {
     // The roller held 2.3 mm into the settled bed: the soil pushes it up.
     let res = workspace().join("examples/press-roller/dem");
-    let mut args = vec![res.display().to_string(), "1e-3".into(), "5".into(), "roller.force.z".into(), "0.5".into(), "500".into()];
+    let mut args =
+        vec![res.display().to_string(), "1e-3".into(), "5".into(), "roller.force.z".into(), "0.5".into(), "500".into()];
     args.extend(["roller.pos.x=0.1", "roller.pos.y=0.08", "roller.pos.z=0.11", "roller.quat.w=1"].map(String::from));
     let text = c_smoke("dem", "fmu_dem.h", "fmu-dem/include", &args);
     println!("{text}");

@@ -38,11 +38,8 @@ fn coupled_result_converges_with_the_communication_step() {
     let runs: Vec<_> = steps.iter().map(|h| run_variant(AlgorithmKind::GaussSeidel, *h, stop, &[])).collect();
     // Quantities at t = stop: roller height, and the impulse the soil gave the roller.
     let z: Vec<f64> = runs.iter().map(|r| *signal(r, "mbd.roller.pos.z").last().unwrap()).collect();
-    let impulse: Vec<f64> = runs
-        .iter()
-        .zip(&steps)
-        .map(|(r, h)| signal(r, "dem.roller.force.z")[1..].iter().sum::<f64>() * h)
-        .collect();
+    let impulse: Vec<f64> =
+        runs.iter().zip(&steps).map(|(r, h)| signal(r, "dem.roller.force.z")[1..].iter().sum::<f64>() * h).collect();
     let mut report = String::from("h [s]        z(0.06) [m]          soil impulse [N s]\n");
     for k in 0..steps.len() {
         report += &format!("{:<12} {:<20.12} {:.9}\n", steps[k], z[k], impulse[k]);
@@ -50,7 +47,11 @@ fn coupled_result_converges_with_the_communication_step() {
     for (name, y) in [("z", &z), ("impulse", &impulse)] {
         let d: Vec<f64> = y.windows(2).map(|w| (w[0] - w[1]).abs()).collect();
         let p: Vec<f64> = d.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
-        report += &format!("{name}: successive differences {:?}, observed orders {:?}\n", d.iter().map(|x| format!("{x:.3e}")).collect::<Vec<_>>(), p.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>());
+        report += &format!(
+            "{name}: successive differences {:?}, observed orders {:?}\n",
+            d.iter().map(|x| format!("{x:.3e}")).collect::<Vec<_>>(),
+            p.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>()
+        );
         assert!(d[2] < d[0], "{name} does not converge: {report}");
         let p_mean = (d[0] / d[2]).log2() / 2.0;
         report += &format!("{name}: mean observed order {p_mean:.2}\n");
@@ -81,7 +82,10 @@ fn towing_gives_rolling_resistance_and_sinkage() {
     );
     assert!((v - speed).abs() < 1e-6, "the carriage must move at the driven speed");
     assert!(fx < 0.0, "the soil must resist the motion (Fx = {fx} N)");
-    assert!((0.2..1.2).contains(&coefficient), "rolling resistance coefficient {coefficient} outside the README's band 0.2-1.2");
+    assert!(
+        (0.2..1.2).contains(&coefficient),
+        "rolling resistance coefficient {coefficient} outside the README's band 0.2-1.2"
+    );
     assert!((0.002..0.02).contains(&sinkage), "sinkage {sinkage} m outside the README's band 2-20 mm");
     assert!(omega > 0.0, "the roller must turn forwards");
 }

@@ -23,7 +23,8 @@ pub fn packed_press_roller() -> &'static System {
         .get_or_init(|| {
             let dir = tempfile::tempdir().expect("temp dir");
             let system = System::load(&workspace().join("examples/press-roller")).unwrap_or_else(|e| panic!("{e}"));
-            let packed = pack(&system, dir.path(), &PackOptions { quiet: true, ..PackOptions::default() }).unwrap_or_else(|e| panic!("{e}"));
+            let packed = pack(&system, dir.path(), &PackOptions { quiet: true, ..PackOptions::default() })
+                .unwrap_or_else(|e| panic!("{e}"));
             (dir, packed.system)
         })
         .1
@@ -59,7 +60,8 @@ pub fn signal(run: &Run, name: &str) -> Vec<f64> {
 /// Mean of a signal over the communication points with `from <= t <= to`.
 pub fn mean_over(run: &Run, name: &str, from: f64, to: f64) -> f64 {
     let y = signal(run, name);
-    let sel: Vec<f64> = run.times.iter().zip(&y).filter(|(t, _)| **t >= from - 1e-12 && **t <= to + 1e-12).map(|(_, v)| *v).collect();
+    let sel: Vec<f64> =
+        run.times.iter().zip(&y).filter(|(t, _)| **t >= from - 1e-12 && **t <= to + 1e-12).map(|(_, v)| *v).collect();
     assert!(!sel.is_empty(), "no samples of {name} in [{from}, {to}]");
     sel.iter().sum::<f64>() / sel.len() as f64
 }

@@ -42,7 +42,8 @@ unsafe fn with<U: Unit>(c: fmi2Component, call: &str, f: impl FnOnce(&mut Instan
         Ok(s) => s,
         Err(p) => {
             let text = panic_text(p.as_ref());
-            catch_unwind(AssertUnwindSafe(|| (*inst).fatal(call, &format!("internal error (panic): {text}")))).unwrap_or(fmi2Status::fmi2Fatal)
+            catch_unwind(AssertUnwindSafe(|| (*inst).fatal(call, &format!("internal error (panic): {text}"))))
+                .unwrap_or(fmi2Status::fmi2Fatal)
         }
     }
 }
@@ -96,7 +97,11 @@ pub unsafe fn instantiate<U: Unit>(
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
     let r = catch_unwind(AssertUnwindSafe(|| {
-        let (cb, env) = if functions.is_null() { (None, std::ptr::null_mut()) } else { ((*functions).logger, (*functions).componentEnvironment) };
+        let (cb, env) = if functions.is_null() {
+            (None, std::ptr::null_mut())
+        } else {
+            ((*functions).logger, (*functions).componentEnvironment)
+        };
         let name = text(instance_name).unwrap_or_default();
         let mut logger = Logger::new(cb, env, &name, logging_on != 0);
         if instance_name.is_null() || name.is_empty() {
@@ -129,7 +134,12 @@ pub unsafe fn free_instance<U: Unit>(c: fmi2Component) {
 }
 
 /// fmi2SetDebugLogging.
-pub unsafe fn set_debug_logging<U: Unit>(c: fmi2Component, on: fmi2Boolean, n: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_debug_logging<U: Unit>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     with::<U>(c, "fmi2SetDebugLogging", |inst| {
         let Some(cats) = slice(categories, n) else { return null_arg(inst, "fmi2SetDebugLogging", "categories") };
         let cats: Vec<String> = cats.iter().map(|p| text(*p).unwrap_or_default()).collect();
@@ -170,7 +180,12 @@ pub unsafe fn reset<U: Unit>(c: fmi2Component) -> fmi2Status {
 }
 
 /// fmi2GetReal.
-pub unsafe fn get_real<U: Unit>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real<U: Unit>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     with::<U>(c, "fmi2GetReal", |inst| match (slice(vr, n), slice_mut(value, n)) {
         (Some(vr), Some(value)) => inst.get_real(vr, value),
         _ => null_arg(inst, "fmi2GetReal", "vr or value"),
@@ -178,7 +193,12 @@ pub unsafe fn get_real<U: Unit>(c: fmi2Component, vr: *const fmi2ValueReference,
 }
 
 /// fmi2SetReal.
-pub unsafe fn set_real<U: Unit>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe fn set_real<U: Unit>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     with::<U>(c, "fmi2SetReal", |inst| match (slice(vr, n), slice(value, n)) {
         (Some(vr), Some(value)) => inst.set_real(vr, value),
         _ => null_arg(inst, "fmi2SetReal", "vr or value"),
@@ -187,7 +207,13 @@ pub unsafe fn set_real<U: Unit>(c: fmi2Component, vr: *const fmi2ValueReference,
 
 /// fmi2GetInteger, fmi2GetBoolean, fmi2GetString, fmi2SetInteger, fmi2SetBoolean,
 /// fmi2SetString: these units have Real variables only.
-pub unsafe fn other_type<U: Unit>(c: fmi2Component, call: &'static str, vr: *const fmi2ValueReference, n: usize, is_set: bool) -> fmi2Status {
+pub unsafe fn other_type<U: Unit>(
+    c: fmi2Component,
+    call: &'static str,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    is_set: bool,
+) -> fmi2Status {
     with::<U>(c, call, |inst| match slice(vr, n) {
         Some(vr) => inst.no_variables_of_type(call, vr, is_set),
         None => null_arg(inst, call, "vr"),
@@ -255,7 +281,11 @@ pub unsafe fn free_fmu_state<U: Unit>(c: fmi2Component, state: *mut fmi2FMUstate
 }
 
 /// fmi2SerializedFMUstateSize.
-pub unsafe fn serialized_fmu_state_size<U: Unit>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<U: Unit>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     with::<U>(c, "fmi2SerializedFMUstateSize", |inst| {
         if let Err(s) = inst.enter_state_call("fmi2SerializedFMUstateSize") {
             return s;
@@ -271,7 +301,12 @@ pub unsafe fn serialized_fmu_state_size<U: Unit>(c: fmi2Component, state: fmi2FM
 }
 
 /// fmi2SerializeFMUstate.
-pub unsafe fn serialize_fmu_state<U: Unit>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<U: Unit>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     with::<U>(c, "fmi2SerializeFMUstate", |inst| {
         if let Err(s) = inst.enter_state_call("fmi2SerializeFMUstate") {
             return s;
@@ -281,7 +316,10 @@ pub unsafe fn serialize_fmu_state<U: Unit>(c: fmi2Component, state: fmi2FMUstate
         };
         let data = serialize_state(saved);
         if data.len() > size || bytes.is_null() {
-            return inst.unsupported("fmi2SerializeFMUstate", &format!("buffer of {size} bytes is NULL or smaller than the {} bytes needed", data.len()));
+            return inst.unsupported(
+                "fmi2SerializeFMUstate",
+                &format!("buffer of {size} bytes is NULL or smaller than the {} bytes needed", data.len()),
+            );
         }
         std::ptr::copy_nonoverlapping(data.as_ptr(), bytes as *mut u8, data.len());
         fmi2Status::fmi2OK
@@ -289,7 +327,12 @@ pub unsafe fn serialize_fmu_state<U: Unit>(c: fmi2Component, state: fmi2FMUstate
 }
 
 /// fmi2DeSerializeFMUstate.
-pub unsafe fn deserialize_fmu_state<U: Unit>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn deserialize_fmu_state<U: Unit>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     with::<U>(c, "fmi2DeSerializeFMUstate", |inst| {
         if let Err(s) = inst.enter_state_call("fmi2DeSerializeFMUstate") {
             return s;
@@ -330,7 +373,9 @@ pub unsafe fn set_real_input_derivatives<U: Unit>(
 
 /// fmi2GetRealOutputDerivatives: not provided (maxOutputDerivativeOrder=0).
 pub unsafe fn get_real_output_derivatives<U: Unit>(c: fmi2Component) -> fmi2Status {
-    with::<U>(c, "fmi2GetRealOutputDerivatives", |inst| inst.unsupported("fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0"))
+    with::<U>(c, "fmi2GetRealOutputDerivatives", |inst| {
+        inst.unsupported("fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0")
+    })
 }
 
 /// fmi2DoStep.
@@ -340,12 +385,16 @@ pub unsafe fn do_step<U: Unit>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_s
 
 /// fmi2CancelStep: only meaningful in stepInProgress, which a synchronous unit never enters.
 pub unsafe fn cancel_step<U: Unit>(c: fmi2Component) -> fmi2Status {
-    with::<U>(c, "fmi2CancelStep", |inst| inst.unsupported("fmi2CancelStep", "DoStep is synchronous; no step is ever in progress"))
+    with::<U>(c, "fmi2CancelStep", |inst| {
+        inst.unsupported("fmi2CancelStep", "DoStep is synchronous; no step is ever in progress")
+    })
 }
 
 /// fmi2GetStatus: no asynchronous step exists.
 pub unsafe fn get_status<U: Unit>(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
-    with::<U>(c, "fmi2GetStatus", |inst| inst.unsupported("fmi2GetStatus", "DoStep is synchronous; it never returns fmi2Pending"))
+    with::<U>(c, "fmi2GetStatus", |inst| {
+        inst.unsupported("fmi2GetStatus", "DoStep is synchronous; it never returns fmi2Pending")
+    })
 }
 
 /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
@@ -365,12 +414,22 @@ pub unsafe fn get_real_status<U: Unit>(c: fmi2Component, kind: fmi2StatusKind, v
 }
 
 /// fmi2GetIntegerStatus: none defined by the standard.
-pub unsafe fn get_integer_status<U: Unit>(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
-    with::<U>(c, "fmi2GetIntegerStatus", |inst| inst.unsupported("fmi2GetIntegerStatus", "the standard defines no integer status"))
+pub unsafe fn get_integer_status<U: Unit>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    with::<U>(c, "fmi2GetIntegerStatus", |inst| {
+        inst.unsupported("fmi2GetIntegerStatus", "the standard defines no integer status")
+    })
 }
 
 /// fmi2GetBooleanStatus(fmi2Terminated).
-pub unsafe fn get_boolean_status<U: Unit>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<U: Unit>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     with::<U>(c, "fmi2GetBooleanStatus", |inst| {
         if value.is_null() {
             return null_arg(inst, "fmi2GetBooleanStatus", "value");
@@ -386,8 +445,14 @@ pub unsafe fn get_boolean_status<U: Unit>(c: fmi2Component, kind: fmi2StatusKind
 }
 
 /// fmi2GetStringStatus: pending status is never set.
-pub unsafe fn get_string_status<U: Unit>(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
-    with::<U>(c, "fmi2GetStringStatus", |inst| inst.unsupported("fmi2GetStringStatus", "DoStep is synchronous; there is no pending status"))
+pub unsafe fn get_string_status<U: Unit>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    with::<U>(c, "fmi2GetStringStatus", |inst| {
+        inst.unsupported("fmi2GetStringStatus", "DoStep is synchronous; there is no pending status")
+    })
 }
 
 /// Writes this unit's modelDescription.xml for the given resources directory into `buffer`
@@ -410,5 +475,9 @@ pub unsafe fn model_description<U: Unit>(resources_dir: *const c_char, buffer: *
         *buffer.add(text.len()) = 0;
     }
     let n = text.len() as i64;
-    if ok { n } else { -n.max(1) }
+    if ok {
+        n
+    } else {
+        -n.max(1)
+    }
 }

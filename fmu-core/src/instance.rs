@@ -29,14 +29,13 @@ pub struct Logger {
 
 impl Logger {
     /// A logger that forwards to `callback` (may be `None`: messages are then only kept).
-    pub fn new(callback: fmi2CallbackLogger, env: fmi2ComponentEnvironment, instance_name: &str, logging_on: bool) -> Self {
-        Self {
-            callback,
-            env,
-            name: c_string(instance_name),
-            logging_on,
-            last_problem: None,
-        }
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Self { callback, env, name: c_string(instance_name), logging_on, last_problem: None }
     }
 
     /// Sends a message; errors and warnings always, others only with debug logging on.
@@ -115,11 +114,20 @@ impl<U: Unit> Instance<U> {
     ) -> Option<Box<Self>> {
         let info = U::info();
         if !fmu_type_is_cs {
-            logger.log(fmi2Status::fmi2Error, &format!("fmi2Instantiate: {} is a co-simulation FMU; model exchange is not provided", info.model_identifier));
+            logger.log(
+                fmi2Status::fmi2Error,
+                &format!(
+                    "fmi2Instantiate: {} is a co-simulation FMU; model exchange is not provided",
+                    info.model_identifier
+                ),
+            );
             return None;
         }
         let Some(location) = resource_location else {
-            logger.log(fmi2Status::fmi2Error, "fmi2Instantiate: fmuResourceLocation is NULL; this unit reads its configuration from resources/");
+            logger.log(
+                fmi2Status::fmi2Error,
+                "fmi2Instantiate: fmuResourceLocation is NULL; this unit reads its configuration from resources/",
+            );
             return None;
         };
         let resources = match crate::resource::resource_dir(location) {
@@ -132,7 +140,14 @@ impl<U: Unit> Instance<U> {
         let unit = match U::load(&resources) {
             Ok(u) => u,
             Err(e) => {
-                logger.log(fmi2Status::fmi2Error, &format!("fmi2Instantiate: cannot load {} from {}: {e}", info.model_identifier, resources.display()));
+                logger.log(
+                    fmi2Status::fmi2Error,
+                    &format!(
+                        "fmi2Instantiate: cannot load {} from {}: {e}",
+                        info.model_identifier,
+                        resources.display()
+                    ),
+                );
                 return None;
             }
         };
@@ -140,7 +155,10 @@ impl<U: Unit> Instance<U> {
         if own_guid != guid {
             logger.log(
                 fmi2Status::fmi2Error,
-                &format!("fmi2Instantiate: GUID {guid} does not match this unit's {own_guid} for the resources in {}", resources.display()),
+                &format!(
+                    "fmi2Instantiate: GUID {guid} does not match this unit's {own_guid} for the resources in {}",
+                    resources.display()
+                ),
             );
             return None;
         }
@@ -234,7 +252,9 @@ impl<U: Unit> Instance<U> {
         }
         if let Some(stop) = stop {
             if !stop.is_finite() || stop < start {
-                return self.fail(&format!("fmi2SetupExperiment: stopTime {stop} is not a finite time at or after startTime {start}"));
+                return self.fail(&format!(
+                    "fmi2SetupExperiment: stopTime {stop} is not a finite time at or after startTime {start}"
+                ));
             }
         }
         self.start_time = start;
@@ -294,7 +314,9 @@ impl<U: Unit> Instance<U> {
                 self.stop_time = None;
                 fmi2Status::fmi2OK
             }
-            Err(e) => self.fail(&format!("fmi2Reset: cannot reload the resources in {}: {e}", self.resources.display())),
+            Err(e) => {
+                self.fail(&format!("fmi2Reset: cannot reload the resources in {}: {e}", self.resources.display()))
+            }
         }
     }
 
@@ -339,7 +361,8 @@ impl<U: Unit> Instance<U> {
     }
 
     fn check_settable(&self, vr: u32, value: f64) -> Result<(), String> {
-        let var = self.unit.variables().by_vr(vr).ok_or_else(|| format!("no Real variable has value reference {vr}"))?;
+        let var =
+            self.unit.variables().by_vr(vr).ok_or_else(|| format!("no Real variable has value reference {vr}"))?;
         let ok = match (self.state, var.causality, var.variability) {
             (_, Causality::Input, _) => true,
             (State::Instantiated | State::InitializationMode, Causality::Parameter, _) => true,
@@ -364,7 +387,9 @@ impl<U: Unit> Instance<U> {
             return s;
         }
         if !U::info().can_interpolate_inputs {
-            return self.fail("fmi2SetRealInputDerivatives: this unit does not interpolate inputs (canInterpolateInputs=false)");
+            return self.fail(
+                "fmi2SetRealInputDerivatives: this unit does not interpolate inputs (canInterpolateInputs=false)",
+            );
         }
         for ((vr, order), value) in vrs.iter().zip(orders).zip(values) {
             let Some(var) = self.unit.variables().by_vr(*vr) else {
@@ -375,7 +400,10 @@ impl<U: Unit> Instance<U> {
                 return self.fail(&m);
             }
             if *order < 1 || !value.is_finite() {
-                let m = format!("fmi2SetRealInputDerivatives: variable '{}': order {order} must be >= 1 and value {value} finite", var.name);
+                let m = format!(
+                    "fmi2SetRealInputDerivatives: variable '{}': order {order} must be >= 1 and value {value} finite",
+                    var.name
+                );
                 return self.fail(&m);
             }
         }

@@ -330,10 +330,7 @@ impl ModelDescription {
             .iter()
             .map(|name| {
                 let d = unit_def(name).unwrap_or_else(|| panic!("unit '{name}' is not in fmu_core::units::UNITS"));
-                Unit {
-                    name: (*name).to_owned(),
-                    base_unit: Some(BaseUnit { kg: d.kg, m: d.m, s: d.s, rad: d.rad }),
-                }
+                Unit { name: (*name).to_owned(), base_unit: Some(BaseUnit { kg: d.kg, m: d.m, s: d.s, rad: d.rad }) }
             })
             .collect::<Vec<_>>();
         let variables = table
@@ -345,7 +342,13 @@ impl ModelDescription {
                 causality: Some(v.causality.as_str().to_owned()),
                 variability: Some(v.variability.as_str().to_owned()),
                 initial: v.initial.map(|i| i.as_str().to_owned()),
-                real: Some(RealType { unit: v.unit.map(str::to_owned), start: v.start, min: v.min, max: v.max, derivative: None }),
+                real: Some(RealType {
+                    unit: v.unit.map(str::to_owned),
+                    start: v.start,
+                    min: v.min,
+                    max: v.max,
+                    derivative: None,
+                }),
                 ..Default::default()
             })
             .collect();
@@ -438,22 +441,29 @@ impl ModelDescription {
             return Err(MdError::Rule("guid is empty".into()));
         }
         let mut names = std::collections::BTreeSet::new();
-        let units: std::collections::BTreeSet<&str> = self
-            .unit_definitions
-            .iter()
-            .flat_map(|u| u.units.iter().map(|u| u.name.as_str()))
-            .collect();
+        let units: std::collections::BTreeSet<&str> =
+            self.unit_definitions.iter().flat_map(|u| u.units.iter().map(|u| u.name.as_str())).collect();
         for (k, v) in self.model_variables.variables.iter().enumerate() {
             let at = format!("ScalarVariable {} ('{}')", k + 1, v.name);
             if !names.insert(v.name.as_str()) {
                 return Err(MdError::Rule(format!("{at}: the name is used twice")));
             }
-            let types = [v.real.is_some(), v.integer.is_some(), v.boolean.is_some(), v.string.is_some(), v.enumeration.is_some()];
+            let types = [
+                v.real.is_some(),
+                v.integer.is_some(),
+                v.boolean.is_some(),
+                v.string.is_some(),
+                v.enumeration.is_some(),
+            ];
             if types.iter().filter(|t| **t).count() != 1 {
-                return Err(MdError::Rule(format!("{at}: needs exactly one of Real, Integer, Boolean, String, Enumeration")));
+                return Err(MdError::Rule(format!(
+                    "{at}: needs exactly one of Real, Integer, Boolean, String, Enumeration"
+                )));
             }
             if let Some(c) = &v.causality {
-                if !["parameter", "calculatedParameter", "input", "output", "local", "independent"].contains(&c.as_str()) {
+                if !["parameter", "calculatedParameter", "input", "output", "local", "independent"]
+                    .contains(&c.as_str())
+                {
                     return Err(MdError::Rule(format!("{at}: unknown causality '{c}'")));
                 }
             }
@@ -473,7 +483,10 @@ impl ModelDescription {
         for list in structure.into_iter().flatten() {
             for u in &list.unknowns {
                 if u.index == 0 || u.index > n {
-                    return Err(MdError::Rule(format!("ModelStructure refers to index {} but there are {n} variables", u.index)));
+                    return Err(MdError::Rule(format!(
+                        "ModelStructure refers to index {} but there are {n} variables",
+                        u.index
+                    )));
                 }
             }
         }
@@ -488,7 +501,9 @@ impl ModelDescription {
             .map(|(k, _)| k as u32 + 1)
             .collect();
         if listed != outputs {
-            return Err(MdError::Rule("ModelStructure/Outputs does not list exactly the variables with causality=output".into()));
+            return Err(MdError::Rule(
+                "ModelStructure/Outputs does not list exactly the variables with causality=output".into(),
+            ));
         }
         Ok(())
     }

@@ -11,13 +11,17 @@ pub fn resource_dir(uri: &str) -> Result<PathBuf, String> {
     } else if let Some(r) = uri.strip_prefix("file:///") {
         format!("/{r}")
     } else if let Some(r) = uri.strip_prefix("file://") {
-        return Err(format!("fmuResourceLocation '{uri}' names a remote host ('{}'); only local file URIs are supported", r.split('/').next().unwrap_or("")));
+        return Err(format!(
+            "fmuResourceLocation '{uri}' names a remote host ('{}'); only local file URIs are supported",
+            r.split('/').next().unwrap_or("")
+        ));
     } else if let Some(r) = uri.strip_prefix("file:/") {
         format!("/{r}")
     } else {
         return Err(format!("fmuResourceLocation '{uri}' is not a file URI (expected file:///absolute/path)"));
     };
-    let decoded = percent_decode(&rest).ok_or_else(|| format!("fmuResourceLocation '{uri}' has a malformed percent escape"))?;
+    let decoded =
+        percent_decode(&rest).ok_or_else(|| format!("fmuResourceLocation '{uri}' has a malformed percent escape"))?;
     Ok(PathBuf::from(decoded))
 }
 

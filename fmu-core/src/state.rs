@@ -127,9 +127,22 @@ mod tests {
     fn every_call_has_an_entry() {
         use Call::*;
         for c in [
-            SetDebugLogging, FreeInstance, SetupExperiment, EnterInitializationMode, ExitInitializationMode, Terminate, Reset,
-            GetValues, SetValues, FmuState, GetDirectionalDerivative, SetRealInputDerivatives, GetRealOutputDerivatives, DoStep,
-            CancelStep, GetStatus,
+            SetDebugLogging,
+            FreeInstance,
+            SetupExperiment,
+            EnterInitializationMode,
+            ExitInitializationMode,
+            Terminate,
+            Reset,
+            GetValues,
+            SetValues,
+            FmuState,
+            GetDirectionalDerivative,
+            SetRealInputDerivatives,
+            GetRealOutputDerivatives,
+            DoStep,
+            CancelStep,
+            GetStatus,
         ] {
             assert!(TABLE.iter().any(|(t, _)| *t == c), "{c:?}");
         }

@@ -86,7 +86,8 @@ pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(nobj: usize, s
 /// free-like deallocator provided by the master.
 pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(obj: *mut c_void)>;
 /// Notification that an asynchronous step finished.
-pub type fmi2StepFinished = Option<unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status)>;
+pub type fmi2StepFinished =
+    Option<unsafe extern "C" fn(componentEnvironment: fmi2ComponentEnvironment, status: fmi2Status)>;
 
 /// Callback functions handed over at fmi2Instantiate.
 #[repr(C)]

@@ -151,7 +151,12 @@ impl Variable {
     }
 
     /// A fixed parameter (set before initialization) with its default value.
-    pub fn parameter(name: impl Into<String>, start: f64, unit: Option<UnitName>, description: impl Into<String>) -> Self {
+    pub fn parameter(
+        name: impl Into<String>,
+        start: f64,
+        unit: Option<UnitName>,
+        description: impl Into<String>,
+    ) -> Self {
         Self {
             name: name.into(),
             vr: 0,
@@ -188,12 +193,18 @@ impl Variable {
         }
         if let Some(min) = self.min {
             if value < min {
-                return Err(format!("variable '{}' (vr {}): value {value} is below its minimum {min}", self.name, self.vr));
+                return Err(format!(
+                    "variable '{}' (vr {}): value {value} is below its minimum {min}",
+                    self.name, self.vr
+                ));
             }
         }
         if let Some(max) = self.max {
             if value > max {
-                return Err(format!("variable '{}' (vr {}): value {value} is above its maximum {max}", self.name, self.vr));
+                return Err(format!(
+                    "variable '{}' (vr {}): value {value} is above its maximum {max}",
+                    self.name, self.vr
+                ));
             }
         }
         Ok(())
@@ -287,8 +298,12 @@ fn check_combination(v: &Variable) -> Result<(), String> {
             }
         }
         C::Output | C::Local | C::CalculatedParameter => match v.initial {
-            Some(Initial::Calculated) if v.start.is_some() => return Err("a calculated variable must not have a start value".into()),
-            Some(Initial::Exact | Initial::Approx) if v.start.is_none() => return Err("initial exact/approx needs a start value".into()),
+            Some(Initial::Calculated) if v.start.is_some() => {
+                return Err("a calculated variable must not have a start value".into())
+            }
+            Some(Initial::Exact | Initial::Approx) if v.start.is_none() => {
+                return Err("initial exact/approx needs a start value".into())
+            }
             None => return Err("initial must be given".into()),
             _ => {}
         },
@@ -315,11 +330,7 @@ mod tests {
 
     #[test]
     fn value_references_follow_order_and_names_are_unique() {
-        let t = VariableTable::new(vec![
-            Variable::input("a", 0.0, None, ""),
-            Variable::output("b", None, ""),
-        ])
-        .unwrap();
+        let t = VariableTable::new(vec![Variable::input("a", 0.0, None, ""), Variable::output("b", None, "")]).unwrap();
         assert_eq!(t.by_name("b").unwrap().vr, 2);
         assert_eq!(t.by_vr(1).unwrap().name, "a");
         assert!(t.by_vr(0).is_none());

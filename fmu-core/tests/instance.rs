@@ -97,10 +97,21 @@ struct Fmu {
 impl Fmu {
     fn new() -> Self {
         let dir = std::env::temp_dir();
-        let guid = CString::new(ModelDescription::generate(&U::info(), U::load(&dir).unwrap().variables()).guid).unwrap();
+        let guid =
+            CString::new(ModelDescription::generate(&U::info(), U::load(&dir).unwrap().variables()).guid).unwrap();
         let uri = CString::new(fmu_core::resource::resource_uri(&dir)).unwrap();
         let name = c"pm";
-        let c = unsafe { abi::instantiate::<U>(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), uri.as_ptr(), std::ptr::null(), 0, 0) };
+        let c = unsafe {
+            abi::instantiate::<U>(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                uri.as_ptr(),
+                std::ptr::null(),
+                0,
+                0,
+            )
+        };
         assert!(!c.is_null());
         Self { c }
     }
@@ -266,7 +277,12 @@ fn a_serialized_state_continues_bit_identically() {
     // Corrupt bytes are refused with a reason.
     let c = Fmu::new();
     let mut t: fmi2FMUstate = std::ptr::null_mut();
-    unsafe { assert_eq!(abi::deserialize_fmu_state::<U>(c.c, b"garbage".as_ptr() as *const fmi2Byte, 7, &mut t), fmi2Status::fmi2Error) };
+    unsafe {
+        assert_eq!(
+            abi::deserialize_fmu_state::<U>(c.c, b"garbage".as_ptr() as *const fmi2Byte, 7, &mut t),
+            fmi2Status::fmi2Error
+        )
+    };
     assert!(c.last().contains("bad header"));
 }
 
@@ -276,10 +292,46 @@ fn instantiate_refuses_wrong_guid_type_and_location() {
     let uri = CString::new(fmu_core::resource::resource_uri(&dir)).unwrap();
     let good = CString::new(ModelDescription::generate(&U::info(), U::load(&dir).unwrap().variables()).guid).unwrap();
     unsafe {
-        assert!(abi::instantiate::<U>(c"x".as_ptr(), FMI2_CO_SIMULATION, c"{bad}".as_ptr(), uri.as_ptr(), std::ptr::null(), 0, 0).is_null());
-        assert!(abi::instantiate::<U>(c"x".as_ptr(), FMI2_MODEL_EXCHANGE, good.as_ptr(), uri.as_ptr(), std::ptr::null(), 0, 0).is_null());
-        assert!(abi::instantiate::<U>(c"x".as_ptr(), FMI2_CO_SIMULATION, good.as_ptr(), c"file:///no/such/dir".as_ptr(), std::ptr::null(), 0, 0).is_null());
-        assert!(abi::instantiate::<U>(std::ptr::null(), FMI2_CO_SIMULATION, good.as_ptr(), uri.as_ptr(), std::ptr::null(), 0, 0).is_null());
+        assert!(abi::instantiate::<U>(
+            c"x".as_ptr(),
+            FMI2_CO_SIMULATION,
+            c"{bad}".as_ptr(),
+            uri.as_ptr(),
+            std::ptr::null(),
+            0,
+            0
+        )
+        .is_null());
+        assert!(abi::instantiate::<U>(
+            c"x".as_ptr(),
+            FMI2_MODEL_EXCHANGE,
+            good.as_ptr(),
+            uri.as_ptr(),
+            std::ptr::null(),
+            0,
+            0
+        )
+        .is_null());
+        assert!(abi::instantiate::<U>(
+            c"x".as_ptr(),
+            FMI2_CO_SIMULATION,
+            good.as_ptr(),
+            c"file:///no/such/dir".as_ptr(),
+            std::ptr::null(),
+            0,
+            0
+        )
+        .is_null());
+        assert!(abi::instantiate::<U>(
+            std::ptr::null(),
+            FMI2_CO_SIMULATION,
+            good.as_ptr(),
+            uri.as_ptr(),
+            std::ptr::null(),
+            0,
+            0
+        )
+        .is_null());
         // NULL component pointers are refused without a crash.
         assert_eq!(abi::do_step::<U>(std::ptr::null_mut(), 0.0, 0.1, 0), fmi2Status::fmi2Error);
     }

@@ -146,9 +146,13 @@ impl BedSpec {
             s.validate("bed.spread")?;
         }
         match (self.count, self.fill_height) {
-            (Some(_), Some(_)) => return Err(DemError::config("bed.count", "give either bed.count or bed.fill_height, not both")),
+            (Some(_), Some(_)) => {
+                return Err(DemError::config("bed.count", "give either bed.count or bed.fill_height, not both"))
+            }
             (None, None) => return Err(DemError::config("bed.count", "give bed.count or bed.fill_height")),
-            (Some(c), None) if c > u32::MAX as u64 / 2 => return Err(DemError::param("bed.count", c as f64, "too many particles")),
+            (Some(c), None) if c > u32::MAX as u64 / 2 => {
+                return Err(DemError::param("bed.count", c as f64, "too many particles"))
+            }
             (None, Some(h)) if !(h.is_finite() && h >= 0.0) => {
                 return Err(DemError::param("bed.fill_height", h, "must be finite and >= 0 m"))
             }
@@ -203,7 +207,12 @@ pub struct BedReport {
 
 /// Place the bed of `spec` in the container `interior`; `z_limit` [m] is the highest allowed
 /// sphere top (the removal domain). Errors name the bed field at fault.
-pub fn generate(spec: &BedSpec, interior: &Aabb, z_limit: f64, material: MaterialId) -> Result<(Vec<ParticleSpec>, BedReport), DemError> {
+pub fn generate(
+    spec: &BedSpec,
+    interior: &Aabb,
+    z_limit: f64,
+    material: MaterialId,
+) -> Result<(Vec<ParticleSpec>, BedReport), DemError> {
     spec.validate()?;
     let lx = interior.max[0] - interior.min[0];
     let ly = interior.max[1] - interior.min[1];
@@ -262,7 +271,10 @@ pub fn generate(spec: &BedSpec, interior: &Aabb, z_limit: f64, material: Materia
             ParticleSpec::at_rest(pos, r, material)
         })
         .collect();
-    Ok((specs, BedReport { count: n, radius_min: if n > 0 { rmin } else { 0.0 }, radius_max: rmax, spacing: s, layers, top }))
+    Ok((
+        specs,
+        BedReport { count: n, radius_min: if n > 0 { rmin } else { 0.0 }, radius_max: rmax, spacing: s, layers, top },
+    ))
 }
 
 /// Result of [`World::settle`].
@@ -317,7 +329,8 @@ impl World {
         let g = self.config.gravity.norm();
         let p = &self.particles;
         let zmax = p.pos.iter().map(|x| x.z).fold(f64::NEG_INFINITY, f64::max);
-        let zfloor = self.container.map_or_else(|| p.pos.iter().map(|x| x.z).fold(f64::INFINITY, f64::min), |c| c.min[2]);
+        let zfloor =
+            self.container.map_or_else(|| p.pos.iter().map(|x| x.z).fold(f64::INFINITY, f64::min), |c| c.min[2]);
         let t_fall = if g > 0.0 && zmax > zfloor { (2.0 * (zmax - zfloor) / g).sqrt() } else { 0.0 };
         let steps0 = self.steps;
         let mut elapsed = 0.0;
@@ -385,7 +398,9 @@ mod tests {
         let (ps2, _) = generate(&spec, &b, 1.0, MaterialId(0)).unwrap();
         assert_eq!(ps, ps2);
         // Too high for the domain.
-        let e = generate(&BedSpec { count: Some(100_000), ..spec.clone() }, &b, 1.0, MaterialId(0)).unwrap_err().to_string();
+        let e = generate(&BedSpec { count: Some(100_000), ..spec.clone() }, &b, 1.0, MaterialId(0))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("bed.count"), "{e}");
     }
 }

@@ -29,11 +29,23 @@ use crate::world::World;
 /// File in `resources/` holding the scenario.
 pub const SCENARIO_FILE: &str = "scenario.toml";
 
-const INPUT_NAMES: [&str; 13] =
-    ["pos.x", "pos.y", "pos.z", "quat.w", "quat.x", "quat.y", "quat.z", "vel.x", "vel.y", "vel.z", "omega.x", "omega.y", "omega.z"];
+const INPUT_NAMES: [&str; 13] = [
+    "pos.x", "pos.y", "pos.z", "quat.w", "quat.x", "quat.y", "quat.z", "vel.x", "vel.y", "vel.z", "omega.x", "omega.y",
+    "omega.z",
+];
 const OUTPUT_NAMES: [&str; 12] = [
-    "force.x", "force.y", "force.z", "torque.x", "torque.y", "torque.z", "force_inst.x", "force_inst.y", "force_inst.z",
-    "torque_inst.x", "torque_inst.y", "torque_inst.z",
+    "force.x",
+    "force.y",
+    "force.z",
+    "torque.x",
+    "torque.y",
+    "torque.z",
+    "force_inst.x",
+    "force_inst.y",
+    "force_inst.z",
+    "torque_inst.x",
+    "torque_inst.y",
+    "torque_inst.z",
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -50,7 +62,11 @@ const MEASURES: [(&str, Option<UnitName>, &str); 5] = [
     ("dem.particle_count", None, "Number of particles in the domain"),
     ("dem.max_speed", Some("m/s"), "Largest particle speed"),
     ("dem.removed_count", None, "Particles removed for leaving the domain"),
-    ("bed.surface_z", Some("m"), "Bed surface height over the container (mean of column tops; the floor height without particles)"),
+    (
+        "bed.surface_z",
+        Some("m"),
+        "Bed surface height over the container (mean of column tops; the floor height without particles)",
+    ),
 ];
 
 /// Saved state of the unit.
@@ -105,7 +121,8 @@ impl DemUnit {
             // FMI 2.0 bounds are inclusive; an exclusive bound (E > 0, ν < 0.5) is declared as
             // the bound itself and `Scenario::set_param` refuses the bound value, naming it.
             vars.push(
-                Variable::parameter(p.name.clone(), p.value, unit, format!("{} [{}]", p.description, p.unit)).range(p.min, p.max),
+                Variable::parameter(p.name.clone(), p.value, unit, format!("{} [{}]", p.description, p.unit))
+                    .range(p.min, p.max),
             );
             slots.push(Slot::Param(k));
         }
@@ -124,7 +141,12 @@ impl DemUnit {
                     7..=9 => "Linear velocity, world frame, held over the step",
                     _ => "Angular velocity, world frame, held over the step",
                 };
-                vars.push(Variable::input(format!("{}.{n}", t.name), start[k], unit, format!("Tool {}: {what}", t.name)));
+                vars.push(Variable::input(
+                    format!("{}.{n}", t.name),
+                    start[k],
+                    unit,
+                    format!("Tool {}: {what}", t.name),
+                ));
                 slots.push(Slot::Input { tool: ti, k });
             }
         }
@@ -202,10 +224,16 @@ impl Unit for DemUnit {
         UnitInfo {
             model_name: "fmu-dem soil DEM".into(),
             model_identifier: "fmu_dem".into(),
-            description: "Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step".into(),
+            description:
+                "Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step".into(),
             can_handle_variable_step: true,
             can_interpolate_inputs: false,
-            default_experiment: Some(DefaultExperiment { start_time: Some(0.0), stop_time: Some(1.0), tolerance: None, step_size: Some(1e-3) }),
+            default_experiment: Some(DefaultExperiment {
+                start_time: Some(0.0),
+                stop_time: Some(1.0),
+                tolerance: None,
+                step_size: Some(1e-3),
+            }),
         }
     }
 
@@ -223,7 +251,10 @@ impl Unit for DemUnit {
         match self.slot(vr)? {
             Slot::Param(k) => {
                 if self.world.is_some() {
-                    return Err(UnitError::Error(format!("parameter `{}` is fixed after initialization", self.param_names[k])));
+                    return Err(UnitError::Error(format!(
+                        "parameter `{}` is fixed after initialization",
+                        self.param_names[k]
+                    )));
                 }
                 self.scenario.set_param(&self.param_names[k], value).map_err(UnitError::error)
             }
@@ -231,7 +262,9 @@ impl Unit for DemUnit {
                 self.inputs[tool][k] = value;
                 Ok(())
             }
-            Slot::Output { .. } | Slot::Measure(_) => Err(UnitError::Error(format!("value reference {vr} is an output"))),
+            Slot::Output { .. } | Slot::Measure(_) => {
+                Err(UnitError::Error(format!("value reference {vr} is an output")))
+            }
         }
     }
 
@@ -277,8 +310,14 @@ impl Unit for DemUnit {
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), UnitError> {
         let w = self.world.as_mut().ok_or_else(|| UnitError::Error("do_step before initialization".into()))?;
         for (k, i) in self.inputs.iter().enumerate() {
-            w.set_tool_motion(k, [i[0], i[1], i[2]], [i[3], i[4], i[5], i[6]], [i[7], i[8], i[9]], [i[10], i[11], i[12]])
-                .map_err(unit_err)?;
+            w.set_tool_motion(
+                k,
+                [i[0], i[1], i[2]],
+                [i[3], i[4], i[5], i[6]],
+                [i[7], i[8], i[9]],
+                [i[10], i[11], i[12]],
+            )
+            .map_err(unit_err)?;
         }
         w.advance(h).map_err(unit_err)?;
         self.update_measures();
@@ -296,7 +335,8 @@ impl Unit for DemUnit {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), UnitError> {
-        let s: DemState = postcard::from_bytes(bytes).map_err(|e| UnitError::Error(format!("DEM state is corrupt: {e}")))?;
+        let s: DemState =
+            postcard::from_bytes(bytes).map_err(|e| UnitError::Error(format!("DEM state is corrupt: {e}")))?;
         let scenario = Scenario::from_toml_str(&s.scenario_toml).map_err(UnitError::error)?;
         if s.inputs.len() != scenario.tools.len() || scenario.tools.len() != self.scenario.tools.len() {
             return Err(UnitError::Error("DEM state has a different tool list than this instance".into()));

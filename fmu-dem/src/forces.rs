@@ -11,9 +11,9 @@
 
 use rayon::prelude::*;
 
+use crate::contact::composed::RollingCoeffs;
 use crate::contact::rolling_cdt::rolling_torque_cdt;
 use crate::contact::rolling_epsd::{rolling_torque_epsd, EpsdInput};
-use crate::contact::composed::RollingCoeffs;
 use crate::contact::{composed_force, contact_sphere_sphere, ContactKinematics, HertzMindlin};
 use crate::history::ContactHistory;
 use crate::material::MaterialTable;
@@ -63,12 +63,8 @@ pub(crate) struct ContactCtx<'a> {
 /// Evaluate all particle pairs.
 pub(crate) fn pair_forces(ctx: &ContactCtx<'_>, pairs: &[[u32; 2]], spring: &mut [Vec3], out: &mut [PairOut]) {
     let p = ctx.particles;
-    pairs
-        .par_iter()
-        .zip(spring.par_iter_mut())
-        .zip(out.par_iter_mut())
-        .with_min_len(MIN_LEN)
-        .for_each(|((&[i, j], s), o)| {
+    pairs.par_iter().zip(spring.par_iter_mut()).zip(out.par_iter_mut()).with_min_len(MIN_LEN).for_each(
+        |((&[i, j], s), o)| {
             let (i, j) = (i as usize, j as usize);
             let (ri, rj) = (p.radius[i], p.radius[j]);
             let Some(g) = contact_sphere_sphere(&p.pos[i], ri, &p.pos[j], rj) else {
@@ -97,7 +93,8 @@ pub(crate) fn pair_forces(ctx: &ContactCtx<'_>, pairs: &[[u32; 2]], spring: &mut
                 tj += ctx.model.rolling_torque(c, f.normal_force, lj.norm(), &p.omega[j]);
             }
             *o = PairOut { force: f.force, torque_i: ti, torque_j: tj, touching: true };
-        });
+        },
+    );
 }
 
 /// Evaluate all particle–body candidates (walls are bodies 0..walls.len(), then tools).
@@ -111,12 +108,8 @@ pub(crate) fn body_forces(
 ) {
     let p = ctx.particles;
     let nw = walls.len();
-    bodies
-        .par_iter()
-        .zip(spring.par_iter_mut())
-        .zip(out.par_iter_mut())
-        .with_min_len(MIN_LEN)
-        .for_each(|((&(i, b), s), o)| {
+    bodies.par_iter().zip(spring.par_iter_mut()).zip(out.par_iter_mut()).with_min_len(MIN_LEN).for_each(
+        |((&(i, b), s), o)| {
             let i = i as usize;
             let b = b as usize;
             let (c, r) = (p.pos[i], p.radius[i]);
@@ -135,7 +128,13 @@ pub(crate) fn body_forces(
             let li = g.point - c;
             let vi = p.vel[i] + p.omega[i].cross(&li);
             let vb = body_vel.map_or(Vec3::zeros(), |t| t.point_velocity(&g.point));
-            let k = ContactKinematics { normal: g.normal, overlap: g.overlap, rel_vel: vi - vb, r_eff: r, m_eff: p.mass[i] };
+            let k = ContactKinematics {
+                normal: g.normal,
+                overlap: g.overlap,
+                rel_vel: vi - vb,
+                r_eff: r,
+                m_eff: p.mass[i],
+            };
             let co = ctx.materials.pair(p.material[i], mat.0);
             let f = ctx.model.force(&k, co, s, ctx.dt);
             let mut torque = li.cross(&f.force);
@@ -149,11 +148,17 @@ pub(crate) fn body_forces(
                 body_torque: (g.point - ref_point).cross(&(-f.force)),
                 touching: true,
             };
-        });
+        },
+    );
 }
 
 /// Composed kernel for all particle pairs (any contact laws); uses the extended history.
-pub(crate) fn pair_forces_composed(ctx: &ContactCtx<'_>, pairs: &[[u32; 2]], hist: &mut ContactHistory, out: &mut [PairOut]) {
+pub(crate) fn pair_forces_composed(
+    ctx: &ContactCtx<'_>,
+    pairs: &[[u32; 2]],
+    hist: &mut ContactHistory,
+    out: &mut [PairOut],
+) {
     let p = ctx.particles;
     let allow_tension = ctx.model.allow_tension;
     debug_assert!(hist.normal.len() == pairs.len() && hist.rolling.len() == pairs.len());
@@ -191,7 +196,13 @@ pub(crate) fn pair_forces_composed(ctx: &ContactCtx<'_>, pairs: &[[u32; 2]], his
             let vj = p.vel[j] + p.omega[j].cross(&lj);
             let (mi, mj) = (p.mass[i], p.mass[j]);
             let r_eff = ri * rj / (ri + rj);
-            let k = ContactKinematics { normal: g.normal, overlap: g.overlap, rel_vel: vi - vj, r_eff, m_eff: mi * mj / (mi + mj) };
+            let k = ContactKinematics {
+                normal: g.normal,
+                overlap: g.overlap,
+                rel_vel: vi - vj,
+                r_eff,
+                m_eff: mi * mj / (mi + mj),
+            };
             let c = &model.coeffs;
             let Some(f) = composed_force(model, allow_tension, &k, s, hn, ctx.dt) else { return reset(s, hn, hr, o) };
             let mut ti = li.cross(&f.force);
@@ -277,7 +288,13 @@ pub(crate) fn body_forces_composed(
             let li = gc.point - c;
             let vi = p.vel[i] + p.omega[i].cross(&li);
             let vb = tool.map_or(Vec3::zeros(), |t| t.point_velocity(&gc.point));
-            let k = ContactKinematics { normal: gc.normal, overlap: gc.overlap, rel_vel: vi - vb, r_eff: r, m_eff: p.mass[i] };
+            let k = ContactKinematics {
+                normal: gc.normal,
+                overlap: gc.overlap,
+                rel_vel: vi - vb,
+                r_eff: r,
+                m_eff: p.mass[i],
+            };
             let co = &model.coeffs;
             let Some(f) = composed_force(model, allow_tension, &k, s, hn, ctx.dt) else { return reset(s, hn, hr, o) };
             let mut torque = li.cross(&f.force);
@@ -304,6 +321,11 @@ pub(crate) fn body_forces_composed(
                     torque += rolling_torque_epsd(hr, &input);
                 }
             }
-            *o = BodyOut { force: f.force, torque, body_torque: (gc.point - ref_point).cross(&(-f.force)), touching: true };
+            *o = BodyOut {
+                force: f.force,
+                torque,
+                body_torque: (gc.point - ref_point).cross(&(-f.force)),
+                touching: true,
+            };
         });
 }

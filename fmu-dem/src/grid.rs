@@ -55,11 +55,7 @@ impl CellGrid {
         let max_cells = (8 * n).max(64);
         let mut cell = min_cell.max(1e-12);
         let dims = loop {
-            let d = [
-                (ext.x / cell) as usize + 1,
-                (ext.y / cell) as usize + 1,
-                (ext.z / cell) as usize + 1,
-            ];
+            let d = [(ext.x / cell) as usize + 1, (ext.y / cell) as usize + 1, (ext.z / cell) as usize + 1];
             if d[0].saturating_mul(d[1]).saturating_mul(d[2]) <= max_cells {
                 break d;
             }

@@ -132,7 +132,8 @@ mod tests {
 
     #[test]
     fn remap_carries_common_keys() {
-        let mut h = ContactHistory { keys: vec![1, 5, 9], spring: vec![Vec3::x(), Vec3::y(), Vec3::z()], ..Default::default() };
+        let mut h =
+            ContactHistory { keys: vec![1, 5, 9], spring: vec![Vec3::x(), Vec3::y(), Vec3::z()], ..Default::default() };
         let mut s = RemapScratch::default();
         h.remap(&[0, 5, 9, 12], &mut s);
         assert_eq!(h.spring, vec![Vec3::zeros(), Vec3::y(), Vec3::z(), Vec3::zeros()]);

@@ -22,6 +22,7 @@ pub mod contact;
 pub mod domain;
 pub mod error;
 #[doc(hidden)]
+#[rustfmt::skip]
 pub mod fmi2_exports;
 pub mod fmu;
 mod forces;
@@ -49,8 +50,8 @@ pub use contact::{CohesionLaw, ContactLaws, EepaParams, HystereticParams, Normal
 pub use domain::Aabb;
 pub use error::DemError;
 pub use material::{InteractionPair, Material, MaterialId, MaterialTable, PairCoeffs};
-pub use particles::{ParticleSpec, Particles};
 pub use moisture::{MoistureRow, MoistureSpec};
+pub use particles::{ParticleSpec, Particles};
 pub use scenario::{PairSpec, ParamInfo, Scenario};
 pub use tool::{BodyLoads, Tool, ToolLoads, ToolShape};
 pub use wall::Wall;

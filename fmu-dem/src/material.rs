@@ -51,8 +51,7 @@ impl Material {
     /// (EDEM "Estimate Simulation Time").
     #[must_use]
     pub fn rayleigh_time(&self, radius: f64) -> f64 {
-        std::f64::consts::PI * radius * (self.density / self.shear_modulus()).sqrt()
-            / (0.1631 * self.poisson + 0.8766)
+        std::f64::consts::PI * radius * (self.density / self.shear_modulus()).sqrt() / (0.1631 * self.poisson + 0.8766)
     }
 }
 
@@ -121,8 +120,7 @@ impl PairCoeffs {
     /// Mix two materials with their interaction.
     #[must_use]
     pub fn mix(a: &Material, b: &Material, pair: &InteractionPair) -> Self {
-        let inv_e = (1.0 - a.poisson * a.poisson) / a.youngs_modulus
-            + (1.0 - b.poisson * b.poisson) / b.youngs_modulus;
+        let inv_e = (1.0 - a.poisson * a.poisson) / a.youngs_modulus + (1.0 - b.poisson * b.poisson) / b.youngs_modulus;
         let inv_g = 2.0 * (2.0 - a.poisson) * (1.0 + a.poisson) / a.youngs_modulus
             + 2.0 * (2.0 - b.poisson) * (1.0 + b.poisson) / b.youngs_modulus;
         Self {
@@ -278,8 +276,8 @@ impl MaterialTable {
         let n = self.materials.len();
         for x in 0..n {
             for y in 0..n {
-                self.coeffs[x * n + y] = self.interactions[x * n + y]
-                    .map(|p| PairCoeffs::mix(&self.materials[x], &self.materials[y], &p));
+                self.coeffs[x * n + y] =
+                    self.interactions[x * n + y].map(|p| PairCoeffs::mix(&self.materials[x], &self.materials[y], &p));
                 self.models[x * n + y] = match (self.interactions[x * n + y], self.coeffs[x * n + y]) {
                     (Some(p), Some(c)) => Some(PairModel::mix(&self.laws[x * n + y], &c, p.restitution)),
                     _ => None,
@@ -356,7 +354,11 @@ mod tests {
         let b = damping_ratio(0.5);
         assert!((b - (0.5f64.ln() / (0.5f64.ln().powi(2) + std::f64::consts::PI.powi(2)).sqrt())).abs() < 1e-15);
         let glass = Material { density: 2800.0, youngs_modulus: 48e9, poisson: 0.2 };
-        let c = PairCoeffs::mix(&glass, &glass, &InteractionPair { restitution: 1.0, friction: 0.35, rolling_friction: 0.0 });
+        let c = PairCoeffs::mix(
+            &glass,
+            &glass,
+            &InteractionPair { restitution: 1.0, friction: 0.35, rolling_friction: 0.0 },
+        );
         assert!((c.e_star - 25e9).abs() / 25e9 < 1e-12);
         let g = glass.shear_modulus();
         assert!((c.g_star - g / (2.0 * (2.0 - 0.2))).abs() / c.g_star < 1e-12);

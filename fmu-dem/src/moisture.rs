@@ -177,12 +177,23 @@ impl MoistureSpec {
                 return Err(DemError::param(f("moisture"), row.moisture, "must be finite (%)"));
             }
             if k > 0 && row.moisture <= self.table[k - 1].moisture {
-                return Err(DemError::param(f("moisture"), row.moisture, "rows must be in strictly ascending moisture"));
+                return Err(DemError::param(
+                    f("moisture"),
+                    row.moisture,
+                    "rows must be in strictly ascending moisture",
+                ));
             }
             for (c, v) in row.values().iter().enumerate() {
                 match (cols[c], v) {
-                    (true, None) => return Err(DemError::config(f(COLUMNS[c]), "missing (the first row gives this column)")),
-                    (false, Some(_)) => return Err(DemError::config(f(COLUMNS[c]), "not in the first row (every row needs the same columns)")),
+                    (true, None) => {
+                        return Err(DemError::config(f(COLUMNS[c]), "missing (the first row gives this column)"))
+                    }
+                    (false, Some(_)) => {
+                        return Err(DemError::config(
+                            f(COLUMNS[c]),
+                            "not in the first row (every row needs the same columns)",
+                        ))
+                    }
                     (true, Some(v)) => {
                         if let Some(why) = column_range(c, *v) {
                             return Err(DemError::param(f(COLUMNS[c]), *v, why));
@@ -194,7 +205,10 @@ impl MoistureSpec {
         }
         for (k, p) in self.pairs.iter().enumerate() {
             if !PAIRS.contains(&p.as_str()) {
-                return Err(DemError::config(format!("soil_moisture.pairs[{k}]"), format!("`{p}` is not one of {PAIRS:?}")));
+                return Err(DemError::config(
+                    format!("soil_moisture.pairs[{k}]"),
+                    format!("`{p}` is not one of {PAIRS:?}"),
+                ));
             }
         }
         Ok(())
@@ -205,7 +219,11 @@ impl MoistureSpec {
     pub fn interpolate(&self, m: f64) -> Result<MoistureRow, DemError> {
         let (lo, hi) = self.range();
         if !(m >= lo && m <= hi) {
-            return Err(DemError::param("soil.moisture", m, format!("outside the [soil_moisture] table range [{lo}, {hi}] %")));
+            return Err(DemError::param(
+                "soil.moisture",
+                m,
+                format!("outside the [soil_moisture] table range [{lo}, {hi}] %"),
+            ));
         }
         let k = self.table.iter().rposition(|r| r.moisture <= m).unwrap_or(0);
         let a = &self.table[k];

@@ -121,10 +121,7 @@ impl NeighbourList {
         if 2.0 * self.max_disp >= self.skin {
             return true;
         }
-        tools
-            .iter()
-            .zip(&self.ref_tool)
-            .any(|(t, (rp, rq))| self.max_disp + t.displacement_bound(rp, rq) >= self.skin)
+        tools.iter().zip(&self.ref_tool).any(|(t, (rp, rq))| self.max_disp + t.displacement_bound(rp, rq) >= self.skin)
     }
 
     /// Rebuild candidates from the current positions and carry the history over by key.

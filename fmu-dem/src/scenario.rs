@@ -225,7 +225,11 @@ impl PairSpec {
     /// The interaction part.
     #[must_use]
     pub fn interaction(&self) -> InteractionPair {
-        InteractionPair { restitution: self.restitution, friction: self.friction, rolling_friction: self.rolling_friction }
+        InteractionPair {
+            restitution: self.restitution,
+            friction: self.friction,
+            rolling_friction: self.rolling_friction,
+        }
     }
 
     /// The sub-model choice.
@@ -385,8 +389,20 @@ pub struct ParamInfo {
     pub integer: bool,
 }
 
-const RESERVED: &[&str] =
-    &["soil", "tool", "wall", "soil_soil", "soil_tool", "soil_wall", "container", "bed", "simulation", "dem", "tools", "soil_moisture"];
+const RESERVED: &[&str] = &[
+    "soil",
+    "tool",
+    "wall",
+    "soil_soil",
+    "soil_tool",
+    "soil_wall",
+    "container",
+    "bed",
+    "simulation",
+    "dem",
+    "tools",
+    "soil_moisture",
+];
 
 #[derive(Clone, Copy, Debug)]
 enum MatSel {
@@ -514,7 +530,8 @@ impl Scenario {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path)
             .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })?;
-        Self::from_toml_str(&text).map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })
+        Self::from_toml_str(&text)
+            .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })
     }
 
     /// The scenario as TOML text.
@@ -581,7 +598,9 @@ impl Scenario {
                     _ => {
                         return Err(DemError::config(
                             "soil_moisture.table",
-                            format!("column cohesion_energy_density needs `{name}` to have cohesion = {{ kind = \"linear\" }}"),
+                            format!(
+                            "column cohesion_energy_density needs `{name}` to have cohesion = {{ kind = \"linear\" }}"
+                        ),
                         ))
                     }
                 }
@@ -594,7 +613,12 @@ impl Scenario {
     fn moisture_overrides(&self) -> Vec<String> {
         let Some(ms) = &self.soil_moisture else { return Vec::new() };
         let mut v = Vec::new();
-        for (col, name) in [("density", "soil.density"), ("poisson", "soil.poisson"), ("shear_modulus", "soil.youngs_modulus"), ("youngs_modulus", "soil.youngs_modulus")] {
+        for (col, name) in [
+            ("density", "soil.density"),
+            ("poisson", "soil.poisson"),
+            ("shear_modulus", "soil.youngs_modulus"),
+            ("youngs_modulus", "soil.youngs_modulus"),
+        ] {
             if ms.has(col) {
                 v.push(name.to_string());
             }
@@ -650,7 +674,11 @@ impl Scenario {
                 return Err(DemError::param("simulation.dt", dt, "must be finite and > 0 s"))
             }
             (None, Some(f)) if !(f > 0.0 && f <= MAX_DT_FRACTION) => {
-                return Err(DemError::param("simulation.dt_fraction_of_rayleigh", f, format!("must be in (0, {MAX_DT_FRACTION}]")))
+                return Err(DemError::param(
+                    "simulation.dt_fraction_of_rayleigh",
+                    f,
+                    format!("must be in (0, {MAX_DT_FRACTION}]"),
+                ))
             }
             _ => {}
         }
@@ -667,8 +695,14 @@ impl Scenario {
         }
         for (k, t) in self.tools.iter().enumerate() {
             let n = &t.name;
-            if n.is_empty() || !n.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_') || n.starts_with(|ch: char| ch.is_ascii_digit()) {
-                return Err(DemError::config(format!("tools[{k}].name"), format!("`{n}` must be non-empty letters, digits and _ (not starting with a digit)")));
+            if n.is_empty()
+                || !n.chars().all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
+                || n.starts_with(|ch: char| ch.is_ascii_digit())
+            {
+                return Err(DemError::config(
+                    format!("tools[{k}].name"),
+                    format!("`{n}` must be non-empty letters, digits and _ (not starting with a digit)"),
+                ));
             }
             if RESERVED.contains(&n.as_str()) {
                 return Err(DemError::config(format!("tools[{k}].name"), format!("`{n}` is reserved")));
@@ -764,9 +798,30 @@ impl Scenario {
     fn defs(&self) -> Vec<Def> {
         let mut d = Vec::new();
         let mat = |d: &mut Vec<Def>, prefix: &str, what: &str, sel: MatSel| {
-            d.push(Def { name: format!("{prefix}.density"), unit: "kg/m3", desc: format!("{what} density"), range: POS, integer: false, target: Target::Density(sel) });
-            d.push(Def { name: format!("{prefix}.youngs_modulus"), unit: "Pa", desc: format!("{what} Young's modulus"), range: POS, integer: false, target: Target::Youngs(sel) });
-            d.push(Def { name: format!("{prefix}.poisson"), unit: "1", desc: format!("{what} Poisson's ratio"), range: (0.0, 0.5, false, true), integer: false, target: Target::Poisson(sel) });
+            d.push(Def {
+                name: format!("{prefix}.density"),
+                unit: "kg/m3",
+                desc: format!("{what} density"),
+                range: POS,
+                integer: false,
+                target: Target::Density(sel),
+            });
+            d.push(Def {
+                name: format!("{prefix}.youngs_modulus"),
+                unit: "Pa",
+                desc: format!("{what} Young's modulus"),
+                range: POS,
+                integer: false,
+                target: Target::Youngs(sel),
+            });
+            d.push(Def {
+                name: format!("{prefix}.poisson"),
+                unit: "1",
+                desc: format!("{what} Poisson's ratio"),
+                range: (0.0, 0.5, false, true),
+                integer: false,
+                target: Target::Poisson(sel),
+            });
         };
         mat(&mut d, "soil", "Soil particle", MatSel::Soil);
         if let Some(ms) = &self.soil_moisture {
@@ -783,32 +838,98 @@ impl Scenario {
         mat(&mut d, "tool", "Tool", MatSel::Tool);
         mat(&mut d, "wall", "Container wall", MatSel::Wall);
         let pair = |d: &mut Vec<Def>, prefix: &str, what: &str, sel: PairSel| {
-            d.push(Def { name: format!("{prefix}.restitution"), unit: "1", desc: format!("{what} coefficient of restitution"), range: (0.0, 1.0, true, false), integer: false, target: Target::Restitution(sel) });
-            d.push(Def { name: format!("{prefix}.friction"), unit: "1", desc: format!("{what} static friction coefficient"), range: NONNEG, integer: false, target: Target::Friction(sel) });
+            d.push(Def {
+                name: format!("{prefix}.restitution"),
+                unit: "1",
+                desc: format!("{what} coefficient of restitution"),
+                range: (0.0, 1.0, true, false),
+                integer: false,
+                target: Target::Restitution(sel),
+            });
+            d.push(Def {
+                name: format!("{prefix}.friction"),
+                unit: "1",
+                desc: format!("{what} static friction coefficient"),
+                range: NONNEG,
+                integer: false,
+                target: Target::Friction(sel),
+            });
             let spec = self.pair(sel);
             let rolling = match spec.rolling {
                 RollingLaw::Cdt => "CDT",
                 RollingLaw::Epsd { .. } => "EPSD",
             };
-            d.push(Def { name: format!("{prefix}.rolling_friction"), unit: "1", desc: format!("{what} rolling friction coefficient ({rolling})"), range: NONNEG, integer: false, target: Target::Rolling(sel) });
+            d.push(Def {
+                name: format!("{prefix}.rolling_friction"),
+                unit: "1",
+                desc: format!("{what} rolling friction coefficient ({rolling})"),
+                range: NONNEG,
+                integer: false,
+                target: Target::Rolling(sel),
+            });
             let mut law = |key: &str, unit: &'static str, desc: &str, range, f: LawField| {
-                d.push(Def { name: format!("{prefix}.{key}"), unit, desc: format!("{what} {desc}"), range, integer: false, target: Target::Law(sel, f) });
+                d.push(Def {
+                    name: format!("{prefix}.{key}"),
+                    unit,
+                    desc: format!("{what} {desc}"),
+                    range,
+                    integer: false,
+                    target: Target::Law(sel, f),
+                });
             };
             match spec.normal {
                 NormalLaw::Hertz => {}
                 NormalLaw::Eepa(_) => {
-                    law("normal.plasticity_ratio", "1", "EEPA contact plasticity ratio", (0.0, 1.0, false, true), LawField::EepaPlasticity);
-                    law("normal.tensile_exponent", "1", "EEPA tensile exponent", (1.0, f64::INFINITY, false, false), LawField::EepaTensile);
+                    law(
+                        "normal.plasticity_ratio",
+                        "1",
+                        "EEPA contact plasticity ratio",
+                        (0.0, 1.0, false, true),
+                        LawField::EepaPlasticity,
+                    );
+                    law(
+                        "normal.tensile_exponent",
+                        "1",
+                        "EEPA tensile exponent",
+                        (1.0, f64::INFINITY, false, false),
+                        LawField::EepaTensile,
+                    );
                     law("normal.surface_energy", "J/m2", "EEPA surface energy", NONNEG, LawField::EepaSurfaceEnergy);
-                    law("normal.pull_off_force", "N", "EEPA constant pull-off force (<= 0, attractive)", (f64::NEG_INFINITY, 0.0, false, false), LawField::EepaPullOff);
-                    law("normal.tangential_stiffness_multiplier", "1", "EEPA tangential stiffness multiplier", POS, LawField::EepaTangential);
+                    law(
+                        "normal.pull_off_force",
+                        "N",
+                        "EEPA constant pull-off force (<= 0, attractive)",
+                        (f64::NEG_INFINITY, 0.0, false, false),
+                        LawField::EepaPullOff,
+                    );
+                    law(
+                        "normal.tangential_stiffness_multiplier",
+                        "1",
+                        "EEPA tangential stiffness multiplier",
+                        POS,
+                        LawField::EepaTangential,
+                    );
                 }
-                NormalLaw::Hysteretic(_) => law("normal.yield_strength", "Pa", "hysteretic spring yield strength (K1 = 5 R* Y)", POS, LawField::HystYield),
+                NormalLaw::Hysteretic(_) => law(
+                    "normal.yield_strength",
+                    "Pa",
+                    "hysteretic spring yield strength (K1 = 5 R* Y)",
+                    POS,
+                    LawField::HystYield,
+                ),
             }
             match spec.cohesion {
                 CohesionLaw::None => {}
-                CohesionLaw::Jkr { .. } => law("cohesion.surface_energy", "J/m2", "JKR surface energy", POS, LawField::JkrSurfaceEnergy),
-                CohesionLaw::Linear { .. } => law("cohesion.energy_density", "J/m3", "linear cohesion energy density", NONNEG, LawField::LinearEnergyDensity),
+                CohesionLaw::Jkr { .. } => {
+                    law("cohesion.surface_energy", "J/m2", "JKR surface energy", POS, LawField::JkrSurfaceEnergy)
+                }
+                CohesionLaw::Linear { .. } => law(
+                    "cohesion.energy_density",
+                    "J/m3",
+                    "linear cohesion energy density",
+                    NONNEG,
+                    LawField::LinearEnergyDensity,
+                ),
             }
             if let RollingLaw::Epsd { .. } = spec.rolling {
                 law("rolling.damping", "1", "EPSD rolling viscous damping ratio", NONNEG, LawField::EpsdDamping);
@@ -829,19 +950,68 @@ impl Scenario {
             d.push(Def { name: name.into(), unit, desc: desc.into(), range, integer, target });
         };
         p("bed.radius", "m", "Nominal particle radius", POS, false, Target::BedRadius);
-        p("bed.spread", "1", "Relative size spread (uniform half width or normal std dev; 0 = monodisperse)", (0.0, 0.3, false, false), false, Target::BedSpread);
-        p("bed.count", "1", "Number of particles (0 = use bed.fill_height)", (0.0, u32::MAX as f64 / 2.0, false, false), true, Target::BedCount);
-        p("bed.fill_height", "m", "Target settled bed height above the floor (0 = use bed.count)", NONNEG, false, Target::BedFillHeight);
+        p(
+            "bed.spread",
+            "1",
+            "Relative size spread (uniform half width or normal std dev; 0 = monodisperse)",
+            (0.0, 0.3, false, false),
+            false,
+            Target::BedSpread,
+        );
+        p(
+            "bed.count",
+            "1",
+            "Number of particles (0 = use bed.fill_height)",
+            (0.0, u32::MAX as f64 / 2.0, false, false),
+            true,
+            Target::BedCount,
+        );
+        p(
+            "bed.fill_height",
+            "m",
+            "Target settled bed height above the floor (0 = use bed.count)",
+            NONNEG,
+            false,
+            Target::BedFillHeight,
+        );
         p("bed.seed", "1", "Random seed of the bed", (0.0, MAX_EXACT, false, false), true, Target::BedSeed);
         p("bed.settle_time", "s", "Settling time limit", POS, false, Target::BedSettleTime);
-        p("bed.settle_speed", "m/s", "Settled when the largest particle speed is below this", POS, false, Target::BedSettleSpeed);
-        p("bed.lattice_gap", "1", "Initial lattice gap relative to the largest diameter", (0.0, 1.0, false, false), false, Target::BedGap);
+        p(
+            "bed.settle_speed",
+            "m/s",
+            "Settled when the largest particle speed is below this",
+            POS,
+            false,
+            Target::BedSettleSpeed,
+        );
+        p(
+            "bed.lattice_gap",
+            "1",
+            "Initial lattice gap relative to the largest diameter",
+            (0.0, 1.0, false, false),
+            false,
+            Target::BedGap,
+        );
         p("simulation.dt", "s", "Time step (0 = use dt_fraction_of_rayleigh)", NONNEG, false, Target::Dt);
-        p("simulation.dt_fraction_of_rayleigh", "1", "Time step as a fraction of the Rayleigh time (0 = use dt)", (0.0, MAX_DT_FRACTION, false, false), false, Target::DtFraction);
+        p(
+            "simulation.dt_fraction_of_rayleigh",
+            "1",
+            "Time step as a fraction of the Rayleigh time (0 = use dt)",
+            (0.0, MAX_DT_FRACTION, false, false),
+            false,
+            Target::DtFraction,
+        );
         p("simulation.max_speed", "m/s", "Blow-up bound on particle speed", POS, false, Target::MaxSpeed);
         p("simulation.gravity", "m/s2", "Gravitational acceleration (along -z)", NONNEG, false, Target::Gravity);
         p("simulation.skin", "m", "Neighbour-list skin", NONNEG, false, Target::Skin);
-        p("container.removal_margin", "m", "Particles farther outside the container are removed", NONNEG, false, Target::RemovalMargin);
+        p(
+            "container.removal_margin",
+            "m",
+            "Particles farther outside the container are removed",
+            NONNEG,
+            false,
+            Target::RemovalMargin,
+        );
         let hidden = self.moisture_overrides();
         d.retain(|x| !hidden.contains(&x.name));
         d
@@ -1001,7 +1171,11 @@ impl Scenario {
 
     /// Current value of parameter `name`.
     pub fn param(&self, name: &str) -> Result<f64, DemError> {
-        let d = self.defs().into_iter().find(|d| d.name == name).ok_or_else(|| DemError::UnknownParameter(name.to_string()))?;
+        let d = self
+            .defs()
+            .into_iter()
+            .find(|d| d.name == name)
+            .ok_or_else(|| DemError::UnknownParameter(name.to_string()))?;
         Ok(self.get(d.target))
     }
 

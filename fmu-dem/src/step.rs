@@ -12,7 +12,9 @@
 use std::time::Instant;
 
 use crate::error::DemError;
-use crate::forces::{body_forces, body_forces_composed, pair_forces, pair_forces_composed, BodyOut, ContactCtx, PairOut};
+use crate::forces::{
+    body_forces, body_forces_composed, pair_forces, pair_forces_composed, BodyOut, ContactCtx, PairOut,
+};
 use crate::integrate::{integrate, IntegrateCtx};
 use crate::timers::StageTimers;
 use crate::world::World;
@@ -50,7 +52,13 @@ impl World {
         let nl = &mut self.neighbours;
         buf.pair_out.resize(nl.pairs.len(), PairOut::default());
         buf.body_out.resize(nl.bodies.len(), BodyOut::default());
-        let ctx = ContactCtx { particles: &self.particles, materials: &self.materials, model: self.config.model, dt, gap: nl.gap };
+        let ctx = ContactCtx {
+            particles: &self.particles,
+            materials: &self.materials,
+            model: self.config.model,
+            dt,
+            gap: nl.gap,
+        };
         if plain {
             pair_forces(&ctx, &nl.pairs, &mut nl.pair_hist.spring, &mut buf.pair_out);
             body_forces(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist.spring, &mut buf.body_out);

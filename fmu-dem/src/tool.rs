@@ -178,7 +178,13 @@ pub const QUAT_NORM_TOL: f64 = 1e-6;
 impl Tool {
     /// A tool at rest at `pos` [m] with orientation `quat` (w, x, y, z; normalized if within
     /// [`QUAT_NORM_TOL`] of unit length).
-    pub fn new(name: &str, shape: ToolShape, material: MaterialId, pos: [f64; 3], quat: [f64; 4]) -> Result<Self, DemError> {
+    pub fn new(
+        name: &str,
+        shape: ToolShape,
+        material: MaterialId,
+        pos: [f64; 3],
+        quat: [f64; 4],
+    ) -> Result<Self, DemError> {
         shape.validate(&format!("tools.{name}.shape"))?;
         let mut t = Self {
             name: name.to_string(),
@@ -200,7 +206,13 @@ impl Tool {
 
     /// Set the reference pose and constant velocities for the coming motion (validated: all
     /// finite, |q| = 1 within [`QUAT_NORM_TOL`]).
-    pub fn set_motion(&mut self, pos: [f64; 3], quat: [f64; 4], vel: [f64; 3], omega: [f64; 3]) -> Result<(), DemError> {
+    pub fn set_motion(
+        &mut self,
+        pos: [f64; 3],
+        quat: [f64; 4],
+        vel: [f64; 3],
+        omega: [f64; 3],
+    ) -> Result<(), DemError> {
         let bad = |field: &str, reason: &str| DemError::InvalidToolMotion {
             tool: self.name.clone(),
             field: field.to_string(),
@@ -296,7 +308,9 @@ impl Tool {
     #[must_use]
     pub fn contact(&self, c: &Vec3, r: f64) -> Option<ContactGeometry> {
         match self.shape {
-            ToolShape::Box { half_extents } => contact_sphere_box(c, r, &self.pos, &self.rot, &Vec3::from(half_extents)),
+            ToolShape::Box { half_extents } => {
+                contact_sphere_box(c, r, &self.pos, &self.rot, &Vec3::from(half_extents))
+            }
             ToolShape::Cylinder { radius, half_length } => {
                 contact_sphere_cylinder(c, r, &self.pos, &self.rot, radius, half_length)
             }
@@ -327,7 +341,14 @@ mod tests {
 
     #[test]
     fn exact_rotation_integration() {
-        let mut t = Tool::new("disc", ToolShape::Cylinder { radius: 0.1, half_length: 0.01 }, MaterialId(0), [0.0; 3], [1.0, 0.0, 0.0, 0.0]).unwrap();
+        let mut t = Tool::new(
+            "disc",
+            ToolShape::Cylinder { radius: 0.1, half_length: 0.01 },
+            MaterialId(0),
+            [0.0; 3],
+            [1.0, 0.0, 0.0, 0.0],
+        )
+        .unwrap();
         t.set_motion([1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, std::f64::consts::PI, 0.0]).unwrap();
         t.set_tau(0.5);
         assert!((t.position()[0] - 2.0).abs() < 1e-15);

@@ -31,7 +31,13 @@ impl Wall {
         if !(len.is_finite() && len > 0.0 && point.iter().all(|v| v.is_finite())) {
             return Err(DemError::config(format!("wall `{name}`"), "point must be finite and normal non-zero"));
         }
-        Ok(Self { name: name.to_string(), point: Vec3::from(point), normal: n / len, material, loads: LoadAccumulator::default() })
+        Ok(Self {
+            name: name.to_string(),
+            point: Vec3::from(point),
+            normal: n / len,
+            material,
+            loads: LoadAccumulator::default(),
+        })
     }
 
     /// The five planes of an axis-aligned box container `[min, max]` [m] (floor at min z, four

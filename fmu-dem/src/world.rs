@@ -259,7 +259,8 @@ impl WorldBuilder {
             self.walls.iter().map(|w| w.material).chain(self.tools.iter().map(|t| t.material)).collect();
         for a in (0..nmat).filter(|&a| used[a]) {
             let ma = MaterialId(a as u16);
-            let partners = (0..nmat).filter(|&b| used[b]).map(|b| MaterialId(b as u16)).chain(body_mats.iter().copied());
+            let partners =
+                (0..nmat).filter(|&b| used[b]).map(|b| MaterialId(b as u16)).chain(body_mats.iter().copied());
             for mb in partners {
                 if mb.0 as usize >= nmat {
                     return Err(DemError::config("material", format!("unknown material id {}", mb.0)));
@@ -290,10 +291,17 @@ impl WorldBuilder {
             TimeStep::Absolute(dt) => dt,
             TimeStep::FractionOfRayleigh(f) => {
                 if !(f.is_finite() && f > 0.0 && f <= MAX_DT_FRACTION) {
-                    return Err(DemError::param("dt_fraction_of_rayleigh", f, format!("must be in (0, {MAX_DT_FRACTION}]")));
+                    return Err(DemError::param(
+                        "dt_fraction_of_rayleigh",
+                        f,
+                        format!("must be in (0, {MAX_DT_FRACTION}]"),
+                    ));
                 }
                 if !rayleigh.is_finite() {
-                    return Err(DemError::config("dt_fraction_of_rayleigh", "needs particles to compute the Rayleigh time; give dt instead"));
+                    return Err(DemError::config(
+                        "dt_fraction_of_rayleigh",
+                        "needs particles to compute the Rayleigh time; give dt instead",
+                    ));
                 }
                 f * rayleigh
             }
@@ -458,7 +466,14 @@ impl World {
     /// Set a tool's pose at the start of the next advance and its constant velocities there:
     /// position [m], unit quaternion (w, x, y, z), linear velocity [m/s] and angular velocity
     /// [rad/s], world frame. Rejects non-finite values and |q| ≠ 1 (tolerance 1e-6).
-    pub fn set_tool_motion(&mut self, idx: usize, pos: [f64; 3], quat: [f64; 4], vel: [f64; 3], omega: [f64; 3]) -> Result<(), DemError> {
+    pub fn set_tool_motion(
+        &mut self,
+        idx: usize,
+        pos: [f64; 3],
+        quat: [f64; 4],
+        vel: [f64; 3],
+        omega: [f64; 3],
+    ) -> Result<(), DemError> {
         self.tool_mut(idx)?.set_motion(pos, quat, vel, omega)
     }
 
@@ -557,7 +572,10 @@ impl World {
         }
         let ratio = h / self.config.dt;
         if ratio > 1e9 {
-            return Err(DemError::InvalidStepSize { h, reason: format!("needs more than 1e9 sub-steps of dt = {} s", self.config.dt) });
+            return Err(DemError::InvalidStepSize {
+                h,
+                reason: format!("needs more than 1e9 sub-steps of dt = {} s", self.config.dt),
+            });
         }
         // A step that is an integer multiple of dt (within 1e-9 relative, as masters' time
         // grids are: fmpy's t(k+1) − t(k), libcosim's integer nanoseconds) runs exactly n

@@ -71,7 +71,10 @@ pub fn machine_toml() -> String {
             shift(b.get_mut("position").expect("position"), dy);
             out_bodies.push(Value::Table(b));
         }
-        for (list, src) in [(&mut joints, &unit["joint"].as_array().expect("joints")[1..]), (&mut springs, &unit["spring_damper"].as_array().expect("springs")[..])] {
+        for (list, src) in [
+            (&mut joints, &unit["joint"].as_array().expect("joints")[1..]),
+            (&mut springs, &unit["spring_damper"].as_array().expect("springs")[..]),
+        ] {
             for e in src {
                 let mut e = e.as_table().expect("entry").clone();
                 for key in ["name", "i", "j"] {
@@ -106,7 +109,12 @@ fn main() -> Result<(), fmu_mbd::MbdError> {
     }
     let mut sys = System::new(model)?;
     println!("{}", sys.dof());
-    let soil: Vec<(usize, f64)> = sys.model().coupled.iter().map(|&b| (b, if sys.model().bodies[b].name.starts_with("disc") { 0.15 } else { 0.10 })).collect();
+    let soil: Vec<(usize, f64)> = sys
+        .model()
+        .coupled
+        .iter()
+        .map(|&b| (b, if sys.model().bodies[b].name.starts_with("disc") { 0.15 } else { 0.10 }))
+        .collect();
     let h = 1e-3;
     let n = (seconds / h).round() as usize;
     let (k_soil, c_soil, f_roll) = (2e5, 2e3, 0.1);
@@ -115,7 +123,8 @@ fn main() -> Result<(), fmu_mbd::MbdError> {
     let mut timed_from = None;
     for step in 0..n {
         if step == n / 10 {
-            timed_from = Some((std::time::Instant::now(), thread_cpu_time(), sys.state().steps, sys.state().iterations));
+            timed_from =
+                Some((std::time::Instant::now(), thread_cpu_time(), sys.state().steps, sys.state().iterations));
             builds0 = sys.state().matrix_builds;
         }
         for &(b, r) in &soil {
@@ -132,7 +141,9 @@ fn main() -> Result<(), fmu_mbd::MbdError> {
     let (t1, c1, s1, i1) = timed_from.expect("timed");
     let wall = t1.elapsed().as_secs_f64();
     let cpu = match (c1, thread_cpu_time()) {
-        (Some(a), Some(b)) => format!("; CPU time {:.3} s: {:.0} steps per CPU second", b - a, (sys.state().steps - s1) as f64 / (b - a)),
+        (Some(a), Some(b)) => {
+            format!("; CPU time {:.3} s: {:.0} steps per CPU second", b - a, (sys.state().steps - s1) as f64 / (b - a))
+        }
         _ => String::new(),
     };
     let st = sys.state();

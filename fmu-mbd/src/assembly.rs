@@ -23,7 +23,14 @@ fn phi_norms(rows: &[Row]) -> (f64, f64) {
 
 /// Moves `poses` onto Φ(q, t) = 0; returns the iterations used. `angles` are the joint angles
 /// near which revolute coordinates are unwrapped (for couplers) [rad].
-pub(crate) fn assemble_positions(model: &Model, cons: &Constraints, poses: &mut Vec<Pose>, t: f64, drives: &[DriveState], angles: &[f64]) -> Result<usize, MbdError> {
+pub(crate) fn assemble_positions(
+    model: &Model,
+    cons: &Constraints,
+    poses: &mut Vec<Pose>,
+    t: f64,
+    drives: &[DriveState],
+    angles: &[f64],
+) -> Result<usize, MbdError> {
     let nb = model.bodies.len();
     let all: Vec<usize> = (0..cons.len()).collect();
     let tol = model.solver.assembly_tol;
@@ -71,13 +78,23 @@ pub(crate) fn assemble_positions(model: &Model, cons: &Constraints, poses: &mut 
     if mx <= tol {
         return Ok(max_it);
     }
-    let (worst, r) = rows.iter().enumerate().max_by(|a, b| a.1.phi.abs().total_cmp(&b.1.phi.abs())).expect("a violated row exists");
+    let (worst, r) =
+        rows.iter().enumerate().max_by(|a, b| a.1.phi.abs().total_cmp(&b.1.phi.abs())).expect("a violated row exists");
     Err(MbdError::NotAssemblable { row: cons.info[worst].label.clone(), residual: r.phi.abs(), iterations: max_it })
 }
 
 /// Replaces `vel` by the closest (kinetic-energy norm) velocity with B v + Φ_t = 0 on the `active` rows.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn project_velocities(model: &Model, cons: &Constraints, active: &[usize], poses: &[Pose], vel: &mut [f64], t: f64, drives: &[DriveState], angles: &[f64]) -> Result<(), MbdError> {
+pub(crate) fn project_velocities(
+    model: &Model,
+    cons: &Constraints,
+    active: &[usize],
+    poses: &[Pose],
+    vel: &mut [f64],
+    t: f64,
+    drives: &[DriveState],
+    angles: &[f64],
+) -> Result<(), MbdError> {
     if active.is_empty() {
         return Ok(());
     }
@@ -132,7 +149,10 @@ pub(crate) fn initial_accelerations(
         r
     };
     let (hi, lo) = (path(eps), path(-eps));
-    let g = DVector::from_iterator(active.len(), active.iter().map(|&k| -(hi[k].phi - 2.0 * rows[k].phi + lo[k].phi) / (eps * eps)));
+    let g = DVector::from_iterator(
+        active.len(),
+        active.iter().map(|&k| -(hi[k].phi - 2.0 * rows[k].phi + lo[k].phi) / (eps * eps)),
+    );
     let x = saddle_solve(&m, &g_force, Some(&b), &qv, &g, "initial acceleration system", t)?;
     for (a, &k) in active.iter().enumerate() {
         lambda[k] = x[nv + a];

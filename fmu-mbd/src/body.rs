@@ -137,7 +137,6 @@ impl Kin {
         self.rots.clear();
         self.rots.extend(poses.iter().map(|p| p.q.to_rotation_matrix().into_inner()));
     }
-
 }
 
 impl PoseSource for Kin {
@@ -153,10 +152,24 @@ impl Frame {
     /// The kinematics of `m` with the bodies at `poses`.
     pub fn of<P: PoseSource + ?Sized>(m: &Marker, poses: &P) -> Self {
         match m.body {
-            BodyId::Ground => Self { body: None, rot: Matrix3::identity(), s: m.position, axes_b: m.axes, p: m.position, axes_w: m.axes },
+            BodyId::Ground => Self {
+                body: None,
+                rot: Matrix3::identity(),
+                s: m.position,
+                axes_b: m.axes,
+                p: m.position,
+                axes_w: m.axes,
+            },
             BodyId::Body(b) => {
                 let rot = poses.rot(b);
-                Self { body: Some(b), rot, s: m.position, axes_b: m.axes, p: poses.pose(b).r + rot * m.position, axes_w: rot * m.axes }
+                Self {
+                    body: Some(b),
+                    rot,
+                    s: m.position,
+                    axes_b: m.axes,
+                    p: poses.pose(b).r + rot * m.position,
+                    axes_w: rot * m.axes,
+                }
             }
         }
     }
@@ -210,7 +223,10 @@ pub(crate) fn validate_inertia(entry: &str, j: &Matrix3<f64>) -> Result<(), MbdE
         return Err(MbdError::entry(
             entry,
             "inertia",
-            format!("tensor is not positive definite (principal moments {:.4e}, {:.4e}, {:.4e} kg m2)", eig[0], eig[1], eig[2]),
+            format!(
+                "tensor is not positive definite (principal moments {:.4e}, {:.4e}, {:.4e} kg m2)",
+                eig[0], eig[1], eig[2]
+            ),
         ));
     }
     let sum = eig.sum();

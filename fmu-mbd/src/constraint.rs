@@ -71,7 +71,11 @@ impl Constraints {
         for (k, c) in model.couplers.iter().enumerate() {
             coupler_rows.push(info.len());
             let (a, b) = (&model.joints[c.input], &model.joints[c.output]);
-            info.push(RowInfo { owner: Owner::Coupler(k), bodies: [body(a.i), body(a.j), body(b.i), body(b.j)], label: format!("coupler '{}'", c.name) });
+            info.push(RowInfo {
+                owner: Owner::Coupler(k),
+                bodies: [body(a.i), body(a.j), body(b.i), body(b.j)],
+                label: format!("coupler '{}'", c.name),
+            });
         }
         Self { info, offsets, coupler_rows }
     }
@@ -86,7 +90,14 @@ impl Constraints {
     }
 
     /// Evaluates the rows of joint `k` into `out`.
-    pub fn eval_joint<P: PoseSource + ?Sized>(model: &Model, k: usize, poses: &P, t: f64, drives: &[DriveState], out: &mut [Row]) {
+    pub fn eval_joint<P: PoseSource + ?Sized>(
+        model: &Model,
+        k: usize,
+        poses: &P,
+        t: f64,
+        drives: &[DriveState],
+        out: &mut [Row],
+    ) {
         let j = &model.joints[k];
         let fi = Frame::of(&model.markers[j.i], poses);
         let fj = Frame::of(&model.markers[j.j], poses);
@@ -99,12 +110,25 @@ impl Constraints {
         let c = &model.couplers[k];
         let (a, b) = (&model.joints[c.input], &model.joints[c.output]);
         let m = &model.markers;
-        let f = [Frame::of(&m[a.i], poses), Frame::of(&m[a.j], poses), Frame::of(&m[b.i], poses), Frame::of(&m[b.j], poses)];
+        let f = [
+            Frame::of(&m[a.i], poses),
+            Frame::of(&m[a.j], poses),
+            Frame::of(&m[b.i], poses),
+            Frame::of(&m[b.j], poses),
+        ];
         c.eval(&model.joints, [&f[0], &f[1], &f[2], &f[3]], (angles[c.input], angles[c.output]))
     }
 
     /// Evaluates every row at `poses` and time `t` into `rows` (resized).
-    pub fn eval<P: PoseSource + ?Sized>(&self, model: &Model, poses: &P, t: f64, drives: &[DriveState], angles: &[f64], rows: &mut Vec<Row>) {
+    pub fn eval<P: PoseSource + ?Sized>(
+        &self,
+        model: &Model,
+        poses: &P,
+        t: f64,
+        drives: &[DriveState],
+        angles: &[f64],
+        rows: &mut Vec<Row>,
+    ) {
         rows.resize(self.len(), Row::default());
         for (k, j) in model.joints.iter().enumerate() {
             let o = self.offsets[k];
@@ -124,7 +148,14 @@ impl Constraints {
     }
 
     /// Dense Jacobian of the rows `sel` (nsel × 6·bodies); with `flow`, the force Jacobian G.
-    pub fn jacobian(&self, model: &Model, rows: &[Row], sel: &[usize], nbodies: usize, flow: Option<&[bool]>) -> DMatrix<f64> {
+    pub fn jacobian(
+        &self,
+        model: &Model,
+        rows: &[Row],
+        sel: &[usize],
+        nbodies: usize,
+        flow: Option<&[bool]>,
+    ) -> DMatrix<f64> {
         let mut b = DMatrix::zeros(sel.len(), 6 * nbodies);
         for (r, &k) in sel.iter().enumerate() {
             let sc = flow.map_or([1.0; 4], |f| self.scale(model, f, k));

@@ -43,8 +43,13 @@ pub enum CouplerType {
 
 impl CouplerType {
     /// Every kind with its name in the model file.
-    pub const ALL: [(CouplerType, &'static str); 5] =
-        [(Self::Gear, "gear"), (Self::Chain, "chain"), (Self::RackPinion, "rack_pinion"), (Self::Ratio, "ratio"), (Self::NonCircular, "noncircular")];
+    pub const ALL: [(CouplerType, &'static str); 5] = [
+        (Self::Gear, "gear"),
+        (Self::Chain, "chain"),
+        (Self::RackPinion, "rack_pinion"),
+        (Self::Ratio, "ratio"),
+        (Self::NonCircular, "noncircular"),
+    ];
 
     /// The name in the model file.
     pub fn as_str(self) -> &'static str {

@@ -125,7 +125,14 @@ impl Curve {
         Ok(Self::finish(x, y, m, Interpolation::Cubic, Extrapolation::Hold, true))
     }
 
-    fn finish(x: Vec<f64>, y: Vec<f64>, m: Vec<f64>, interp: Interpolation, extrap: Extrapolation, periodic: bool) -> Self {
+    fn finish(
+        x: Vec<f64>,
+        y: Vec<f64>,
+        m: Vec<f64>,
+        interp: Interpolation,
+        extrap: Extrapolation,
+        periodic: bool,
+    ) -> Self {
         let mut cum = vec![0.0; x.len()];
         for k in 1..x.len() {
             let h = x[k] - x[k - 1];
@@ -177,7 +184,10 @@ impl Curve {
         let (m0, m1) = (self.m[k], self.m[k + 1]);
         let c0 = y0 / h - m0 * h / 6.0;
         let c1 = y1 / h - m1 * h / 6.0;
-        m0 * (h.powi(4) - a.powi(4)) / (24.0 * h) + m1 * b.powi(4) / (24.0 * h) + c0 * (h * h - a * a) / 2.0 + c1 * b * b / 2.0
+        m0 * (h.powi(4) - a.powi(4)) / (24.0 * h)
+            + m1 * b.powi(4) / (24.0 * h)
+            + c0 * (h * h - a * a) / 2.0
+            + c1 * b * b / 2.0
     }
 
     /// Value y(x), slope y'(x) and curvature y''(x).
@@ -259,14 +269,16 @@ mod tests {
 
     #[test]
     fn linear_table_interpolates_and_extrapolates() {
-        let c = Curve::new(vec![0.0, 1.0, 3.0], vec![0.0, 2.0, 3.0], Interpolation::Linear, Extrapolation::Hold).unwrap();
+        let c =
+            Curve::new(vec![0.0, 1.0, 3.0], vec![0.0, 2.0, 3.0], Interpolation::Linear, Extrapolation::Hold).unwrap();
         assert_eq!(c.eval(0.5).0, 1.0);
         assert_eq!(c.eval(2.0), (2.5, 0.5, 0.0));
         assert_eq!(c.eval(5.0), (3.0, 0.0, 0.0));
         assert_eq!(c.eval(-1.0).0, 0.0);
         assert!((c.integral(3.0) - (1.0 + 5.0)).abs() < 1e-14);
         assert!((c.integral(4.0) - 9.0).abs() < 1e-14);
-        let l = Curve::new(vec![0.0, 1.0, 3.0], vec![0.0, 2.0, 3.0], Interpolation::Linear, Extrapolation::Linear).unwrap();
+        let l =
+            Curve::new(vec![0.0, 1.0, 3.0], vec![0.0, 2.0, 3.0], Interpolation::Linear, Extrapolation::Linear).unwrap();
         assert_eq!(l.eval(5.0), (4.0, 0.5, 0.0));
         assert_eq!(l.eval(-1.0), (-2.0, 2.0, 0.0));
         fd_checks(&l, &[0.3, 1.7, 4.0, -0.5]);

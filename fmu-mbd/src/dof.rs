@@ -34,7 +34,11 @@ pub struct DofReport {
 
 impl std::fmt::Display for DofReport {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} bodies, {} constraint rows of rank {}: {} degrees of freedom", self.bodies, self.constraint_rows, self.rank, self.dof)?;
+        write!(
+            f,
+            "{} bodies, {} constraint rows of rank {}: {} degrees of freedom",
+            self.bodies, self.constraint_rows, self.rank, self.dof
+        )?;
         if !self.redundant.is_empty() {
             write!(f, "; redundant: {}", self.redundant.join(", "))?;
         }
@@ -44,11 +48,20 @@ impl std::fmt::Display for DofReport {
 
 /// Analyses the rows evaluated at a configuration; returns the report and the indices of the
 /// independent rows.
-pub(crate) fn analyse(model: &crate::Model, cons: &Constraints, rows: &[Row], nbodies: usize) -> (DofReport, Vec<usize>) {
+pub(crate) fn analyse(
+    model: &crate::Model,
+    cons: &Constraints,
+    rows: &[Row],
+    nbodies: usize,
+) -> (DofReport, Vec<usize>) {
     let all: Vec<usize> = (0..cons.len()).collect();
     let b = cons.jacobian(model, rows, &all, nbodies, None);
     let nv = 6 * nbodies;
-    let mut singular_values: Vec<f64> = if b.nrows() > 0 && nv > 0 { b.clone().svd(false, false).singular_values.iter().copied().collect() } else { Vec::new() };
+    let mut singular_values: Vec<f64> = if b.nrows() > 0 && nv > 0 {
+        b.clone().svd(false, false).singular_values.iter().copied().collect()
+    } else {
+        Vec::new()
+    };
     singular_values.sort_by(|a, b| b.total_cmp(a));
     let smax = singular_values.first().copied().unwrap_or(0.0);
     let rank = singular_values.iter().filter(|&&s| s > RANK_TOL * smax.max(1.0)).count();

@@ -219,8 +219,10 @@ mod tests {
 
     #[test]
     fn table_velocity_driver_integrates_the_trapezoids() {
-        let c = Curve::new(vec![0.0, 0.6, 0.7], vec![0.0, 0.0, 1.25], Interpolation::Linear, Extrapolation::Hold).unwrap();
-        let d = Driver { motion: MotionFn::Table(c), of: Prescribed::Velocity, scale: 1.0, initial: None, legacy: false };
+        let c =
+            Curve::new(vec![0.0, 0.6, 0.7], vec![0.0, 0.0, 1.25], Interpolation::Linear, Extrapolation::Hold).unwrap();
+        let d =
+            Driver { motion: MotionFn::Table(c), of: Prescribed::Velocity, scale: 1.0, initial: None, legacy: false };
         let (s, v) = d.target(1.0, 0.0, 0.0);
         assert!((s - (0.0625 + 0.375)).abs() < 1e-14 && v == 1.25);
     }

@@ -102,70 +102,132 @@ impl MbdUnit {
         for (slot, &b) in model.coupled.iter().enumerate() {
             let name = &model.bodies[b].name;
             for (k, a) in XYZ.iter().enumerate() {
-                vars.push(Variable::input(format!("{name}.force.{a}"), 0.0, Some("N"), format!("external force on {name} at its centre of mass, world {a}")));
+                vars.push(Variable::input(
+                    format!("{name}.force.{a}"),
+                    0.0,
+                    Some("N"),
+                    format!("external force on {name} at its centre of mass, world {a}"),
+                ));
                 ports.push(Port::Input { slot, k });
             }
             for (k, a) in XYZ.iter().enumerate() {
-                vars.push(Variable::input(format!("{name}.torque.{a}"), 0.0, Some("N.m"), format!("external torque on {name}, world {a}")));
+                vars.push(Variable::input(
+                    format!("{name}.torque.{a}"),
+                    0.0,
+                    Some("N.m"),
+                    format!("external torque on {name}, world {a}"),
+                ));
                 ports.push(Port::Input { slot, k: 3 + k });
             }
         }
         for &b in &model.coupled {
             let name = &model.bodies[b].name;
             for (k, a) in XYZ.iter().enumerate() {
-                vars.push(Variable::output(format!("{name}.pos.{a}"), Some("m"), format!("position of the centre of mass of {name}, world {a}")));
+                vars.push(Variable::output(
+                    format!("{name}.pos.{a}"),
+                    Some("m"),
+                    format!("position of the centre of mass of {name}, world {a}"),
+                ));
                 ports.push(Port::Pos { body: b, k });
             }
             for (k, a) in ["w", "x", "y", "z"].iter().enumerate() {
-                vars.push(Variable::output(format!("{name}.quat.{a}"), None, format!("orientation quaternion of {name} (body to world), {a}")));
+                vars.push(Variable::output(
+                    format!("{name}.quat.{a}"),
+                    None,
+                    format!("orientation quaternion of {name} (body to world), {a}"),
+                ));
                 ports.push(Port::Quat { body: b, k });
             }
             for (k, a) in XYZ.iter().enumerate() {
-                vars.push(Variable::output(format!("{name}.vel.{a}"), Some("m/s"), format!("velocity of the centre of mass of {name}, world {a}")));
+                vars.push(Variable::output(
+                    format!("{name}.vel.{a}"),
+                    Some("m/s"),
+                    format!("velocity of the centre of mass of {name}, world {a}"),
+                ));
                 ports.push(Port::Vel { body: b, k });
             }
             for (k, a) in XYZ.iter().enumerate() {
-                vars.push(Variable::output(format!("{name}.omega.{a}"), Some("rad/s"), format!("angular velocity of {name}, world {a}")));
+                vars.push(Variable::output(
+                    format!("{name}.omega.{a}"),
+                    Some("rad/s"),
+                    format!("angular velocity of {name}, world {a}"),
+                ));
                 ports.push(Port::Omega { body: b, k });
             }
         }
         for (i, s) in model.springs.iter().enumerate() {
-            vars.push(Variable::output(format!("{}.length", s.name), Some("m"), format!("length of spring-damper {}", s.name)));
+            vars.push(Variable::output(
+                format!("{}.length", s.name),
+                Some("m"),
+                format!("length of spring-damper {}", s.name),
+            ));
             ports.push(Port::SpringLength(i));
-            vars.push(Variable::output(format!("{}.force", s.name), Some("N"), format!("force of spring-damper {} (tension positive)", s.name)));
+            vars.push(Variable::output(
+                format!("{}.force", s.name),
+                Some("N"),
+                format!("force of spring-damper {} (tension positive)", s.name),
+            ));
             ports.push(Port::SpringForce(i));
         }
         for (i, j) in model.joints.iter().enumerate() {
             if j.kind.has_coordinate() {
                 let (u, _) = j.kind.coordinate_units();
-                vars.push(Variable::output(format!("{}.q", j.name), Some(u), format!("coordinate of {} joint {}", j.kind.as_str(), j.name)));
+                vars.push(Variable::output(
+                    format!("{}.q", j.name),
+                    Some(u),
+                    format!("coordinate of {} joint {}", j.kind.as_str(), j.name),
+                ));
                 ports.push(Port::JointQ(i));
                 if j.driver.is_some() {
                     let u = if j.kind == JointType::Revolute { "N.m" } else { "N" };
-                    vars.push(Variable::output(format!("{}.effort", j.name), Some(u), format!("force or torque the driver of {} applies along its axis", j.name)));
+                    vars.push(Variable::output(
+                        format!("{}.effort", j.name),
+                        Some(u),
+                        format!("force or torque the driver of {} applies along its axis", j.name),
+                    ));
                     ports.push(Port::JointEffort(i));
                 }
             }
         }
         for (i, s) in model.torsion_springs.iter().enumerate() {
-            vars.push(Variable::output(format!("{}.angle", s.name), Some("rad"), format!("angle of the joint of torsion spring {}", s.name)));
+            vars.push(Variable::output(
+                format!("{}.angle", s.name),
+                Some("rad"),
+                format!("angle of the joint of torsion spring {}", s.name),
+            ));
             ports.push(Port::TorsionAngle(i));
-            vars.push(Variable::output(format!("{}.torque", s.name), Some("N.m"), format!("torque of torsion spring {} on the body of marker j", s.name)));
+            vars.push(Variable::output(
+                format!("{}.torque", s.name),
+                Some("N.m"),
+                format!("torque of torsion spring {} on the body of marker j", s.name),
+            ));
             ports.push(Port::TorsionTorque(i));
         }
         for (i, b) in model.bushings.iter().enumerate() {
             for (k, a) in XYZ.iter().enumerate() {
-                vars.push(Variable::output(format!("{}.force.{a}", b.name), Some("N"), format!("force of bushing {} on the body of marker j, world {a}", b.name)));
+                vars.push(Variable::output(
+                    format!("{}.force.{a}", b.name),
+                    Some("N"),
+                    format!("force of bushing {} on the body of marker j, world {a}", b.name),
+                ));
                 ports.push(Port::BushingForce { i, k });
             }
             for (k, a) in XYZ.iter().enumerate() {
-                vars.push(Variable::output(format!("{}.torque.{a}", b.name), Some("N.m"), format!("torque of bushing {} on the body of marker j, world {a}", b.name)));
+                vars.push(Variable::output(
+                    format!("{}.torque.{a}", b.name),
+                    Some("N.m"),
+                    format!("torque of bushing {} on the body of marker j, world {a}", b.name),
+                ));
                 ports.push(Port::BushingTorque { i, k });
             }
         }
         for (i, c) in model.couplers.iter().enumerate() {
             let u = if model.joints[c.output].kind == JointType::Revolute { "N.m" } else { "N" };
-            vars.push(Variable::output(format!("{}.effort", c.name), Some(u), format!("generalized force of coupler {} on its output joint", c.name)));
+            vars.push(Variable::output(
+                format!("{}.effort", c.name),
+                Some(u),
+                format!("generalized force of coupler {} on its output joint", c.name),
+            ));
             ports.push(Port::CouplerEffort(i));
         }
         vars.push(Variable::output("mbd.energy", Some("J"), "mechanical energy: kinetic + gravitational + spring"));
@@ -174,7 +236,16 @@ impl MbdUnit {
         ports.push(Port::Drift);
         let vars = VariableTable::new(vars).map_err(UnitError::error)?;
         let n = model.coupled.len();
-        Ok(Self { model, vars, ports, start_time: 0.0, inputs: vec![[0.0; 6]; n], derivs: vec![None; n], sys: None, provisional: None })
+        Ok(Self {
+            model,
+            vars,
+            ports,
+            start_time: 0.0,
+            inputs: vec![[0.0; 6]; n],
+            derivs: vec![None; n],
+            sys: None,
+            provisional: None,
+        })
     }
 
     /// The running system, once initialized.
@@ -183,7 +254,10 @@ impl MbdUnit {
     }
 
     fn port(&self, vr: u32) -> Result<&Port, UnitError> {
-        (vr as usize).checked_sub(1).and_then(|k| self.ports.get(k)).ok_or_else(|| UnitError::Error(format!("no variable has value reference {vr}")))
+        (vr as usize)
+            .checked_sub(1)
+            .and_then(|k| self.ports.get(k))
+            .ok_or_else(|| UnitError::Error(format!("no variable has value reference {vr}")))
     }
 
     /// Hands the inputs to the system: values held from now on, derivatives for this step.
@@ -312,7 +386,9 @@ impl fmu_core::Unit for MbdUnit {
         self.derivs.iter_mut().for_each(|d| *d = None);
         match r {
             Ok(()) => Ok(()),
-            Err(e @ (MbdError::NewtonFailed { .. } | MbdError::Singular { .. })) => Err(UnitError::Discard(e.to_string())),
+            Err(e @ (MbdError::NewtonFailed { .. } | MbdError::Singular { .. })) => {
+                Err(UnitError::Discard(e.to_string()))
+            }
             Err(e) => Err(err(e)),
         }
     }
@@ -329,9 +405,13 @@ impl fmu_core::Unit for MbdUnit {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), UnitError> {
-        let snap: UnitSnapshot = postcard::from_bytes(bytes).map_err(|e| UnitError::Error(format!("corrupt state: {e}")))?;
+        let snap: UnitSnapshot =
+            postcard::from_bytes(bytes).map_err(|e| UnitError::Error(format!("corrupt state: {e}")))?;
         let names = self.model.param_names();
-        if snap.params.len() != names.len() || snap.inputs.len() != self.inputs.len() || snap.derivs.len() != self.derivs.len() {
+        if snap.params.len() != names.len()
+            || snap.inputs.len() != self.inputs.len()
+            || snap.derivs.len() != self.derivs.len()
+        {
             return Err(UnitError::Error("the state belongs to another model".into()));
         }
         for (p, v) in names.iter().zip(&snap.params) {

@@ -193,13 +193,15 @@ impl Bushing {
         let vrel = ai.transpose() * (fj.velocity(vel) - fi.point_velocity(vel, &fj.p));
         let wrel = ai.transpose() * (fj.omega(vel) - fi.omega(vel));
         let force = -self.stiffness.component_mul(&d) - self.damping.component_mul(&vrel) + self.preload;
-        let torque = -self.torsional_stiffness.component_mul(&phi) - self.torsional_damping.component_mul(&wrel) + self.torque_preload;
+        let torque = -self.torsional_stiffness.component_mul(&phi) - self.torsional_damping.component_mul(&wrel)
+            + self.torque_preload;
         BushingEval { d, phi, force, torque }
     }
 
     /// Potential ½ dᵀK d + ½ φᵀK_r φ − F0·d − T0·φ [J].
     pub(crate) fn potential(&self, ev: &BushingEval) -> f64 {
-        0.5 * ev.d.dot(&self.stiffness.component_mul(&ev.d)) + 0.5 * ev.phi.dot(&self.torsional_stiffness.component_mul(&ev.phi))
+        0.5 * ev.d.dot(&self.stiffness.component_mul(&ev.d))
+            + 0.5 * ev.phi.dot(&self.torsional_stiffness.component_mul(&ev.phi))
             - self.preload.dot(&ev.d)
             - self.torque_preload.dot(&ev.phi)
     }
@@ -359,7 +361,15 @@ impl Element {
 }
 
 /// The per-body terms: gravity, gyroscopic couple and external load of body `b` at rotation `rot`.
-pub(crate) fn body_force(model: &Model, b: usize, rot: &Matrix3<f64>, vel: &[f64], t: f64, ext: &[ExternalLoad], out: &mut [f64]) {
+pub(crate) fn body_force(
+    model: &Model,
+    b: usize,
+    rot: &Matrix3<f64>,
+    vel: &[f64],
+    t: f64,
+    ext: &[ExternalLoad],
+    out: &mut [f64],
+) {
     let body = &model.bodies[b];
     let w = Vector3::new(vel[6 * b + 3], vel[6 * b + 4], vel[6 * b + 5]);
     let gyro = w.cross(&(body.inertia * w));
@@ -374,7 +384,15 @@ pub(crate) fn body_force(model: &Model, b: usize, rot: &Matrix3<f64>, vel: &[f64
 /// Applied generalized forces Q(q, v, t) into `out` (length 6 × bodies). Summation order is
 /// fixed: per body gravity, gyroscopic, external; then constant loads, spring-dampers,
 /// torsional springs and bushings, each in model order.
-pub(crate) fn applied_forces<P: PoseSource + ?Sized>(model: &Model, poses: &P, vel: &[f64], t: f64, ext: &[ExternalLoad], angles: &[f64], out: &mut [f64]) {
+pub(crate) fn applied_forces<P: PoseSource + ?Sized>(
+    model: &Model,
+    poses: &P,
+    vel: &[f64],
+    t: f64,
+    ext: &[ExternalLoad],
+    angles: &[f64],
+    out: &mut [f64],
+) {
     for b in 0..model.bodies.len() {
         body_force(model, b, &poses.rot(b), vel, t, ext, out);
     }

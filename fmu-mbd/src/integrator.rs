@@ -210,7 +210,8 @@ impl Structure {
                 }
             }
         }
-        let specs: Vec<GroupSpec> = groups.iter().map(|g| GroupSpec { start: g.first, len: g.rows.len(), bodies: g.bodies.clone() }).collect();
+        let specs: Vec<GroupSpec> =
+            groups.iter().map(|g| GroupSpec { start: g.first, len: g.rows.len(), bodies: g.bodies.clone() }).collect();
         let layout = Layout::new(model.bodies.len(), &specs, &pairs);
         Self { groups, layout, element_bodies }
     }
@@ -263,7 +264,15 @@ pub(crate) fn mass_matrix(model: &Model) -> DMatrix<f64> {
 }
 
 /// Solves the saddle-point system [A Bᵀ; Bc 0] [x; y] = [f; g] (Bc = B when `bc` is None), dense.
-pub(crate) fn saddle_solve(a: &DMatrix<f64>, b: &DMatrix<f64>, bc: Option<&DMatrix<f64>>, f: &DVector<f64>, g: &DVector<f64>, what: &str, time: f64) -> Result<DVector<f64>, MbdError> {
+pub(crate) fn saddle_solve(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    bc: Option<&DMatrix<f64>>,
+    f: &DVector<f64>,
+    g: &DVector<f64>,
+    what: &str,
+    time: f64,
+) -> Result<DVector<f64>, MbdError> {
     let (n, m) = (a.nrows(), b.nrows());
     let mut k = DMatrix::zeros(n + m, n + m);
     k.view_mut((0, 0), (n, n)).copy_from(a);
@@ -314,10 +323,12 @@ impl Factor {
                 let x = lu.solve(&DVector::from_column_slice(r));
                 r.copy_from_slice(x.as_slice());
             }
-            Factor::Svd(s) => match s.solve(&DVector::from_column_slice(r), 1e-12 * s.singular_values.max().max(f64::MIN_POSITIVE)) {
-                Ok(x) => r.copy_from_slice(x.as_slice()),
-                Err(_) => return false,
-            },
+            Factor::Svd(s) => {
+                match s.solve(&DVector::from_column_slice(r), 1e-12 * s.singular_values.max().max(f64::MIN_POSITIVE)) {
+                    Ok(x) => r.copy_from_slice(x.as_slice()),
+                    Err(_) => return false,
+                }
+            }
         }
         r.iter().all(|v| v.is_finite())
     }
@@ -402,7 +413,15 @@ fn times_t(m: &mut [[f64; 6]; 6], t: &Matrix3<f64>) {
 }
 
 /// The constraint force −Gᵀλ of group `g` on its slots.
-fn group_force<P: PoseSource + ?Sized>(ctx: &Ctx, st: &State, g: usize, poses: &P, t: f64, lambda: &[f64], buf: &mut Vec<Row>) -> Contrib {
+fn group_force<P: PoseSource + ?Sized>(
+    ctx: &Ctx,
+    st: &State,
+    g: usize,
+    poses: &P,
+    t: f64,
+    lambda: &[f64],
+    buf: &mut Vec<Row>,
+) -> Contrib {
     let grp = &ctx.structure.groups[g];
     let model = ctx.model;
     let mut c = Contrib::default();
@@ -556,7 +575,9 @@ fn newton_matrix(ctx: &Ctx, st: &State, at: &Iterate, hb: f64, hg: f64, values: 
     values.clear();
     values.resize(layout.nvalues(), 0.0);
     let nb = model.bodies.len();
-    let ts: Vec<Matrix3<f64>> = (0..nb).map(|b| tangent_so3(&Vector3::new(at.incr[6 * b + 3], at.incr[6 * b + 4], at.incr[6 * b + 5]))).collect();
+    let ts: Vec<Matrix3<f64>> = (0..nb)
+        .map(|b| tangent_so3(&Vector3::new(at.incr[6 * b + 3], at.incr[6 * b + 4], at.incr[6 * b + 5])))
+        .collect();
     add_mass(model, layout, values);
     // Gyroscopic damping ∂(ω × Jω)/∂ω = ω̃J − (Jω)~ and the stiffness −(Rᵀτ)~ of a world torque.
     for (b, body) in model.bodies.iter().enumerate() {
@@ -574,12 +595,16 @@ fn newton_matrix(ctx: &Ctx, st: &State, at: &Iterate, hb: f64, hg: f64, values: 
     }
     for (e, bodies) in model.elements.iter().zip(&ctx.structure.element_bodies) {
         let damped = e.damped(model).then_some(hg);
-        add_local_jacobians(layout, values, at.kin, at.vel, bodies, &ts, hb, damped, &mut |p, v| e.eval(model, p, v, &st.angles));
+        add_local_jacobians(layout, values, at.kin, at.vel, bodies, &ts, hb, damped, &mut |p, v| {
+            e.eval(model, p, v, &st.angles)
+        });
     }
     let mut buf = Vec::new();
     for g in 0..ctx.structure.groups.len() {
         let bodies = ctx.structure.groups[g].bodies.clone();
-        add_local_jacobians(layout, values, at.kin, at.vel, &bodies, &ts, hb, None, &mut |p, _| group_force(ctx, st, g, p, at.t, at.lambda, &mut buf));
+        add_local_jacobians(layout, values, at.kin, at.vel, &bodies, &ts, hb, None, &mut |p, _| {
+            group_force(ctx, st, g, p, at.t, at.lambda, &mut buf)
+        });
     }
     add_constraint_blocks(ctx, &st.flow, at.rows, Some(&ts), values);
 }
@@ -597,7 +622,13 @@ pub(crate) struct Scratch {
 }
 
 /// One generalized-α step of size `h` [s]; `factor` caches the factorization of `st.newton`.
-pub(crate) fn step(ctx: &Ctx, st: &mut State, factor: &mut Option<Factor>, sc: &mut Scratch, h: f64) -> Result<(), MbdError> {
+pub(crate) fn step(
+    ctx: &Ctx,
+    st: &mut State,
+    factor: &mut Option<Factor>,
+    sc: &mut Scratch,
+    h: f64,
+) -> Result<(), MbdError> {
     let model = ctx.model;
     let nb = model.bodies.len();
     let nv = 6 * nb;
@@ -628,7 +659,8 @@ pub(crate) fn step(ctx: &Ctx, st: &mut State, factor: &mut Option<Factor>, sc: &
     sc.mv.resize(nv, 0.0);
     sc.bl.resize(nv, 0.0);
     sc.r.resize(nv + na, 0.0);
-    let reusable = st.newton.as_ref().is_some_and(|n| n.h.to_bits() == h.to_bits() && n.values.len() == layout.nvalues());
+    let reusable =
+        st.newton.as_ref().is_some_and(|n| n.h.to_bits() == h.to_bits() && n.values.len() == layout.nvalues());
     if !reusable {
         st.newton = None;
         *factor = None;
@@ -689,7 +721,11 @@ pub(crate) fn step(ctx: &Ctx, st: &mut State, factor: &mut Option<Factor>, sc: &
         it += 1;
         if rebuild {
             let at = Iterate { kin: &sc.kin, vel: &vel, t: t1, lambda: &lambda, rows: &sc.rows, incr: &incr };
-            let mut values = st.newton.take().map(|n| Arc::try_unwrap(n.values).unwrap_or_else(|a| (*a).clone())).unwrap_or_default();
+            let mut values = st
+                .newton
+                .take()
+                .map(|n| Arc::try_unwrap(n.values).unwrap_or_else(|a| (*a).clone()))
+                .unwrap_or_default();
             newton_matrix(ctx, st, &at, hb, hg, &mut values);
             *factor = Some(Factor::new(layout, &values));
             st.newton = Some(NewtonMatrix { h, values: Arc::new(values) });
@@ -931,7 +967,12 @@ j = "rocker.o"
     /// couplers and force elements) solves like a dense LU, without falling back to it.
     #[test]
     fn block_factor_matches_dense_on_newton_matrices() {
-        for text in [FOUR_BAR, include_str!("../tests/data/seed000_unit.toml"), MIXED, include_str!("../tests/data/lossy_gear_bushing.toml")] {
+        for text in [
+            FOUR_BAR,
+            include_str!("../tests/data/seed000_unit.toml"),
+            MIXED,
+            include_str!("../tests/data/lossy_gear_bushing.toml"),
+        ] {
             let mut sys = System::new(crate::Model::from_toml_str(text).unwrap()).unwrap();
             sys.advance(0.02).unwrap();
             let (model, cons, active, structure, st) = sys.parts();
@@ -1041,7 +1082,8 @@ torque = [0.3, 0.0, 0.1]
         let mut rows = Vec::new();
         cons.eval(model, &kin, st.time, &st.drives, &st.angles, &mut rows);
         let incr: Vec<f64> = (0..nv).map(|k| 1e-3 * (k as f64 * 0.7).sin()).collect();
-        let lambda: Vec<f64> = (0..cons.len()).map(|k| if active.contains(&k) { (k as f64).cos() } else { 0.0 }).collect();
+        let lambda: Vec<f64> =
+            (0..cons.len()).map(|k| if active.contains(&k) { (k as f64).cos() } else { 0.0 }).collect();
         let at = Iterate { kin: &kin, vel: &st.vel, t: st.time, lambda: &lambda, rows: &rows, incr: &incr };
         let (hb, hg) = (0.7, 0.3);
         let mut values = Vec::new();
@@ -1065,7 +1107,10 @@ torque = [0.3, 0.0, 0.1]
             let (b, k) = (c / 6, c % 6);
             let eps = fd_step(&st.poses[b], k);
             let p = perturb(&kin, b, k, eps);
-            let f = net(&p.base.poses.iter().enumerate().map(|(i, x)| if i == b { p.pose } else { *x }).collect::<Vec<_>>(), &st.vel);
+            let f = net(
+                &p.base.poses.iter().enumerate().map(|(i, x)| if i == b { p.pose } else { *x }).collect::<Vec<_>>(),
+                &st.vel,
+            );
             let mut v2 = st.vel.clone();
             let ev = 1e-7 * v2[c].abs().max(1.0);
             v2[c] += ev;

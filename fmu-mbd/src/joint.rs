@@ -160,7 +160,11 @@ impl Row2 {
 /// Row k of p_j − p_i.
 fn point_row(fi: &Frame, fj: &Frame, k: usize) -> Row2 {
     let e = Vector3::ith(k, 1.0);
-    row2(fj.p[k] - fi.p[k], pack(-e, -fi.s.cross(&(fi.rot.transpose() * e))), pack(e, fj.s.cross(&(fj.rot.transpose() * e))))
+    row2(
+        fj.p[k] - fi.p[k],
+        pack(-e, -fi.s.cross(&(fi.rot.transpose() * e))),
+        pack(e, fj.s.cross(&(fj.rot.transpose() * e))),
+    )
 }
 
 /// Row u·w, u = axis `a` of marker i, w = axis `b` of marker j.
@@ -169,7 +173,11 @@ fn axis_axis_row(fi: &Frame, a: usize, fj: &Frame, b: usize) -> Row2 {
     let w = fj.axes_w.column(b).into_owned();
     let ab = fi.axes_b.column(a).into_owned();
     let bb = fj.axes_b.column(b).into_owned();
-    row2(u.dot(&w), pack(Vector3::zeros(), ab.cross(&(fi.rot.transpose() * w))), pack(Vector3::zeros(), bb.cross(&(fj.rot.transpose() * u))))
+    row2(
+        u.dot(&w),
+        pack(Vector3::zeros(), ab.cross(&(fi.rot.transpose() * w))),
+        pack(Vector3::zeros(), bb.cross(&(fj.rot.transpose() * u))),
+    )
 }
 
 /// Row d·u, d = p_j − p_i, u = axis `a` of marker i.
@@ -177,7 +185,11 @@ fn sep_axis_row(fi: &Frame, a: usize, fj: &Frame) -> Row2 {
     let u = fi.axes_w.column(a).into_owned();
     let ab = fi.axes_b.column(a).into_owned();
     let d = fj.p - fi.p;
-    row2(d.dot(&u), pack(-u, ab.cross(&(fi.s + fi.rot.transpose() * d))), pack(u, fj.s.cross(&(fj.rot.transpose() * u))))
+    row2(
+        d.dot(&u),
+        pack(-u, ab.cross(&(fi.s + fi.rot.transpose() * d))),
+        pack(u, fj.s.cross(&(fj.rot.transpose() * u))),
+    )
 }
 
 fn combine(ca: f64, a: &Row2, cb: f64, b: &Row2) -> Row2 {
@@ -389,7 +401,11 @@ mod tests {
             for b in 0..2 {
                 for k in 0..6 {
                     let fd = (coord(&perturbed(&poses, b, k, 1e-6)) - coord(&perturbed(&poses, b, k, -1e-6))) / 2e-6;
-                    assert!((fd - base.d[b][k]).abs() < 1e-7, "{kind:?} body {b} dof {k}: fd {fd} analytic {}", base.d[b][k]);
+                    assert!(
+                        (fd - base.d[b][k]).abs() < 1e-7,
+                        "{kind:?} body {b} dof {k}: fd {fd} analytic {}",
+                        base.d[b][k]
+                    );
                 }
             }
         }

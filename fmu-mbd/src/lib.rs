@@ -32,6 +32,7 @@ pub mod curve;
 pub mod dof;
 pub mod driver;
 pub mod error;
+#[rustfmt::skip]
 mod fmi2_exports;
 pub mod fmu;
 pub mod force;
@@ -45,12 +46,12 @@ pub mod system;
 
 pub use body::{Body, BodyId, Marker, Pose};
 pub use constraint::DriveState;
-pub use dof::DofReport;
-pub use error::MbdError;
-pub use fmu::MbdUnit;
 pub use coupler::{Coupler, CouplerLaw, CouplerType};
 pub use curve::{Curve, Extrapolation, Interpolation};
+pub use dof::DofReport;
 pub use driver::{MotionFn, Prescribed, Shape};
+pub use error::MbdError;
+pub use fmu::MbdUnit;
 pub use force::{Bushing, ConstantLoad, ExternalLoad, SpringDamper, TorsionSpring};
 pub use integrator::{GenAlpha, State};
 pub use joint::{Driver, Joint, JointType};

@@ -91,7 +91,13 @@ mod tests {
 
     #[test]
     fn log_inverts_exp_at_small_moderate_and_large_angles() {
-        for phi in [Vector3::new(1e-9, -2e-9, 3e-10), Vector3::new(1e-5, 3e-6, -2e-5), Vector3::new(0.3, -0.7, 0.5), Vector3::new(2.0, 1.0, -1.5), Vector3::new(0.0, 3.1, 0.02)] {
+        for phi in [
+            Vector3::new(1e-9, -2e-9, 3e-10),
+            Vector3::new(1e-5, 3e-6, -2e-5),
+            Vector3::new(0.3, -0.7, 0.5),
+            Vector3::new(2.0, 1.0, -1.5),
+            Vector3::new(0.0, 3.1, 0.02),
+        ] {
             let r = exp_so3(&phi).to_rotation_matrix().into_inner();
             let back = log_so3(&r);
             assert!((back - phi).norm() < 1e-14 * phi.norm().max(1e-300) + 1e-15, "{phi} -> {back}");

@@ -98,10 +98,10 @@ use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::Deserialize;
 
 use crate::body::{validate_inertia, Body, BodyId, Frame, Marker, Pose, GROUND};
-use crate::error::MbdError;
 use crate::coupler::{Coupler, CouplerLaw, CouplerType};
 use crate::curve::{Curve, Extrapolation, Interpolation};
 use crate::driver::{MotionFn, Prescribed, Shape};
+use crate::error::MbdError;
 use crate::force::{Bushing, ConstantLoad, Element, SpringDamper, TorsionSpring};
 use crate::joint::{Driver, Joint, JointType};
 
@@ -124,7 +124,14 @@ pub struct SolverSettings {
 
 impl Default for SolverSettings {
     fn default() -> Self {
-        Self { dt_max: 1e-3, rho_inf: 0.8, newton_tol: 1e-10, newton_rtol: 1e-10, max_iterations: 25, assembly_tol: 1e-11 }
+        Self {
+            dt_max: 1e-3,
+            rho_inf: 0.8,
+            newton_tol: 1e-10,
+            newton_rtol: 1e-10,
+            max_iterations: 25,
+            assembly_tol: 1e-11,
+        }
     }
 }
 
@@ -380,9 +387,14 @@ fn parse_entry<T: for<'de> Deserialize<'de>>(entry: &str, t: &toml::Table) -> Re
 }
 
 fn check_name(entry: &str, name: &str) -> Result<(), MbdError> {
-    let ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_') && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    let ok = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if !ok {
-        return Err(MbdError::entry(entry, "name", format!("'{name}' must start with a letter or '_' and hold only letters, digits and '_'")));
+        return Err(MbdError::entry(
+            entry,
+            "name",
+            format!("'{name}' must start with a letter or '_' and hold only letters, digits and '_'"),
+        ));
     }
     if name == GROUND || name == "mbd" {
         return Err(MbdError::entry(entry, "name", format!("'{name}' is reserved")));
@@ -420,7 +432,11 @@ const UNIT_TOL: f64 = 1e-4;
 fn unit_quat(entry: &str, field: &str, q: [f64; 4]) -> Result<UnitQuaternion<f64>, MbdError> {
     let v = Quaternion::new(q[0], q[1], q[2], q[3]);
     if !q.iter().all(|x| x.is_finite()) || (v.norm() - 1.0).abs() > UNIT_TOL {
-        return Err(MbdError::entry(entry, field, format!("{q:?} is not a unit quaternion (w, x, y, z) (norm {:.6})", v.norm())));
+        return Err(MbdError::entry(
+            entry,
+            field,
+            format!("{q:?} is not a unit quaternion (w, x, y, z) (norm {:.6})", v.norm()),
+        ));
     }
     Ok(UnitQuaternion::new_normalize(v))
 }
@@ -436,7 +452,9 @@ fn unit_axis(entry: &str, field: &str, a: [f64; 3]) -> Result<Vector3<f64>, MbdE
 /// Marker axes from a quaternion, or a z axis and optional x axis.
 fn marker_axes(entry: &str, m: &RawMarker) -> Result<Matrix3<f64>, MbdError> {
     match (m.quat, m.z_axis, m.x_axis) {
-        (Some(_), Some(_), _) | (Some(_), _, Some(_)) => Err(MbdError::entry(entry, "quat", "give either quat or z_axis/x_axis, not both")),
+        (Some(_), Some(_), _) | (Some(_), _, Some(_)) => {
+            Err(MbdError::entry(entry, "quat", "give either quat or z_axis/x_axis, not both"))
+        }
         (Some(q), None, None) => Ok(unit_quat(entry, "quat", q)?.to_rotation_matrix().into_inner()),
         (None, None, Some(_)) => Err(MbdError::entry(entry, "x_axis", "needs z_axis too")),
         (None, None, None) => Ok(Matrix3::identity()),
@@ -446,7 +464,11 @@ fn marker_axes(entry: &str, m: &RawMarker) -> Result<Matrix3<f64>, MbdError> {
                 Some(x) => {
                     let x = unit_axis(entry, "x_axis", x)?;
                     if x.dot(&z).abs() > UNIT_TOL {
-                        return Err(MbdError::entry(entry, "x_axis", format!("is not perpendicular to z_axis (x·z = {:.3e})", x.dot(&z))));
+                        return Err(MbdError::entry(
+                            entry,
+                            "x_axis",
+                            format!("is not perpendicular to z_axis (x·z = {:.3e})", x.dot(&z)),
+                        ));
                     }
                     (x - z * x.dot(&z)).normalize()
                 }
@@ -504,7 +526,11 @@ fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
             refuse("t", rd.t.is_some())?;
             refuse("points", rd.points.is_some())?;
             let v = rd.value.as_ref().and_then(|v| v.as_float().or_else(|| v.as_integer().map(|i| i as f64)));
-            MotionFn::Constant(finite(de, "value", v.ok_or_else(|| MbdError::entry(de, "value", "missing or not a number"))?)?)
+            MotionFn::Constant(finite(
+                de,
+                "value",
+                v.ok_or_else(|| MbdError::entry(de, "value", "missing or not a number"))?,
+            )?)
         }
         k @ ("ramp" | "step" | "step5") => {
             refuse("points", rd.points.is_some())?;
@@ -517,7 +543,11 @@ fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
             if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
                 return Err(MbdError::entry(de, "t", format!("[{t0}, {t1}] must be finite with end > start [s]")));
             }
-            let (h0, h1) = rd.value.as_ref().and_then(pair).ok_or_else(|| MbdError::entry(de, "value", "missing or not [before, after]"))?;
+            let (h0, h1) = rd
+                .value
+                .as_ref()
+                .and_then(pair)
+                .ok_or_else(|| MbdError::entry(de, "value", "missing or not [before, after]"))?;
             MotionFn::Transition { shape, t: (t0, t1), h: (finite(de, "value", h0)?, finite(de, "value", h1)?) }
         }
         "table" => {
@@ -525,11 +555,22 @@ fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
             refuse("value", rd.value.is_some())?;
             let pts = rd.points.ok_or_else(|| MbdError::entry(de, "points", "missing: [[t, value], …]"))?;
             let (x, y) = pts.iter().map(|p| (p[0], p[1])).unzip();
-            let c = Curve::new(x, y, interpolation(de, "interpolation", rd.interpolation.as_deref())?, extrapolation(de, "extrapolation", rd.extrapolation.as_deref())?)
-                .map_err(|e| MbdError::entry(de, "points", e))?;
+            let c = Curve::new(
+                x,
+                y,
+                interpolation(de, "interpolation", rd.interpolation.as_deref())?,
+                extrapolation(de, "extrapolation", rd.extrapolation.as_deref())?,
+            )
+            .map_err(|e| MbdError::entry(de, "points", e))?;
             MotionFn::Table(c)
         }
-        o => return Err(MbdError::entry(de, "type", format!("unknown driver type '{o}'; expected constant, ramp, step, step5 or table"))),
+        o => {
+            return Err(MbdError::entry(
+                de,
+                "type",
+                format!("unknown driver type '{o}'; expected constant, ramp, step, step5 or table"),
+            ))
+        }
     };
     if rd.kind != "table" {
         refuse("interpolation", rd.interpolation.is_some())?;
@@ -538,7 +579,13 @@ fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
     if of == Prescribed::Position && rd.initial.is_some() {
         return Err(MbdError::entry(de, "initial", "a position driver prescribes the coordinate itself"));
     }
-    Ok(Driver { motion, of, scale: 1.0, initial: rd.initial.map(|v| finite(de, "initial", v)).transpose()?, legacy: false })
+    Ok(Driver {
+        motion,
+        of,
+        scale: 1.0,
+        initial: rd.initial.map(|v| finite(de, "initial", v)).transpose()?,
+        legacy: false,
+    })
 }
 
 fn parse_coupler(
@@ -550,7 +597,11 @@ fn parse_coupler(
 ) -> Result<Coupler, MbdError> {
     let kind = CouplerType::parse(&rc.kind).ok_or_else(|| {
         let names: Vec<_> = CouplerType::ALL.iter().map(|(_, n)| *n).collect();
-        MbdError::entry(entry, "type", format!("unknown coupler type '{}'; expected one of {}", rc.kind, names.join(", ")))
+        MbdError::entry(
+            entry,
+            "type",
+            format!("unknown coupler type '{}'; expected one of {}", rc.kind, names.join(", ")),
+        )
     })?;
     let input = find_joint(entry, "input", &rc.input)?;
     let output = find_joint(entry, "output", &rc.output)?;
@@ -562,7 +613,11 @@ fn parse_coupler(
         if k == want {
             Ok(())
         } else {
-            Err(MbdError::entry(entry, field, format!("'{name}' is a {} joint; a {} coupler needs a {}", k.as_str(), kind.as_str(), want.as_str())))
+            Err(MbdError::entry(
+                entry,
+                field,
+                format!("'{name}' is a {} joint; a {} coupler needs a {}", k.as_str(), kind.as_str(), want.as_str()),
+            ))
         }
     };
     match kind {
@@ -573,7 +628,11 @@ fn parse_coupler(
         CouplerType::Ratio => {
             for (f, n, k) in [("input", &rc.input, ki), ("output", &rc.output, ko)] {
                 if !k.has_coordinate() {
-                    return Err(MbdError::entry(entry, f, format!("'{n}' is a {} joint, which has no coordinate", k.as_str())));
+                    return Err(MbdError::entry(
+                        entry,
+                        f,
+                        format!("'{n}' is a {} joint, which has no coordinate", k.as_str()),
+                    ));
                 }
             }
         }
@@ -618,14 +677,18 @@ fn parse_coupler(
         if rc.ratio.is_some() {
             return Err(MbdError::entry(entry, "ratio", "a noncircular coupler takes a table"));
         }
-        let pts = rc.table.as_ref().ok_or_else(|| MbdError::entry(entry, "table", "missing: [[input angle, output angle], …] over one input period [rad]"))?;
+        let pts = rc.table.as_ref().ok_or_else(|| {
+            MbdError::entry(entry, "table", "missing: [[input angle, output angle], …] over one input period [rad]")
+        })?;
         let (x, y) = pts.iter().map(|p| (p[0], p[1])).unzip();
         CouplerLaw::periodic(x, y).map_err(|e| MbdError::entry(entry, "table", e))?
     } else {
         let r = match (rc.ratio, kind) {
             (Some(r), _) => r,
             (None, CouplerType::Gear) => {
-                let [a, b] = rc.pitch_diameters.ok_or_else(|| MbdError::entry(entry, "pitch_diameters", "missing: [D_in, D_out] [m] (or ratio)"))?;
+                let [a, b] = rc.pitch_diameters.ok_or_else(|| {
+                    MbdError::entry(entry, "pitch_diameters", "missing: [D_in, D_out] [m] (or ratio)")
+                })?;
                 let r = pos("pitch_diameters", a)? / pos("pitch_diameters", b)?;
                 match rc.mesh.as_deref().unwrap_or("external") {
                     "external" => -r,
@@ -634,10 +697,15 @@ fn parse_coupler(
                 }
             }
             (None, CouplerType::Chain) => {
-                let [a, b] = rc.sprocket_diameters.ok_or_else(|| MbdError::entry(entry, "sprocket_diameters", "missing: [D_in, D_out] [m] (or ratio)"))?;
+                let [a, b] = rc.sprocket_diameters.ok_or_else(|| {
+                    MbdError::entry(entry, "sprocket_diameters", "missing: [D_in, D_out] [m] (or ratio)")
+                })?;
                 pos("sprocket_diameters", a)? / pos("sprocket_diameters", b)?
             }
-            (None, CouplerType::RackPinion) => pos("pitch_radius", rc.pitch_radius.ok_or_else(|| MbdError::entry(entry, "pitch_radius", "missing [m] (or ratio)"))?)?,
+            (None, CouplerType::RackPinion) => pos(
+                "pitch_radius",
+                rc.pitch_radius.ok_or_else(|| MbdError::entry(entry, "pitch_radius", "missing [m] (or ratio)"))?,
+            )?,
             (None, _) => return Err(MbdError::entry(entry, "ratio", "missing")),
         };
         if !(r.is_finite() && r != 0.0) {
@@ -761,11 +829,22 @@ impl Model {
             }
         };
 
-        let mut markers = vec![Marker { name: GROUND.into(), body: BodyId::Ground, position: Vector3::zeros(), axes: Matrix3::identity() }];
+        let mut markers = vec![Marker {
+            name: GROUND.into(),
+            body: BodyId::Ground,
+            position: Vector3::zeros(),
+            axes: Matrix3::identity(),
+        }];
         for (k, b) in bodies.iter().enumerate() {
-            markers.push(Marker { name: b.name.clone(), body: BodyId::Body(k), position: Vector3::zeros(), axes: Matrix3::identity() });
+            markers.push(Marker {
+                name: b.name.clone(),
+                body: BodyId::Body(k),
+                position: Vector3::zeros(),
+                axes: Matrix3::identity(),
+            });
         }
-        let mut all_markers: Vec<(Option<String>, String, toml::Table)> = inline_markers.into_iter().map(|(b, e, t)| (Some(b), e, t)).collect();
+        let mut all_markers: Vec<(Option<String>, String, toml::Table)> =
+            inline_markers.into_iter().map(|(b, e, t)| (Some(b), e, t)).collect();
         for (k, t) in top.marker.iter().enumerate() {
             all_markers.push((None, label("marker", t, k), t.clone()));
         }
@@ -774,14 +853,28 @@ impl Model {
             let body_name = match (owner, &rm.body) {
                 (Some(o), None) => o.clone(),
                 (Some(o), Some(b)) if b == o => o.clone(),
-                (Some(o), Some(b)) => return Err(MbdError::entry(entry, "body", format!("'{b}' differs from the enclosing body '{o}'"))),
+                (Some(o), Some(b)) => {
+                    return Err(MbdError::entry(entry, "body", format!("'{b}' differs from the enclosing body '{o}'")))
+                }
                 (None, Some(b)) => b.clone(),
-                (None, None) => return Err(MbdError::entry(entry, "body", "missing: name the body the marker is on (or \"ground\")")),
+                (None, None) => {
+                    return Err(MbdError::entry(
+                        entry,
+                        "body",
+                        "missing: name the body the marker is on (or \"ground\")",
+                    ))
+                }
             };
-            let body = body_index(&body_name).ok_or_else(|| MbdError::entry(entry, "body", format!("no body named '{body_name}'")))?;
-            let ok = rm.name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_') && rm.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+            let body = body_index(&body_name)
+                .ok_or_else(|| MbdError::entry(entry, "body", format!("no body named '{body_name}'")))?;
+            let ok = rm.name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+                && rm.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
             if !ok {
-                return Err(MbdError::entry(entry, "name", format!("'{}' must start with a letter or '_' and hold only letters, digits and '_'", rm.name)));
+                return Err(MbdError::entry(
+                    entry,
+                    "name",
+                    format!("'{}' must start with a letter or '_' and hold only letters, digits and '_'", rm.name),
+                ));
             }
             let qualified = format!("{body_name}.{}", rm.name);
             if markers.iter().any(|m| m.name == qualified) {
@@ -811,7 +904,11 @@ impl Model {
             claim(&entry, &rj.name)?;
             let kind = JointType::parse(&rj.kind).ok_or_else(|| {
                 let names: Vec<_> = JointType::ALL.iter().map(|(_, n)| *n).collect();
-                MbdError::entry(&entry, "type", format!("unknown joint type '{}'; expected one of {}", rj.kind, names.join(", ")))
+                MbdError::entry(
+                    &entry,
+                    "type",
+                    format!("unknown joint type '{}'; expected one of {}", rj.kind, names.join(", ")),
+                )
             })?;
             let i = find_marker(&entry, "i", &rj.i)?;
             let j = find_marker(&entry, "j", &rj.j)?;
@@ -823,7 +920,14 @@ impl Model {
                 Some(dt) => {
                     let de = format!("{entry} driver");
                     if !kind.has_coordinate() {
-                        return Err(MbdError::entry(&entry, "driver", format!("a {} joint has no coordinate to drive (only revolute and prismatic)", kind.as_str())));
+                        return Err(MbdError::entry(
+                            &entry,
+                            "driver",
+                            format!(
+                                "a {} joint has no coordinate to drive (only revolute and prismatic)",
+                                kind.as_str()
+                            ),
+                        ));
                     }
                     if dt.contains_key("type") {
                         Some(parse_motion_driver(&de, dt)?)
@@ -833,12 +937,20 @@ impl Model {
                             None => None,
                             Some([t0, t1]) => {
                                 if !(t0.is_finite() && t1.is_finite() && t1 > t0) {
-                                    return Err(MbdError::entry(&de, "ramp", format!("[{t0}, {t1}] must be finite with end > start [s]")));
+                                    return Err(MbdError::entry(
+                                        &de,
+                                        "ramp",
+                                        format!("[{t0}, {t1}] must be finite with end > start [s]"),
+                                    ));
                                 }
                                 Some((t0, t1))
                             }
                         };
-                        Some(Driver::constant_speed(finite(&de, "speed", rd.speed)?, ramp, rd.initial.map(|v| finite(&de, "initial", v)).transpose()?))
+                        Some(Driver::constant_speed(
+                            finite(&de, "speed", rd.speed)?,
+                            ramp,
+                            rd.initial.map(|v| finite(&de, "initial", v)).transpose()?,
+                        ))
                     }
                 }
             };
@@ -860,8 +972,16 @@ impl Model {
                 None => (Frame::of(&markers[j], &poses).p - Frame::of(&markers[i], &poses).p).norm(),
             };
             let (stiffness, table) = match (rs.stiffness, rs.force_table) {
-                (Some(_), Some(_)) => return Err(MbdError::entry(&entry, "force_table", "give either stiffness or force_table, not both")),
-                (None, None) => return Err(MbdError::entry(&entry, "stiffness", "missing: give stiffness [N/m] or force_table")),
+                (Some(_), Some(_)) => {
+                    return Err(MbdError::entry(
+                        &entry,
+                        "force_table",
+                        "give either stiffness or force_table, not both",
+                    ))
+                }
+                (None, None) => {
+                    return Err(MbdError::entry(&entry, "stiffness", "missing: give stiffness [N/m] or force_table"))
+                }
                 (Some(k), None) => {
                     if rs.interpolation.is_some() {
                         return Err(MbdError::entry(&entry, "interpolation", "applies to force_table only"));
@@ -871,7 +991,8 @@ impl Model {
                 (None, Some(pts)) => {
                     let interp = interpolation(&entry, "interpolation", rs.interpolation.as_deref())?;
                     let (x, y) = pts.iter().map(|p| (p[0], p[1])).unzip();
-                    let c = Curve::new(x, y, interp, Extrapolation::Linear).map_err(|e| MbdError::entry(&entry, "force_table", e))?;
+                    let c = Curve::new(x, y, interp, Extrapolation::Linear)
+                        .map_err(|e| MbdError::entry(&entry, "force_table", e))?;
                     (0.0, Some(c))
                 }
             };
@@ -894,7 +1015,11 @@ impl Model {
             claim(&entry, &rf.name)?;
             let marker = find_marker(&entry, "at", &rf.at)?;
             if markers[marker].body == BodyId::Ground {
-                return Err(MbdError::entry(&entry, "at", format!("'{}' is on ground; a load must act on a moving body", rf.at)));
+                return Err(MbdError::entry(
+                    &entry,
+                    "at",
+                    format!("'{}' is on ground; a load must act on a moving body", rf.at),
+                ));
             }
             loads.push(ConstantLoad {
                 name: rf.name,
@@ -905,7 +1030,10 @@ impl Model {
         }
 
         let find_joint = |entry: &str, field: &str, name: &str| -> Result<usize, MbdError> {
-            joints.iter().position(|j| j.name == name).ok_or_else(|| MbdError::entry(entry, field, format!("no joint named '{name}'")))
+            joints
+                .iter()
+                .position(|j| j.name == name)
+                .ok_or_else(|| MbdError::entry(entry, field, format!("no joint named '{name}'")))
         };
         let coordinate_at_start = |k: usize| -> f64 {
             let j = &joints[k];
@@ -919,7 +1047,15 @@ impl Model {
             claim(&entry, &rt.name)?;
             let joint = find_joint(&entry, "joint", &rt.joint)?;
             if joints[joint].kind != JointType::Revolute {
-                return Err(MbdError::entry(&entry, "joint", format!("'{}' is a {} joint; a torsion spring acts about a revolute's axis", rt.joint, joints[joint].kind.as_str())));
+                return Err(MbdError::entry(
+                    &entry,
+                    "joint",
+                    format!(
+                        "'{}' is a {} joint; a torsion spring acts about a revolute's axis",
+                        rt.joint,
+                        joints[joint].kind.as_str()
+                    ),
+                ));
             }
             torsion_springs.push(TorsionSpring {
                 name: rt.name,
@@ -975,13 +1111,29 @@ impl Model {
         let mut coupled = Vec::new();
         let mut seen = BTreeSet::new();
         for c in &top.coupled {
-            let k = bodies.iter().position(|b| &b.name == c).ok_or_else(|| MbdError::entry("top level", "coupled", format!("no body named '{c}'")))?;
+            let k = bodies
+                .iter()
+                .position(|b| &b.name == c)
+                .ok_or_else(|| MbdError::entry("top level", "coupled", format!("no body named '{c}'")))?;
             if !seen.insert(k) {
                 return Err(MbdError::entry("top level", "coupled", format!("'{c}' is listed twice")));
             }
             coupled.push(k);
         }
-        let mut model = Self { gravity, bodies, markers, joints, springs, loads, torsion_springs, bushings, couplers, elements: Vec::new(), coupled, solver };
+        let mut model = Self {
+            gravity,
+            bodies,
+            markers,
+            joints,
+            springs,
+            loads,
+            torsion_springs,
+            bushings,
+            couplers,
+            elements: Vec::new(),
+            coupled,
+            solver,
+        };
         model.elements = Element::all(&model);
         Ok(model)
     }
@@ -1031,10 +1183,24 @@ impl Model {
             v.push(ParamInfo { name, unit, description, value, min, max });
         };
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-            p(format!("mbd.gravity.{axis}"), Some("m/s2"), format!("gravitational acceleration, world {axis}"), self.gravity[k], -inf, inf);
+            p(
+                format!("mbd.gravity.{axis}"),
+                Some("m/s2"),
+                format!("gravitational acceleration, world {axis}"),
+                self.gravity[k],
+                -inf,
+                inf,
+            );
         }
         p("mbd.dt_max".into(), Some("s"), "largest internal integration step".into(), self.solver.dt_max, 0.0, inf);
-        p("mbd.rho_inf".into(), None, "spectral radius at infinity of generalized-alpha (1 = no numerical damping)".into(), self.solver.rho_inf, 0.0, 1.0);
+        p(
+            "mbd.rho_inf".into(),
+            None,
+            "spectral radius at infinity of generalized-alpha (1 = no numerical damping)".into(),
+            self.solver.rho_inf,
+            0.0,
+            1.0,
+        );
         for b in &self.bodies {
             p(format!("{}.mass", b.name), Some("kg"), format!("mass of body {}", b.name), b.mass, 0.0, inf);
         }
@@ -1042,53 +1208,155 @@ impl Model {
             if let Some(d) = &j.driver {
                 let (_, u) = j.kind.coordinate_units();
                 if d.legacy {
-                    p(format!("{}.speed", j.name), Some(u), format!("driven speed of joint {} after its ramp", j.name), d.scale, -inf, inf);
+                    p(
+                        format!("{}.speed", j.name),
+                        Some(u),
+                        format!("driven speed of joint {} after its ramp", j.name),
+                        d.scale,
+                        -inf,
+                        inf,
+                    );
                 } else if d.of == Prescribed::Velocity {
-                    p(format!("{}.scale", j.name), None, format!("multiplier of the prescribed velocity of joint {}", j.name), d.scale, -inf, inf);
+                    p(
+                        format!("{}.scale", j.name),
+                        None,
+                        format!("multiplier of the prescribed velocity of joint {}", j.name),
+                        d.scale,
+                        -inf,
+                        inf,
+                    );
                 }
             }
         }
         for s in &self.springs {
             if s.table.is_none() {
-                p(format!("{}.stiffness", s.name), Some("N/m"), format!("stiffness of spring-damper {}", s.name), s.stiffness, 0.0, inf);
+                p(
+                    format!("{}.stiffness", s.name),
+                    Some("N/m"),
+                    format!("stiffness of spring-damper {}", s.name),
+                    s.stiffness,
+                    0.0,
+                    inf,
+                );
             }
-            p(format!("{}.damping", s.name), Some("N.s/m"), format!("damping of spring-damper {}", s.name), s.damping, 0.0, inf);
-            p(format!("{}.free_length", s.name), Some("m"), format!("free length of spring-damper {}", s.name), s.free_length, 0.0, inf);
-            p(format!("{}.preload", s.name), Some("N"), format!("preload of spring-damper {} (positive = tension)", s.name), s.preload, -inf, inf);
+            p(
+                format!("{}.damping", s.name),
+                Some("N.s/m"),
+                format!("damping of spring-damper {}", s.name),
+                s.damping,
+                0.0,
+                inf,
+            );
+            p(
+                format!("{}.free_length", s.name),
+                Some("m"),
+                format!("free length of spring-damper {}", s.name),
+                s.free_length,
+                0.0,
+                inf,
+            );
+            p(
+                format!("{}.preload", s.name),
+                Some("N"),
+                format!("preload of spring-damper {} (positive = tension)", s.name),
+                s.preload,
+                -inf,
+                inf,
+            );
         }
         for l in &self.loads {
             for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-                p(format!("{}.force.{axis}", l.name), Some("N"), format!("constant force {}, world {axis}", l.name), l.force[k], -inf, inf);
+                p(
+                    format!("{}.force.{axis}", l.name),
+                    Some("N"),
+                    format!("constant force {}, world {axis}", l.name),
+                    l.force[k],
+                    -inf,
+                    inf,
+                );
             }
             for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-                p(format!("{}.torque.{axis}", l.name), Some("N.m"), format!("constant torque {}, world {axis}", l.name), l.torque[k], -inf, inf);
+                p(
+                    format!("{}.torque.{axis}", l.name),
+                    Some("N.m"),
+                    format!("constant torque {}, world {axis}", l.name),
+                    l.torque[k],
+                    -inf,
+                    inf,
+                );
             }
         }
         for s in &self.torsion_springs {
-            p(format!("{}.stiffness", s.name), Some("N.m/rad"), format!("stiffness of torsion spring {}", s.name), s.stiffness, 0.0, inf);
-            p(format!("{}.damping", s.name), Some("N.m.s/rad"), format!("damping of torsion spring {}", s.name), s.damping, 0.0, inf);
-            p(format!("{}.free_angle", s.name), Some("rad"), format!("free angle of torsion spring {}", s.name), s.free_angle, -inf, inf);
-            p(format!("{}.preload", s.name), Some("N.m"), format!("preload torque of torsion spring {}", s.name), s.preload, -inf, inf);
+            p(
+                format!("{}.stiffness", s.name),
+                Some("N.m/rad"),
+                format!("stiffness of torsion spring {}", s.name),
+                s.stiffness,
+                0.0,
+                inf,
+            );
+            p(
+                format!("{}.damping", s.name),
+                Some("N.m.s/rad"),
+                format!("damping of torsion spring {}", s.name),
+                s.damping,
+                0.0,
+                inf,
+            );
+            p(
+                format!("{}.free_angle", s.name),
+                Some("rad"),
+                format!("free angle of torsion spring {}", s.name),
+                s.free_angle,
+                -inf,
+                inf,
+            );
+            p(
+                format!("{}.preload", s.name),
+                Some("N.m"),
+                format!("preload torque of torsion spring {}", s.name),
+                s.preload,
+                -inf,
+                inf,
+            );
         }
         for c in &self.couplers {
-            p(format!("{}.efficiency", c.name), None, format!("efficiency of coupler {} (driven side)", c.name), c.efficiency, 0.0, 1.0);
+            p(
+                format!("{}.efficiency", c.name),
+                None,
+                format!("efficiency of coupler {} (driven side)", c.name),
+                c.efficiency,
+                0.0,
+                1.0,
+            );
         }
         v
     }
 
     /// The current value of a parameter.
     pub fn param(&self, name: &str) -> Result<f64, MbdError> {
-        self.param_names().into_iter().find(|p| p.name == name).map(|p| p.value).ok_or_else(|| MbdError::UnknownParam(name.to_owned()))
+        self.param_names()
+            .into_iter()
+            .find(|p| p.name == name)
+            .map(|p| p.value)
+            .ok_or_else(|| MbdError::UnknownParam(name.to_owned()))
     }
 
     /// Overrides a parameter listed by [`Model::param_names`]; refuses non-finite or out-of-range
     /// values (mass and dt_max must be > 0).
     pub fn set_param(&mut self, name: &str, value: f64) -> Result<(), MbdError> {
-        let info = self.param_names().into_iter().find(|p| p.name == name).ok_or_else(|| MbdError::UnknownParam(name.to_owned()))?;
+        let info = self
+            .param_names()
+            .into_iter()
+            .find(|p| p.name == name)
+            .ok_or_else(|| MbdError::UnknownParam(name.to_owned()))?;
         let strict = name.ends_with(".mass") || name == "mbd.dt_max" || name.ends_with(".efficiency");
         if !value.is_finite() || value < info.min || value > info.max || (strict && value <= 0.0) {
             let lo = if strict { "(0" } else { "[" };
-            return Err(MbdError::input(format!("parameter `{name}`"), format!("{value} is outside its range {lo}{}, {}]", info.min, info.max)));
+            return Err(MbdError::input(
+                format!("parameter `{name}`"),
+                format!("{value} is outside its range {lo}{}, {}]", info.min, info.max),
+            ));
         }
         let (entity, field) = name.split_once('.').expect("parameter names are qualified");
         let axis = |f: &str| match f {

@@ -115,7 +115,8 @@ impl Layout {
                     }
                     if v >= nb {
                         let g = &groups[v - nb];
-                        let mut roots: Vec<usize> = g.bodies.iter().filter(|&&b| done[b]).map(|&b| root(&mut comp, b)).collect();
+                        let mut roots: Vec<usize> =
+                            g.bodies.iter().filter(|&&b| done[b]).map(|&b| root(&mut comp, b)).collect();
                         let all = roots.len() == g.bodies.len();
                         roots.sort_unstable();
                         roots.dedup();
@@ -141,7 +142,12 @@ impl Layout {
             order.push(p);
             // Join the constraint-connected eliminated neighbours into p's component.
             let linked: Vec<usize> = if p < nb {
-                groups.iter().enumerate().filter(|(k, g)| done[nb + k] && g.bodies.contains(&p)).map(|(k, _)| nb + k).collect()
+                groups
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, g)| done[nb + k] && g.bodies.contains(&p))
+                    .map(|(k, _)| nb + k)
+                    .collect()
             } else {
                 groups[p - nb].bodies.iter().copied().filter(|&b| done[b]).collect()
             };
@@ -328,15 +334,30 @@ impl Layout {
         self.order
             .iter()
             .map(|&p| {
-                let later: Vec<(usize, usize, usize, usize)> =
-                    self.later[p].iter().map(|&c| (self.size[c], self.start[c], self.block(p, c).expect("allocated").0, self.block(c, p).expect("allocated").0)).collect();
+                let later: Vec<(usize, usize, usize, usize)> = self.later[p]
+                    .iter()
+                    .map(|&c| {
+                        (
+                            self.size[c],
+                            self.start[c],
+                            self.block(p, c).expect("allocated").0,
+                            self.block(c, p).expect("allocated").0,
+                        )
+                    })
+                    .collect();
                 let mut pairs = Vec::new();
                 for &r in &self.later[p] {
                     for &c in &self.later[p] {
                         pairs.push(self.block(r, c).expect("filled").0);
                     }
                 }
-                Pivot { size: self.size[p], start: self.start[p], diag: self.block(p, p).expect("diagonal").0, later, pairs }
+                Pivot {
+                    size: self.size[p],
+                    start: self.start[p],
+                    diag: self.block(p, p).expect("diagonal").0,
+                    later,
+                    pairs,
+                }
             })
             .collect()
     }

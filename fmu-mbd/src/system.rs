@@ -86,7 +86,8 @@ impl Clone for System {
 fn unwrap_angles(model: &Model, st: &mut State) {
     for (k, j) in model.joints.iter().enumerate() {
         if j.kind == JointType::Revolute {
-            let th = j.coordinate(&Frame::of(&model.markers[j.i], &st.poses), &Frame::of(&model.markers[j.j], &st.poses));
+            let th =
+                j.coordinate(&Frame::of(&model.markers[j.i], &st.poses), &Frame::of(&model.markers[j.j], &st.poses));
             let prev = st.angles[k];
             st.angles[k] = prev + wrap_angle(th - prev);
         }
@@ -112,7 +113,8 @@ impl System {
         let mut drives = vec![DriveState::default(); model.joints.len()];
         let mut raw_angles = vec![0.0; model.joints.len()];
         for (k, j) in model.joints.iter().enumerate() {
-            let measured = j.coordinate(&Frame::of(&model.markers[j.i], &poses), &Frame::of(&model.markers[j.j], &poses));
+            let measured =
+                j.coordinate(&Frame::of(&model.markers[j.i], &poses), &Frame::of(&model.markers[j.j], &poses));
             if j.kind == JointType::Revolute {
                 raw_angles[k] = measured;
             }
@@ -146,11 +148,38 @@ impl System {
             }
         }
         let flow = initial_flow(&model);
-        let (acc, lambda) = initial_accelerations(&model, &cons, &active, &poses, &vel, t0, &drives, &ext, &angles, &flow)?;
-        let state =
-            State { time: t0, poses, alg: acc.clone(), acc, vel, lambda, previous: None, ext, drives, angles, flow, steps: 0, iterations: 0, matrix_builds: 0, newton: None, reconcile: None };
+        let (acc, lambda) =
+            initial_accelerations(&model, &cons, &active, &poses, &vel, t0, &drives, &ext, &angles, &flow)?;
+        let state = State {
+            time: t0,
+            poses,
+            alg: acc.clone(),
+            acc,
+            vel,
+            lambda,
+            previous: None,
+            ext,
+            drives,
+            angles,
+            flow,
+            steps: 0,
+            iterations: 0,
+            matrix_builds: 0,
+            newton: None,
+            reconcile: None,
+        };
         let structure = Structure::new(&model, &cons, &active);
-        Ok(Self { model, cons, active, dof, structure, state, factor: None, rfactor: None, scratch: Scratch::default() })
+        Ok(Self {
+            model,
+            cons,
+            active,
+            dof,
+            structure,
+            state,
+            factor: None,
+            rfactor: None,
+            scratch: Scratch::default(),
+        })
     }
 
     /// The model (with any parameter overrides).
@@ -262,10 +291,15 @@ impl System {
         let ratio = h / dt_max;
         let nearest = ratio.round();
         let snapped = nearest >= 1.0 && (ratio - nearest).abs() <= 1e-9 * nearest;
-        let (n, dt) = if snapped { (nearest as u64, dt_max) } else { (ratio.ceil().max(1.0) as u64, h / ratio.ceil().max(1.0)) };
+        let (n, dt) =
+            if snapped { (nearest as u64, dt_max) } else { (ratio.ceil().max(1.0) as u64, h / ratio.ceil().max(1.0)) };
         let ctx = Ctx { model: &self.model, cons: &self.cons, active: &self.active, structure: &self.structure };
         let before = self.state.clone();
-        let run = |state: &mut State, factor: &mut Option<Factor>, rfactor: &mut Option<Factor>, scratch: &mut Scratch| -> Result<(), MbdError> {
+        let run = |state: &mut State,
+                   factor: &mut Option<Factor>,
+                   rfactor: &mut Option<Factor>,
+                   scratch: &mut Scratch|
+         -> Result<(), MbdError> {
             reconcile(&ctx, state, rfactor)?;
             for _ in 0..n {
                 step(&ctx, state, factor, scratch, dt)?;
@@ -280,7 +314,8 @@ impl System {
             return Err(e);
         }
         let k0 = (t0 / dt_max).round();
-        self.state.time = if snapped && (t0 - k0 * dt_max).abs() <= 1e-9 * dt_max { (k0 + n as f64) * dt_max } else { t0 + h };
+        self.state.time =
+            if snapped && (t0 - k0 * dt_max).abs() <= 1e-9 * dt_max { (k0 + n as f64) * dt_max } else { t0 + h };
         Ok(())
     }
 
@@ -379,7 +414,14 @@ impl System {
 
     fn rows(&self) -> Vec<crate::joint::Row> {
         let mut rows = Vec::new();
-        self.cons.eval(&self.model, &Kin::new(&self.state.poses), self.state.time, &self.state.drives, &self.state.angles, &mut rows);
+        self.cons.eval(
+            &self.model,
+            &Kin::new(&self.state.poses),
+            self.state.time,
+            &self.state.drives,
+            &self.state.angles,
+            &mut rows,
+        );
         rows
     }
 
@@ -443,10 +485,12 @@ impl System {
             kinetic += 0.5 * body.mass * lin.norm_squared() + 0.5 * w.dot(&(body.inertia * w));
             gravity -= body.mass * self.model.gravity.dot(&self.state.poses[b].r);
         }
-        let mut spring: f64 = (0..self.model.springs.len()).map(|i| self.model.springs[i].potential(self.spring_length(i))).sum();
+        let mut spring: f64 =
+            (0..self.model.springs.len()).map(|i| self.model.springs[i].potential(self.spring_length(i))).sum();
         for s in &self.model.torsion_springs {
             let j = &self.model.joints[s.joint];
-            let ev = s.eval(&self.model, &self.frame(j.i), &self.frame(j.j), &self.state.vel, self.state.angles[s.joint]);
+            let ev =
+                s.eval(&self.model, &self.frame(j.i), &self.frame(j.j), &self.state.vel, self.state.angles[s.joint]);
             spring += s.potential(ev.angle);
         }
         for b in &self.model.bushings {
@@ -478,7 +522,8 @@ impl System {
 
     /// Serializes the state and the parameter values (postcard).
     pub fn save_state(&self) -> Result<Vec<u8>, MbdError> {
-        let snap = Snapshot { state: self.state.clone(), params: self.model.param_names().iter().map(|p| p.value).collect() };
+        let snap =
+            Snapshot { state: self.state.clone(), params: self.model.param_names().iter().map(|p| p.value).collect() };
         postcard::to_allocvec(&snap).map_err(|e| MbdError::State(e.to_string()))
     }
 
@@ -502,7 +547,12 @@ impl System {
             || s.reconcile.as_ref().is_some_and(|v| v.len() != self.structure.layout.nvalues())
             || snap.params.len() != names.len()
         {
-            return Err(MbdError::State(format!("the saved state is of another model (bodies {} here {nb}, rows {} here {})", s.poses.len(), s.lambda.len(), self.cons.len())));
+            return Err(MbdError::State(format!(
+                "the saved state is of another model (bodies {} here {nb}, rows {} here {})",
+                s.poses.len(),
+                s.lambda.len(),
+                self.cons.len()
+            )));
         }
         for (p, v) in names.iter().zip(&snap.params) {
             if p.value.to_bits() != v.to_bits() {

@@ -36,14 +36,13 @@ pub fn description_rules(md: &ModelDescription) -> Vec<String> {
     for (k, v) in md.model_variables.variables.iter().enumerate() {
         let at = format!("ScalarVariable {} ('{}')", k + 1, v.name);
         let has_start = v.real.as_ref().is_some_and(|r| r.start.is_some())
-            || [&v.integer, &v.boolean, &v.string, &v.enumeration]
-                .into_iter()
-                .flatten()
-                .any(|o| o.start.is_some());
+            || [&v.integer, &v.boolean, &v.string, &v.enumeration].into_iter().flatten().any(|o| o.start.is_some());
         let initial = v.initial.as_deref();
         match (v.causality(), v.variability()) {
             (Causality::Input, _) if !has_start => e.push(format!("{at}: an input needs a start value")),
-            (Causality::Input, _) if initial.is_some() => e.push(format!("{at}: an input may not have an initial attribute")),
+            (Causality::Input, _) if initial.is_some() => {
+                e.push(format!("{at}: an input may not have an initial attribute"))
+            }
             (Causality::Parameter, Variability::Fixed | Variability::Tunable) => {
                 if !has_start {
                     e.push(format!("{at}: a parameter needs a start value"));
@@ -74,11 +73,9 @@ pub fn description_rules(md: &ModelDescription) -> Vec<String> {
         }
     }
     let ms = &md.model_structure;
-    for (name, list) in [
-        ("Outputs", &ms.outputs),
-        ("Derivatives", &ms.derivatives),
-        ("InitialUnknowns", &ms.initial_unknowns),
-    ] {
+    for (name, list) in
+        [("Outputs", &ms.outputs), ("Derivatives", &ms.derivatives), ("InitialUnknowns", &ms.initial_unknowns)]
+    {
         if let Some(l) = list {
             if l.unknowns.windows(2).any(|w| w[0].index >= w[1].index) {
                 e.push(format!("ModelStructure/{name} is not sorted by strictly increasing index"));
@@ -110,31 +107,20 @@ pub fn check_fmu(path: &Path) -> Report {
     let lib = unpacked.dir().join(&rel);
     if !lib.is_file() {
         let found: Vec<String> = unpacked.entries.iter().filter(|e| e.starts_with("binaries/")).cloned().collect();
-        r.errors.push(
-            FmuError::MissingBinary {
-                path: path.to_owned(),
-                expected: rel,
-                found,
-            }
-            .to_string(),
-        );
+        r.errors.push(FmuError::MissingBinary { path: path.to_owned(), expected: rel, found }.to_string());
         return r;
     }
     match binding::missing_functions(&lib) {
         Ok(missing) if missing.is_empty() => {}
-        Ok(missing) => r
-            .errors
-            .push(format!("{}: {rel} does not export {}", path.display(), missing.join(", "))),
+        Ok(missing) => r.errors.push(format!("{}: {rel} does not export {}", path.display(), missing.join(", "))),
         Err(e) => r.warnings.push(format!(
             "{}: {rel} cannot be loaded into this process, so its exported functions were not checked: {e}",
             path.display()
         )),
     }
     if md.cs().needs_execution_tool {
-        r.warnings.push(format!(
-            "{}: needsExecutionTool=\"true\": the FMU needs a tool outside the archive",
-            path.display()
-        ));
+        r.warnings
+            .push(format!("{}: needsExecutionTool=\"true\": the FMU needs a tool outside the archive", path.display()));
     }
     r
 }

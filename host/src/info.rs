@@ -28,28 +28,13 @@ pub fn info_text(md: &ModelDescription, entries: &[String]) -> String {
     row(&mut s, "Description", md.description.as_deref().unwrap_or("-"));
     row(&mut s, "GUID", &md.guid);
     row(&mut s, "Generation Tool", md.generation_tool.as_deref().unwrap_or("-"));
-    row(
-        &mut s,
-        "Platforms",
-        &if platforms.is_empty() {
-            "-".to_owned()
-        } else {
-            platforms.join(", ")
-        },
-    );
+    row(&mut s, "Platforms", &if platforms.is_empty() { "-".to_owned() } else { platforms.join(", ") });
     row(&mut s, "Variables", &md.model_variables.variables.len().to_string());
-    row(
-        &mut s,
-        "Naming Convention",
-        md.variable_naming_convention.as_deref().unwrap_or("flat"),
-    );
+    row(&mut s, "Naming Convention", md.variable_naming_convention.as_deref().unwrap_or("flat"));
     s.push_str("\nCapabilities\n\n");
     for (k, v) in [
         ("needsExecutionTool", cs.needs_execution_tool),
-        (
-            "canHandleVariableCommunicationStepSize",
-            cs.can_handle_variable_communication_step_size,
-        ),
+        ("canHandleVariableCommunicationStepSize", cs.can_handle_variable_communication_step_size),
         ("canInterpolateInputs", cs.can_interpolate_inputs),
         ("canRunAsynchronuously", cs.can_run_asynchronuously),
         ("canBeInstantiatedOnlyOncePerProcess", cs.can_be_instantiated_only_once_per_process),
@@ -85,10 +70,7 @@ pub fn info_text(md: &ModelDescription, entries: &[String]) -> String {
             .as_ref()
             .and_then(|r| r.start.map(|x| x.to_string()))
             .or_else(|| {
-                [&v.integer, &v.boolean, &v.string, &v.enumeration]
-                    .into_iter()
-                    .flatten()
-                    .find_map(|o| o.start.clone())
+                [&v.integer, &v.boolean, &v.string, &v.enumeration].into_iter().flatten().find_map(|o| o.start.clone())
             })
             .unwrap_or_default();
         let unit = v.real.as_ref().and_then(|r| r.unit.clone()).unwrap_or_default();
@@ -102,9 +84,7 @@ pub fn info_text(md: &ModelDescription, entries: &[String]) -> String {
             v.description.clone().unwrap_or_default(),
         ]);
     }
-    let widths: Vec<usize> = (0..6)
-        .map(|k| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0))
-        .collect();
+    let widths: Vec<usize> = (0..6).map(|k| rows.iter().map(|r| r[k].chars().count()).max().unwrap_or(0)).collect();
     for r in &rows {
         let mut line = String::from("  ");
         for (k, w) in widths.iter().enumerate() {

@@ -14,14 +14,14 @@ pub mod master;
 pub mod pack;
 pub mod results;
 pub mod runner;
-pub mod system;
 pub mod suggest;
+pub mod system;
 
 pub use fmu::{Fmu, FmuError, Slave, SlaveOptions};
 
 /// The host's version, recorded in every run.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 pub mod doe;
-pub mod sweep;
 pub mod plot;
 pub mod report;
+pub mod sweep;

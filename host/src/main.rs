@@ -206,18 +206,7 @@ fn message(e: &anyhow::Error) -> String {
 fn dispatch(command: Command) -> Result<ExitCode> {
     match command {
         Command::Pack { system, out, quiet } => pack(&system, &out, quiet),
-        Command::Run {
-            system,
-            out,
-            set,
-            algorithm,
-            extrapolation,
-            step,
-            stop,
-            quiet,
-            verbose,
-            isolate,
-        } => {
+        Command::Run { system, out, set, algorithm, extrapolation, step, stop, quiet, verbose, isolate } => {
             if isolate {
                 return isolated(&out);
             }
@@ -237,14 +226,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
 
 fn pack(system: &Path, out: &Path, quiet: bool) -> Result<ExitCode> {
     let sys = System::load(system)?;
-    let packed = host::pack::pack(
-        &sys,
-        out,
-        &PackOptions {
-            quiet,
-            ..PackOptions::default()
-        },
-    )?;
+    let packed = host::pack::pack(&sys, out, &PackOptions { quiet, ..PackOptions::default() })?;
     for f in &packed.fmus {
         println!("{}", f.display());
     }
@@ -282,14 +264,8 @@ fn run(
     let run = host::runner::run_to_dir_with_report(
         &sys,
         out,
-        &PackOptions {
-            quiet,
-            ..PackOptions::default()
-        },
-        &RunOptions {
-            verbose,
-            logging_on: verbose,
-        },
+        &PackOptions { quiet, ..PackOptions::default() },
+        &RunOptions { verbose, logging_on: verbose },
     )?;
     println!("{}", run.summary());
     Ok(if run.complete { ExitCode::SUCCESS } else { ExitCode::FAILURE })
@@ -318,10 +294,7 @@ fn sweep(a: SweepArgs) -> Result<ExitCode> {
         set: a.set,
         responses: a.responses,
         out: a.out,
-        pack: PackOptions {
-            quiet: a.quiet,
-            ..PackOptions::default()
-        },
+        pack: PackOptions { quiet: a.quiet, ..PackOptions::default() },
     };
     let sweep = Sweep::prepare(&config)?;
     let pending = sweep.pending();
@@ -337,10 +310,8 @@ fn sweep(a: SweepArgs) -> Result<ExitCode> {
         );
         return Ok(ExitCode::SUCCESS);
     }
-    let jobs = a
-        .jobs
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get))
-        .max(1);
+    let jobs =
+        a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)).max(1);
     if pending.len() < n {
         println!("resuming: {} of {n} runs already complete, {} to run", n - pending.len(), pending.len());
     } else {
@@ -379,13 +350,7 @@ fn plot(run_dir: &Path, signals: &[String]) -> Result<ExitCode> {
 }
 
 fn run_spec(spec: &Path, verbose: bool) -> Result<ExitCode> {
-    let run = host::sweep::run_spec(
-        spec,
-        &RunOptions {
-            verbose,
-            logging_on: verbose,
-        },
-    )?;
+    let run = host::sweep::run_spec(spec, &RunOptions { verbose, logging_on: verbose })?;
     println!("{}", run.summary());
     Ok(if run.complete { ExitCode::SUCCESS } else { ExitCode::FAILURE })
 }
@@ -416,13 +381,7 @@ fn validate(path: &Path) -> Result<ExitCode> {
         return Ok(ExitCode::FAILURE);
     }
     let sys = System::load(path)?;
-    let texts = host::pack::model_description_texts(
-        &sys,
-        &PackOptions {
-            quiet: true,
-            ..PackOptions::default()
-        },
-    )?;
+    let texts = host::pack::model_description_texts(&sys, &PackOptions { quiet: true, ..PackOptions::default() })?;
     let mut mds = std::collections::BTreeMap::new();
     let mut broken = false;
     for (name, xml) in &texts {

@@ -169,10 +169,7 @@ pub enum PackError {
 }
 
 pub(crate) fn io(path: &Path) -> impl FnOnce(std::io::Error) -> PackError + '_ {
-    move |source| PackError::Io {
-        path: path.to_owned(),
-        source,
-    }
+    move |source| PackError::Io { path: path.to_owned(), source }
 }
 
 /// What [`pack`] wrote.
@@ -205,15 +202,8 @@ fn describe_all(system: &System, opts: &PackOptions) -> Result<Described, PackEr
         c.dedup();
         c
     };
-    let built = if crates.is_empty() {
-        BTreeMap::new()
-    } else {
-        build_units(&crates, opts)?
-    };
-    let copies = tempfile::Builder::new()
-        .prefix("seedsim-pack-")
-        .tempdir()
-        .map_err(io(&std::env::temp_dir()))?;
+    let built = if crates.is_empty() { BTreeMap::new() } else { build_units(&crates, opts)? };
+    let copies = tempfile::Builder::new().prefix("seedsim-pack-").tempdir().map_err(io(&std::env::temp_dir()))?;
     let mut libraries = BTreeMap::new();
     for (krate, path) in &built {
         let copy = copies.path().join(path.file_name().unwrap_or(krate.as_ref()));
@@ -227,12 +217,7 @@ fn describe_all(system: &System, opts: &PackOptions) -> Result<Described, PackEr
         if let Some(unit) = &c.unit {
             let resources = match system.resources_path(c) {
                 Some(p) if p.is_dir() => p,
-                Some(p) => {
-                    return Err(PackError::Resources {
-                        component: c.name.clone(),
-                        path: p,
-                    })
-                }
+                Some(p) => return Err(PackError::Resources { component: c.name.clone(), path: p }),
                 None => empty.path().to_owned(),
             };
             let lib = &libraries[unit.as_str()];
@@ -245,27 +230,17 @@ fn describe_all(system: &System, opts: &PackOptions) -> Result<Described, PackEr
             xml.insert(c.name.clone(), text);
             mds.insert(c.name.clone(), md);
         } else if let Some(path) = system.fmu_path(c) {
-            let md = Fmu::read_model_description(&path).map_err(|source| PackError::Fmu {
-                component: c.name.clone(),
-                source,
-            })?;
+            let md = Fmu::read_model_description(&path)
+                .map_err(|source| PackError::Fmu { component: c.name.clone(), source })?;
             let text = crate::fmu::archive::read_entry(&path, "modelDescription.xml")
-                .map_err(|source| PackError::Fmu {
-                    component: c.name.clone(),
-                    source,
-                })?
+                .map_err(|source| PackError::Fmu { component: c.name.clone(), source })?
                 .map(|b| String::from_utf8_lossy(&b).into_owned())
                 .unwrap_or_default();
             xml.insert(c.name.clone(), text);
             mds.insert(c.name.clone(), md);
         }
     }
-    Ok(Described {
-        libraries,
-        _copies: copies,
-        xml,
-        mds,
-    })
+    Ok(Described { libraries, _copies: copies, xml, mds })
 }
 
 /// Packs every component of `system` into `out` and writes `out/system.toml`.
@@ -282,10 +257,8 @@ pub fn pack(system: &System, out: &Path, opts: &PackOptions) -> Result<Packed, P
             let resources = system.resources_path(c);
             zipper::write_fmu(&target, &d.xml[&c.name], md, &d.libraries[unit.as_str()], resources.as_deref())?;
         } else if let Some(src) = system.fmu_path(c) {
-            let same = std::fs::canonicalize(&src)
-                .ok()
-                .zip(std::fs::canonicalize(&target).ok())
-                .is_some_and(|(a, b)| a == b);
+            let same =
+                std::fs::canonicalize(&src).ok().zip(std::fs::canonicalize(&target).ok()).is_some_and(|(a, b)| a == b);
             if !same {
                 std::fs::copy(&src, &target).map_err(io(&src))?;
             }
@@ -297,11 +270,7 @@ pub fn pack(system: &System, out: &Path, opts: &PackOptions) -> Result<Packed, P
     }
     packed.path = out.join(crate::system::SYSTEM_FILE);
     std::fs::write(&packed.path, packed.to_toml()).map_err(io(&packed.path))?;
-    Ok(Packed {
-        system: packed,
-        fmus,
-        model_descriptions: d.mds,
-    })
+    Ok(Packed { system: packed, fmus, model_descriptions: d.mds })
 }
 
 /// Writes `dir/<system name>/<component>.xml`, the modelDescription.xml of every component

@@ -107,7 +107,11 @@ pub fn plot_run_dir(dir: &Path, signals: Option<&[String]>) -> Result<Vec<PathBu
                     let close = crate::suggest::close_names(name, recorded.iter().map(String::as_str), 3);
                     return Err(PlotError::UnknownSignal {
                         name: name.clone(),
-                        hint: if close.is_empty() { String::new() } else { format!("; close names: {}", close.join(", ")) },
+                        hint: if close.is_empty() {
+                            String::new()
+                        } else {
+                            format!("; close names: {}", close.join(", "))
+                        },
                         recorded: recorded.join(", "),
                     });
                 }
@@ -205,7 +209,13 @@ fn text_width(text: &str, scale: i32) -> i32 {
 
 /// Draws `text` with its top-left corner at `(x, y)`, each glyph pixel a `scale`×`scale`
 /// square (characters outside ASCII are drawn as '?').
-fn draw_text<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, text: &str, (x, y): (i32, i32), scale: i32, color: &RGBColor) -> Result<(), String> {
+fn draw_text<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    (x, y): (i32, i32),
+    scale: i32,
+    color: &RGBColor,
+) -> Result<(), String> {
     for (i, c) in text.chars().enumerate() {
         let code = if c.is_ascii() { c as usize } else { '?' as usize };
         let glyph = font8x8::legacy::BASIC_LEGACY[code];
@@ -236,8 +246,14 @@ fn draw_signal(path: &Path, name: &str, times: &[f64], values: &[f64]) -> Result
     let e = |e: DrawingAreaErrorKind<_>| e.to_string();
     let (w, h) = (SIZE.0 as i32, SIZE.1 as i32);
     let finite = |v: &&f64| v.is_finite();
-    let (t0, t1) = (times.iter().filter(finite).copied().fold(f64::INFINITY, f64::min), times.iter().filter(finite).copied().fold(f64::NEG_INFINITY, f64::max));
-    let (v0, v1) = (values.iter().filter(finite).copied().fold(f64::INFINITY, f64::min), values.iter().filter(finite).copied().fold(f64::NEG_INFINITY, f64::max));
+    let (t0, t1) = (
+        times.iter().filter(finite).copied().fold(f64::INFINITY, f64::min),
+        times.iter().filter(finite).copied().fold(f64::NEG_INFINITY, f64::max),
+    );
+    let (v0, v1) = (
+        values.iter().filter(finite).copied().fold(f64::INFINITY, f64::min),
+        values.iter().filter(finite).copied().fold(f64::NEG_INFINITY, f64::max),
+    );
     let xt = Ticks::new(t0, t1, 8, false);
     let xt = if xt.values.len() < 2 { Ticks::new(t0, t1, 8, true) } else { xt };
     let yt = Ticks::new(v0, v1, 6, true);

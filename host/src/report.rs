@@ -44,7 +44,8 @@ pub fn write_run_report(out: &Path, run: &Run, system: &System) -> Result<PathBu
         plot_run_dir(out, Some(&chosen))?
     };
     let path = out.join(REPORT_MD);
-    std::fs::write(&path, report_text(out, run, &plots)).map_err(|source| ReportError::Io { path: path.clone(), source })?;
+    std::fs::write(&path, report_text(out, run, &plots))
+        .map_err(|source| ReportError::Io { path: path.clone(), source })?;
     Ok(path)
 }
 

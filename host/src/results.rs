@@ -123,11 +123,8 @@ impl Run {
             move |source| ResultsError::Io { path, source }
         };
         std::fs::create_dir_all(dir).map_err(io(dir))?;
-        let (name, stale) = if self.complete {
-            (SIGNALS_CSV, SIGNALS_PARTIAL_CSV)
-        } else {
-            (SIGNALS_PARTIAL_CSV, SIGNALS_CSV)
-        };
+        let (name, stale) =
+            if self.complete { (SIGNALS_CSV, SIGNALS_PARTIAL_CSV) } else { (SIGNALS_PARTIAL_CSV, SIGNALS_CSV) };
         let stale = dir.join(stale);
         if stale.exists() {
             std::fs::remove_file(&stale).map_err(io(&stale))?;
@@ -137,9 +134,7 @@ impl Run {
         let json_path = dir.join(RUN_JSON);
         let json = serde_json::to_string_pretty(self).expect("a run serializes to JSON");
         let mut f = std::fs::File::create(&json_path).map_err(io(&json_path))?;
-        f.write_all(json.as_bytes())
-            .and_then(|()| f.write_all(b"\n"))
-            .map_err(io(&json_path))?;
+        f.write_all(json.as_bytes()).and_then(|()| f.write_all(b"\n")).map_err(io(&json_path))?;
         Ok(csv_path)
     }
 
@@ -159,11 +154,7 @@ impl Run {
 
     /// A one-line summary.
     pub fn summary(&self) -> String {
-        let status = if self.complete {
-            "complete".to_owned()
-        } else {
-            "FAILED".to_owned()
-        };
+        let status = if self.complete { "complete".to_owned() } else { "FAILED".to_owned() };
         let steps = match &self.coupling {
             Some(c) if c.step_control != "fixed" && c.accepted_steps > 0 => format!(
                 "{} {} steps of {:.3e}–{:.3e} s ({} rejected)",
@@ -188,10 +179,7 @@ impl Run {
 
 /// Reads a CSV written by [`Run::write`]: the signal names and the rows (time first).
 pub fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), ResultsError> {
-    let bad = |message: String| ResultsError::Csv {
-        path: path.to_owned(),
-        message,
-    };
+    let bad = |message: String| ResultsError::Csv { path: path.to_owned(), message };
     let mut r = csv::Reader::from_path(path).map_err(|e| bad(e.to_string()))?;
     let header: Vec<String> = r.headers().map_err(|e| bad(e.to_string()))?.iter().map(str::to_owned).collect();
     let mut rows = Vec::new();
@@ -277,7 +265,8 @@ mod tests {
         run(false).write(dir.path()).unwrap();
         assert!(!dir.path().join(SIGNALS_CSV).exists());
         assert!(dir.path().join(SIGNALS_PARTIAL_CSV).exists());
-        let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join(RUN_JSON)).unwrap()).unwrap();
+        let json: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.path().join(RUN_JSON)).unwrap()).unwrap();
         assert_eq!(json["complete"], false);
         assert_eq!(json["error"]["call"], "fmi2DoStep");
         assert_eq!(json["error"]["time"], 0.1);

@@ -33,7 +33,12 @@ pub enum RunnerError {
 
 /// Packs (if needed), runs and writes the results of `system` into `out`; returns the run
 /// (check [`Run::complete`]).
-pub fn run_to_dir(system: &System, out: &Path, pack_options: &PackOptions, run_options: &RunOptions) -> Result<Run, RunnerError> {
+pub fn run_to_dir(
+    system: &System,
+    out: &Path,
+    pack_options: &PackOptions,
+    run_options: &RunOptions,
+) -> Result<Run, RunnerError> {
     system.validate().map_err(MasterError::from)?;
     let runnable = if system.components.iter().any(|c| c.unit.is_some()) {
         pack(system, &out.join(FMUS_DIR), pack_options)?.system
@@ -49,7 +54,12 @@ pub fn run_to_dir(system: &System, out: &Path, pack_options: &PackOptions, run_o
 /// [`run_to_dir`], then the plots of the main signals (`OUT/plots/*.png`, [`crate::plot`]) and
 /// `OUT/report.md` linking them with the CSV and run.json ([`crate::report`]), as `seedsim run`
 /// writes them. The plots are drawn for a failed run too, from what it recorded.
-pub fn run_to_dir_with_report(system: &System, out: &Path, pack_options: &PackOptions, run_options: &RunOptions) -> Result<Run, RunnerError> {
+pub fn run_to_dir_with_report(
+    system: &System,
+    out: &Path,
+    pack_options: &PackOptions,
+    run_options: &RunOptions,
+) -> Result<Run, RunnerError> {
     let run = run_to_dir(system, out, pack_options, run_options)?;
     crate::report::write_run_report(out, &run, system)?;
     Ok(run)

@@ -291,7 +291,8 @@ pub struct Coupling {
 
 /// The motion channels of a coupled body, from `motion_from` to `loads_from`.
 pub const MOTION_CHANNELS: &[&str] = &[
-    "pos.x", "pos.y", "pos.z", "quat.w", "quat.x", "quat.y", "quat.z", "vel.x", "vel.y", "vel.z", "omega.x", "omega.y", "omega.z",
+    "pos.x", "pos.y", "pos.z", "quat.w", "quat.x", "quat.y", "quat.z", "vel.x", "vel.y", "vel.z", "omega.x", "omega.y",
+    "omega.z",
 ];
 /// The load channels of a coupled body, from `loads_from` to `motion_from`.
 pub const LOAD_CHANNELS: &[&str] = &["force.x", "force.y", "force.z", "torque.x", "torque.y", "torque.z"];
@@ -337,10 +338,7 @@ impl VarRef {
     /// Splits `component.variable` at the first '.'.
     pub fn parse(s: &str) -> Option<Self> {
         let (c, v) = s.split_once('.')?;
-        (!c.is_empty() && !v.is_empty()).then(|| Self {
-            component: c.to_owned(),
-            variable: v.to_owned(),
-        })
+        (!c.is_empty() && !v.is_empty()).then(|| Self { component: c.to_owned(), variable: v.to_owned() })
     }
 }
 
@@ -365,19 +363,14 @@ impl System {
     /// Reads and checks a system file; a folder means its `system.toml`.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, SystemError> {
         let path = resolve_path(path.as_ref());
-        let text = std::fs::read_to_string(&path).map_err(|source| SystemError::Io {
-            path: path.clone(),
-            source,
-        })?;
+        let text = std::fs::read_to_string(&path).map_err(|source| SystemError::Io { path: path.clone(), source })?;
         Self::from_toml(&text, &path)
     }
 
     /// Parses and checks the text of a system file read from `path`.
     pub fn from_toml(text: &str, path: &Path) -> Result<Self, SystemError> {
-        let mut sys: System = toml::from_str(text).map_err(|e| SystemError::Parse {
-            path: path.to_owned(),
-            message: e.to_string().trim_end().to_owned(),
-        })?;
+        let mut sys: System = toml::from_str(text)
+            .map_err(|e| SystemError::Parse { path: path.to_owned(), message: e.to_string().trim_end().to_owned() })?;
         sys.path = path.to_owned();
         sys.validate()?;
         Ok(sys)
@@ -420,23 +413,13 @@ impl System {
         let mut out = Vec::new();
         for (k, c) in self.couplings.iter().enumerate() {
             let entry = format!("[[coupling]] #{} (body = \"{}\")", k + 1, c.body);
-            let var = |comp: &str, ch: &str| VarRef {
-                component: comp.to_owned(),
-                variable: format!("{}.{ch}", c.body),
-            };
+            let var =
+                |comp: &str, ch: &str| VarRef { component: comp.to_owned(), variable: format!("{}.{ch}", c.body) };
             for ch in MOTION_CHANNELS {
-                out.push(Link {
-                    from: var(&c.motion_from, ch),
-                    to: var(&c.loads_from, ch),
-                    entry: entry.clone(),
-                });
+                out.push(Link { from: var(&c.motion_from, ch), to: var(&c.loads_from, ch), entry: entry.clone() });
             }
             for ch in LOAD_CHANNELS {
-                out.push(Link {
-                    from: var(&c.loads_from, ch),
-                    to: var(&c.motion_from, ch),
-                    entry: entry.clone(),
-                });
+                out.push(Link { from: var(&c.loads_from, ch), to: var(&c.motion_from, ch), entry: entry.clone() });
             }
         }
         for (k, c) in self.connections.iter().enumerate() {
@@ -453,13 +436,14 @@ impl System {
     pub fn power_bond_pairs(&self) -> Vec<(VarRef, VarRef)> {
         let mut out = Vec::new();
         for c in &self.couplings {
-            let var = |comp: &str, ch: String| VarRef {
-                component: comp.to_owned(),
-                variable: format!("{}.{ch}", c.body),
-            };
+            let var =
+                |comp: &str, ch: String| VarRef { component: comp.to_owned(), variable: format!("{}.{ch}", c.body) };
             for (load, motion) in [("force", "vel"), ("torque", "omega")] {
                 for axis in ["x", "y", "z"] {
-                    out.push((var(&c.loads_from, format!("{load}.{axis}")), var(&c.motion_from, format!("{motion}.{axis}"))));
+                    out.push((
+                        var(&c.loads_from, format!("{load}.{axis}")),
+                        var(&c.motion_from, format!("{motion}.{axis}")),
+                    ));
                 }
             }
         }
@@ -497,34 +481,20 @@ impl System {
         if problems.is_empty() {
             Ok(())
         } else {
-            Err(SystemError::Invalid {
-                path: self.path.clone(),
-                problems,
-            })
+            Err(SystemError::Invalid { path: self.path.clone(), problems })
         }
     }
 
     /// The checks the file alone decides.
     pub fn validate(&self) -> Result<(), SystemError> {
         let mut p = Vec::new();
-        let mut add = |entry: &str, problem: String| {
-            p.push(Problem {
-                entry: entry.to_owned(),
-                problem,
-            })
-        };
+        let mut add = |entry: &str, problem: String| p.push(Problem { entry: entry.to_owned(), problem });
         if self.name.trim().is_empty() || self.name.contains(['/', '\\']) {
-            add(
-                "name",
-                format!("'{}' is not usable as a name (empty, or contains a path separator)", self.name),
-            );
+            add("name", format!("'{}' is not usable as a name (empty, or contains a path separator)", self.name));
         }
         let e = &self.experiment;
         if e.step.is_nan() || e.step <= 0.0 || !e.step.is_finite() {
-            add(
-                "[experiment] step",
-                format!("step = {} must be a positive number of seconds", e.step),
-            );
+            add("[experiment] step", format!("step = {} must be a positive number of seconds", e.step));
         }
         if !e.start.is_finite() || !e.stop.is_finite() {
             add("[experiment]", format!("start = {} and stop = {} must be finite", e.start, e.stop));
@@ -544,29 +514,26 @@ impl System {
         for c in &self.components {
             let entry = format!("[[component]] '{}'", c.name);
             if c.name.is_empty() || c.name.contains(['.', '/', '\\', '=']) || c.name.chars().any(char::is_whitespace) {
-                add(
-                    &entry,
-                    "a component name must be non-empty and contain no '.', '/', '\\', '=' or spaces".into(),
-                );
+                add(&entry, "a component name must be non-empty and contain no '.', '/', '\\', '=' or spaces".into());
             }
             if !seen.insert(c.name.as_str()) {
                 add(&entry, "the name is used by two components".into());
             }
             match (&c.unit, &c.fmu) {
-                (Some(_), Some(_)) => add(&entry, "give either unit = \"<crate>\" or fmu = \"<file>\", not both".into()),
+                (Some(_), Some(_)) => {
+                    add(&entry, "give either unit = \"<crate>\" or fmu = \"<file>\", not both".into())
+                }
                 (None, None) => add(&entry, "give unit = \"<crate>\" (pack from source) or fmu = \"<file>\"".into()),
                 (None, Some(_)) if c.resources.is_some() => add(
                     &entry,
-                    "resources applies only to a component packed from a unit (an FMU carries its own resources)".into(),
+                    "resources applies only to a component packed from a unit (an FMU carries its own resources)"
+                        .into(),
                 ),
                 _ => {}
             }
             for (k, v) in &c.parameters {
                 if !v.is_finite() {
-                    add(
-                        &format!("[[component]] '{}' parameter '{k}'", c.name),
-                        format!("value {v} is not finite"),
-                    );
+                    add(&format!("[[component]] '{}' parameter '{k}'", c.name), format!("value {v} is not finite"));
                 }
             }
         }
@@ -592,10 +559,7 @@ impl System {
             }
             for n in &names {
                 if !listed.contains(n) {
-                    add(
-                        entry,
-                        format!("component '{n}' is missing (the order must list every component once)"),
-                    );
+                    add(entry, format!("component '{n}' is missing (the order must list every component once)"));
                 }
             }
         }
@@ -634,7 +598,9 @@ impl System {
         for s in &self.output.signals {
             match VarRef::parse(s) {
                 None => add("[output] signals", format!("\"{s}\" is not of the form component.variable")),
-                Some(v) if !known(&v.component) => add("[output] signals", format!("\"{s}\": {}", unknown(&v.component))),
+                Some(v) if !known(&v.component) => {
+                    add("[output] signals", format!("\"{s}\": {}", unknown(&v.component)))
+                }
                 Some(_) => {}
             }
         }
@@ -669,7 +635,10 @@ impl System {
                 add(entry, format!("tolerance = {} must be positive", a.tolerance));
             }
             if a.absolute_tolerance.is_some_and(|x| x.is_nan() || x < 0.0) {
-                add(entry, format!("absolute_tolerance = {} must not be negative", a.absolute_tolerance.unwrap_or(0.0)));
+                add(
+                    entry,
+                    format!("absolute_tolerance = {} must not be negative", a.absolute_tolerance.unwrap_or(0.0)),
+                );
             }
             if a.safety.is_nan() || a.safety <= 0.0 || a.safety > 1.0 {
                 add(entry, format!("safety = {} must be in (0, 1]", a.safety));
@@ -681,7 +650,13 @@ impl System {
             } else if max.is_nan() || max < min {
                 add(entry, format!("max_step = {max} is below min_step = {min}"));
             } else if e.step < min || e.step > max {
-                add(entry, format!("the first step, [experiment] step = {}, is outside [min_step, max_step] = [{min}, {max}]", e.step));
+                add(
+                    entry,
+                    format!(
+                        "the first step, [experiment] step = {}, is outside [min_step, max_step] = [{min}, {max}]",
+                        e.step
+                    ),
+                );
             }
         }
         if let Some(it) = &e.iterative {
@@ -690,13 +665,19 @@ impl System {
                 add(entry, format!("tolerance = {} must be positive", it.tolerance));
             }
             if it.absolute_tolerance.is_some_and(|x| x.is_nan() || x < 0.0) {
-                add(entry, format!("absolute_tolerance = {} must not be negative", it.absolute_tolerance.unwrap_or(0.0)));
+                add(
+                    entry,
+                    format!("absolute_tolerance = {} must not be negative", it.absolute_tolerance.unwrap_or(0.0)),
+                );
             }
             if it.max_iterations == 0 {
                 add(entry, "max_iterations must be at least 1".into());
             }
             if e.algorithm != AlgorithmKind::Iterative {
-                add(entry, format!("these settings apply to algorithm = \"iterative\", not \"{}\"", e.algorithm.as_str()));
+                add(
+                    entry,
+                    format!("these settings apply to algorithm = \"iterative\", not \"{}\"", e.algorithm.as_str()),
+                );
             }
         }
         if let Some(i) = self.output.interval {
@@ -716,28 +697,29 @@ impl System {
     pub fn check_against(&self, mds: &BTreeMap<String, ModelDescription>) -> Result<(), SystemError> {
         let mut p = Vec::new();
         let lookup = |v: &VarRef| -> Result<&fmu_core::md::ScalarVariable, String> {
-            let md = mds
-                .get(&v.component)
-                .ok_or_else(|| format!("no model description for component '{}'", v.component))?;
+            let md =
+                mds.get(&v.component).ok_or_else(|| format!("no model description for component '{}'", v.component))?;
             md.variable(&v.variable).ok_or_else(|| {
-                let close = crate::suggest::close_names(&v.variable, md.model_variables.variables.iter().map(|x| x.name.as_str()), 5);
-                let hint = if close.is_empty() {
-                    String::new()
-                } else {
-                    format!("; close names: {}", close.join(", "))
-                };
+                let close = crate::suggest::close_names(
+                    &v.variable,
+                    md.model_variables.variables.iter().map(|x| x.name.as_str()),
+                    5,
+                );
+                let hint =
+                    if close.is_empty() { String::new() } else { format!("; close names: {}", close.join(", ")) };
                 format!("{} has no variable '{}'{hint}", v.component, v.variable)
             })
         };
         for l in self.links() {
             match lookup(&l.from) {
-                Err(e) => p.push(Problem {
-                    entry: l.entry.clone(),
-                    problem: e,
-                }),
+                Err(e) => p.push(Problem { entry: l.entry.clone(), problem: e }),
                 Ok(var) if var.causality() != Causality::Output => p.push(Problem {
                     entry: l.entry.clone(),
-                    problem: format!("source {} is not an output (its causality is {})", l.from, var.causality().as_str()),
+                    problem: format!(
+                        "source {} is not an output (its causality is {})",
+                        l.from,
+                        var.causality().as_str()
+                    ),
                 }),
                 Ok(var) if var.real.is_none() => p.push(Problem {
                     entry: l.entry.clone(),
@@ -750,10 +732,7 @@ impl System {
                 Ok(_) => {}
             }
             match lookup(&l.to) {
-                Err(e) => p.push(Problem {
-                    entry: l.entry.clone(),
-                    problem: e,
-                }),
+                Err(e) => p.push(Problem { entry: l.entry.clone(), problem: e }),
                 Ok(var) if var.causality() != Causality::Input => p.push(Problem {
                     entry: l.entry.clone(),
                     problem: format!("target {} is not an input (its causality is {})", l.to, var.causality().as_str()),
@@ -772,20 +751,16 @@ impl System {
         for c in &self.components {
             for name in c.parameters.keys() {
                 let entry = format!("[[component]] '{}' parameter '{name}'", c.name);
-                let v = VarRef {
-                    component: c.name.clone(),
-                    variable: name.clone(),
-                };
+                let v = VarRef { component: c.name.clone(), variable: name.clone() };
                 match lookup(&v) {
                     Err(e) => p.push(Problem { entry, problem: e }),
                     Ok(var) if var.real.is_none() => p.push(Problem {
                         entry,
                         problem: format!("it is of type {}; only Real parameters can be set", var.type_name()),
                     }),
-                    Ok(var) if var.variability() == Variability::Constant => p.push(Problem {
-                        entry,
-                        problem: "it is a constant".into(),
-                    }),
+                    Ok(var) if var.variability() == Variability::Constant => {
+                        p.push(Problem { entry, problem: "it is a constant".into() })
+                    }
                     Ok(var) if !matches!(var.causality(), Causality::Parameter | Causality::Input) => p.push(Problem {
                         entry,
                         problem: format!("it is not a parameter (its causality is {})", var.causality().as_str()),
@@ -797,10 +772,7 @@ impl System {
         for s in &self.output.signals {
             if let Some(v) = VarRef::parse(s) {
                 match lookup(&v) {
-                    Err(e) => p.push(Problem {
-                        entry: "[output] signals".into(),
-                        problem: format!("\"{s}\": {e}"),
-                    }),
+                    Err(e) => p.push(Problem { entry: "[output] signals".into(), problem: format!("\"{s}\": {e}") }),
                     Ok(var) if var.real.is_none() => p.push(Problem {
                         entry: "[output] signals".into(),
                         problem: format!("\"{s}\" is of type {}; only Real signals are recorded", var.type_name()),

@@ -16,19 +16,13 @@ fn seedsim(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_seedsim"))
         .args(args)
         .env("SEEDSIM_WORKSPACE", fixture())
-        .env(
-            "CARGO_TARGET_DIR",
-            PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gain-unit-target"),
-        )
+        .env("CARGO_TARGET_DIR", PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gain-unit-target"))
         .output()
         .unwrap()
 }
 
 fn text(o: &Output) -> (String, String) {
-    (
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
+    (String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
 }
 
 fn example(dir: &Path) -> PathBuf {
@@ -84,7 +78,8 @@ fn run_packs_the_units_and_writes_signals_and_metadata() {
     let (header, rows) = host::results::read_csv(&out.join("signals.csv")).unwrap();
     assert_eq!(header, ["time", "g.y", "g.x"]);
     assert_eq!(rows, [[0.0, 8.25, 0.0], [0.25, 8.25, 0.5], [0.5, 8.25, 1.0]]);
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
     assert_eq!(json["complete"], true);
     assert_eq!(json["algorithm"], "gauss-seidel");
     assert_eq!(json["stop"], 0.5);
@@ -105,13 +100,7 @@ fn pack_info_and_validate() {
     let dir = tempfile::tempdir().unwrap();
     let ex = example(dir.path());
     let out = dir.path().join("packed");
-    let o = seedsim(&[
-        "pack",
-        ex.join("system.toml").to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ]);
+    let o = seedsim(&["pack", ex.join("system.toml").to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet"]);
     let (stdout, stderr) = text(&o);
     assert!(o.status.success(), "{stdout}\n{stderr}");
     assert!(stdout.contains("g.fmu") && stdout.contains("system.toml"), "{stdout}");
@@ -143,7 +132,9 @@ fn pack_info_and_validate() {
     let (_, stderr) = text(&o);
     assert!(!o.status.success());
     assert!(
-        stderr.contains("bad.toml") && stderr.contains("[[component]] 'g' parameter 'uu'") && stderr.contains("close names: u"),
+        stderr.contains("bad.toml")
+            && stderr.contains("[[component]] 'g' parameter 'uu'")
+            && stderr.contains("close names: u"),
         "{stderr}"
     );
 }
@@ -165,15 +156,7 @@ fn bad_set_arguments_are_refused_with_the_form_expected() {
         assert!(stderr.contains(expect), "--set {arg}: {stderr}");
     }
     assert!(!out.join("signals.csv").exists());
-    let o = seedsim(&[
-        "run",
-        ex.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--step",
-        "0",
-        "--quiet",
-    ]);
+    let o = seedsim(&["run", ex.to_str().unwrap(), "--out", out.to_str().unwrap(), "--step", "0", "--quiet"]);
     let (_, stderr) = text(&o);
     assert!(!o.status.success() && stderr.contains("[experiment] step"), "{stderr}");
     let o = seedsim(&["run", ex.to_str().unwrap(), "--out", out.to_str().unwrap(), "--algorithm", "newton"]);
@@ -200,11 +183,15 @@ fn a_failed_run_exits_nonzero_and_writes_a_partial_csv() {
         .unwrap();
     let (stdout, stderr) = text(&o);
     assert_eq!(o.status.code(), Some(1), "{stdout}\n{stderr}");
-    assert!(stdout.contains("counter: FAILED, 3 steps") && stdout.contains("fmi2DoStep at t = 0.3 s returned"), "{stdout}");
+    assert!(
+        stdout.contains("counter: FAILED, 3 steps") && stdout.contains("fmi2DoStep at t = 0.3 s returned"),
+        "{stdout}"
+    );
     assert!(!out.join("signals.csv").exists());
     let (_, rows) = host::results::read_csv(&out.join("signals.partial.csv")).unwrap();
     assert_eq!(rows.iter().map(|r| r[1]).collect::<Vec<_>>(), [0.0, 1.0, 2.0, 3.0]);
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
     assert_eq!(json["complete"], false);
     assert_eq!(json["error"]["component"], "c");
     assert_eq!(json["error"]["call"], "fmi2DoStep");

@@ -59,14 +59,8 @@ fn study(name: &'static str, experiment: impl Fn(usize) -> String) -> Row {
     let osc = Oscillator::default();
     let f = fmus();
     let dir = tempfile::tempdir().unwrap();
-    let mut row = Row {
-        name,
-        h: Vec::new(),
-        steps: Vec::new(),
-        do_steps: Vec::new(),
-        errors: Vec::new(),
-        energy: Vec::new(),
-    };
+    let mut row =
+        Row { name, h: Vec::new(), steps: Vec::new(), do_steps: Vec::new(), errors: Vec::new(), energy: Vec::new() };
     for k in 0..H.len() {
         let run = run_text(&dir.path().join(k.to_string()), &osc.system(&experiment(k), &f.a, &f.b, "", ""));
         assert!(run.complete, "{name}: {:?}", run.error);
@@ -139,8 +133,14 @@ fn every_algorithm_converges_at_its_order() {
     }
     let iterative = &rows[4];
     for (k, h) in H.iter().enumerate() {
-        assert!(iterative.errors[k] < 0.05 * rows[0].errors[k], "iterative is not much better than Jacobi ZOH at h = {h}");
-        assert!(iterative.errors[k] < rows[2].errors[k].min(rows[3].errors[k]), "iterative is not better than the explicit linear schemes at h = {h}");
+        assert!(
+            iterative.errors[k] < 0.05 * rows[0].errors[k],
+            "iterative is not much better than Jacobi ZOH at h = {h}"
+        );
+        assert!(
+            iterative.errors[k] < rows[2].errors[k].min(rows[3].errors[k]),
+            "iterative is not better than the explicit linear schemes at h = {h}"
+        );
         assert!(iterative.errors[k] < 2e-3, "iterative error {} at h = {h} is not bounded", iterative.errors[k]);
     }
     // The energy residual of an explicit scheme goes to zero with the step; at the converged
@@ -161,11 +161,7 @@ fn every_algorithm_converges_at_its_order() {
 /// DoSteps (rejected attempts included) than a fixed step of the same cost can.
 #[test]
 fn adaptive_steps_reach_a_tolerance_with_fewer_steps_than_fixed() {
-    let osc = Oscillator {
-        c1: 1.0,
-        c2: 1.0,
-        ..Oscillator::default()
-    };
+    let osc = Oscillator { c1: 1.0, c2: 1.0, ..Oscillator::default() };
     let (stop, target) = (8.0, 5e-4);
     let f = fmus();
     let dir = tempfile::tempdir().unwrap();
@@ -182,15 +178,14 @@ fn adaptive_steps_reach_a_tolerance_with_fewer_steps_than_fixed() {
     assert!(c.max_step_s > 5.0 * c.mean_step_s.min(0.01), "the step did not grow: {c:?}");
     // A fixed step with the same number of DoSteps misses the target.
     let n = cost / 2;
-    let fixed_text = fixed("gauss-seidel", "linear", stop / n as f64).replace(&format!("stop = {T:?}"), &format!("stop = {stop:?}"));
+    let fixed_text =
+        fixed("gauss-seidel", "linear", stop / n as f64).replace(&format!("stop = {T:?}"), &format!("stop = {stop:?}"));
     let same_cost = run_text(&dir.path().join("fixed"), &osc.system(&fixed_text, &f.a, &f.b, "", ""));
     let fixed_err = osc.error(&same_cost);
     println!("fixed Gauss-Seidel linear, {n} steps ({} DoSteps): error {fixed_err:.3e} m", do_steps(&same_cost));
     assert_eq!(do_steps(&same_cost), 2 * n);
     assert!(fixed_err > target, "a fixed step of the same cost meets the target too ({fixed_err})");
 }
-
-
 
 /// The run.json of a run, after [`Run::write`] into `dir`.
 fn written(run: &Run, dir: &Path) -> serde_json::Value {
@@ -212,13 +207,15 @@ fn run_json_holds_the_coupling_statistics() {
     let accepted = c["accepted_steps"].as_u64().unwrap();
     assert_eq!(accepted, json["steps"].as_u64().unwrap());
     assert!(c["rejected_steps"].as_u64().unwrap() > 0, "{c}");
-    let (min, mean, max) = (c["min_step_s"].as_f64().unwrap(), c["mean_step_s"].as_f64().unwrap(), c["max_step_s"].as_f64().unwrap());
+    let (min, mean, max) =
+        (c["min_step_s"].as_f64().unwrap(), c["mean_step_s"].as_f64().unwrap(), c["max_step_s"].as_f64().unwrap());
     assert!(min < mean && mean < max && max <= 0.05, "{c}");
     assert!((mean * accepted as f64 - 1.0).abs() < 1e-9, "steps do not add up to the run: {c}");
     assert!(c["max_error_estimate"].as_f64().unwrap() <= 1.0 || c["forced_steps"].as_u64().unwrap() > 0, "{c}");
     let e = &c["energy"][0];
     assert_eq!((e["force"].as_str(), e["velocity"].as_str()), (Some("b.f_c"), Some("a.v")));
-    let (rec, sent, res) = (e["received_j"].as_f64().unwrap(), e["sent_j"].as_f64().unwrap(), e["residual_j"].as_f64().unwrap());
+    let (rec, sent, res) =
+        (e["received_j"].as_f64().unwrap(), e["sent_j"].as_f64().unwrap(), e["residual_j"].as_f64().unwrap());
     assert!((rec - sent - res).abs() < 1e-12 && e["transferred_j"].as_f64().unwrap() > rec.abs(), "{e}");
     assert!(c["energy_residual_relative"].as_f64().unwrap() < 1e-2, "{c}");
     // Recorded after every accepted step.
@@ -243,7 +240,9 @@ fn adaptive_steps_end_on_the_output_interval() {
     let osc = Oscillator::default();
     let f = fmus();
     let dir = tempfile::tempdir().unwrap();
-    let text = osc.system(&adaptive(1e-3, 0.01, 1.0), &f.a, &f.b, "", "").replace("signals = [\"b.x\", \"b.v\"]", "signals = [\"b.x\", \"b.v\"]\ninterval = 0.1");
+    let text = osc
+        .system(&adaptive(1e-3, 0.01, 1.0), &f.a, &f.b, "", "")
+        .replace("signals = [\"b.x\", \"b.v\"]", "signals = [\"b.x\", \"b.v\"]\ninterval = 0.1");
     let run = run_text(dir.path(), &text);
     assert!(run.complete, "{:?}", run.error);
     assert_eq!(run.times.len(), 11, "{:?}", run.times);
@@ -267,17 +266,19 @@ fn capability_flags_are_respected_up_front() {
     for (name, experiment) in [("it", iterative(0.01)), ("ad", adaptive(1e-3, 0.01, 0.5))] {
         let e = error_of(name, &experiment, &frozen);
         assert!(
-            e.contains("component 'b'") && e.contains("canGetAndSetFMUstate=\"false\"") && e.contains("iterative") && e.contains("step rejection"),
+            e.contains("component 'b'")
+                && e.contains("canGetAndSetFMUstate=\"false\"")
+                && e.contains("iterative")
+                && e.contains("step rejection"),
             "{e}"
         );
         assert!(!e.contains("component 'a'"), "{e}");
     }
     // It still runs the explicit schemes, and an adaptive step without rollback (it is never
     // asked for its state: the host refuses fmi2GetFMUstate on it, which would fail the run).
-    for (name, experiment) in [
-        ("gs", fixed("gauss-seidel", "linear", 0.01)),
-        ("var", adaptive(1e-3, 0.01, 0.5) + "\nrollback = false"),
-    ] {
+    for (name, experiment) in
+        [("gs", fixed("gauss-seidel", "linear", 0.01)), ("var", adaptive(1e-3, 0.01, 0.5) + "\nrollback = false")]
+    {
         let sys = load(&dir.path().join(name), &osc.system(&experiment, &f.a, &frozen, "", ""));
         let run = run_system(&sys, &RunOptions::default()).unwrap();
         assert!(run.complete, "{name}: {:?}", run.error);
@@ -290,9 +291,16 @@ fn capability_flags_are_respected_up_front() {
     }
     // No variable step: adaptive is refused with or without rollback; a fixed step runs.
     let fixed_only = without(&f.b, dir.path(), "b_fixed.fmu", &["canHandleVariableCommunicationStepSize"]);
-    for (name, experiment) in [("ad2", adaptive(1e-3, 0.01, 0.5)), ("var2", adaptive(1e-3, 0.01, 0.5) + "\nrollback = false")] {
+    for (name, experiment) in
+        [("ad2", adaptive(1e-3, 0.01, 0.5)), ("var2", adaptive(1e-3, 0.01, 0.5) + "\nrollback = false")]
+    {
         let e = error_of(name, &experiment, &fixed_only);
-        assert!(e.contains("component 'b'") && e.contains("canHandleVariableCommunicationStepSize=\"false\"") && e.contains("adaptive"), "{e}");
+        assert!(
+            e.contains("component 'b'")
+                && e.contains("canHandleVariableCommunicationStepSize=\"false\"")
+                && e.contains("adaptive"),
+            "{e}"
+        );
     }
     let sys = load(&dir.path().join("fixed"), &osc.system(&iterative(0.01), &f.a, &fixed_only, "", ""));
     assert!(run_system(&sys, &RunOptions::default()).unwrap().complete);
@@ -308,12 +316,19 @@ fn inputs_of_an_fmu_without_interpolation_fall_back_to_zero_order_hold() {
     let held = without(&f.a, dir.path(), "a_held.fmu", &["canInterpolateInputs"]);
     let mut errors = Vec::new();
     for (k, h) in [0.005, 0.0025].into_iter().enumerate() {
-        let run = run_text(&dir.path().join(k.to_string()), &osc.system(&fixed("jacobi", "linear", h), &held, &f.b, "", ""));
+        let run =
+            run_text(&dir.path().join(k.to_string()), &osc.system(&fixed("jacobi", "linear", h), &held, &f.b, "", ""));
         assert!(run.complete, "{:?}", run.error);
         let c = run.coupling.as_ref().unwrap();
         assert_eq!(c.zero_order_hold_fallbacks.len(), 1, "{:?}", c.zero_order_hold_fallbacks);
         let why = &c.zero_order_hold_fallbacks[0];
-        assert!(why.contains("component 'a'") && why.contains("canInterpolateInputs") && why.contains("a.f") && why.contains("zero-order hold"), "{why}");
+        assert!(
+            why.contains("component 'a'")
+                && why.contains("canInterpolateInputs")
+                && why.contains("a.f")
+                && why.contains("zero-order hold"),
+            "{why}"
+        );
         errors.push(osc.error(&run));
     }
     let o = (errors[0] / errors[1]).log2();
@@ -378,7 +393,10 @@ fn a_discarded_step_is_retried_shorter() {
     for w in times.windows(2).filter(|w| w[0] >= 0.2) {
         assert!(w[1] - w[0] <= 0.002 * (1.0 + 1e-9), "a step of {} s from {} s was not discarded", w[1] - w[0], w[0]);
     }
-    let run = run_text(&dir.path().join("fixed"), &osc.system(&fixed("gauss-seidel", "constant", 0.01), &f.a, &f.b, "", extra));
+    let run = run_text(
+        &dir.path().join("fixed"),
+        &osc.system(&fixed("gauss-seidel", "constant", 0.01), &f.a, &f.b, "", extra),
+    );
     let e = run.error.unwrap();
     assert!(!run.complete && e.component.as_deref() == Some("b") && e.message.contains("fmi2Discard"), "{e:?}");
 }
@@ -402,7 +420,16 @@ fn system_file_settings_are_checked() {
     assert!(e.contains("min_stp"), "{e}");
     let e = bad("extrap", &good.replace("extrapolation = \"linear\"", "extrapolation = \"cubic\""));
     assert!(e.contains("cubic"), "{e}");
-    let e = bad("it", &osc.system(&(fixed("jacobi", "constant", 0.01) + "\n[experiment.iterative]\nmax_iterations = 3"), &f.a, &f.b, "", ""));
+    let e = bad(
+        "it",
+        &osc.system(
+            &(fixed("jacobi", "constant", 0.01) + "\n[experiment.iterative]\nmax_iterations = 3"),
+            &f.a,
+            &f.b,
+            "",
+            "",
+        ),
+    );
     assert!(e.contains("[experiment.iterative]") && e.contains("\"iterative\""), "{e}");
     let e = bad("bond", &good.replace("force = \"b.f_c\"", "force = \"b.x\""));
     assert!(e.contains("[[power_bond]] #1") && e.contains("no connection takes b.x"), "{e}");
@@ -430,7 +457,8 @@ fn a_crashing_fmu_is_survived_with_run_isolate() {
     let f = fmus();
     let dir = tempfile::tempdir().unwrap();
     let extra = "\"fault.mode\" = 3\n\"fault.time\" = 0.305";
-    let sys = load(&dir.path().join("sys"), &osc.system(&fixed("gauss-seidel", "constant", 0.01), &f.a, &f.b, "", extra));
+    let sys =
+        load(&dir.path().join("sys"), &osc.system(&fixed("gauss-seidel", "constant", 0.01), &f.a, &f.b, "", extra));
     let out = dir.path().join("out");
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_seedsim"))
         .arg("run")
@@ -443,14 +471,20 @@ fn a_crashing_fmu_is_survived_with_run_isolate() {
     let (stdout, stderr) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
     assert_eq!(o.status.code(), Some(1), "{stdout}\n{stderr}");
     assert!(stderr.contains("deliberate abort"), "{stderr}");
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
     assert_eq!(json["complete"], false);
     let e = &json["error"];
     assert_eq!((e["component"].as_str(), e["call"].as_str()), (Some("b"), Some("fmi2DoStep")), "{e}");
     let t = e["time"].as_f64().unwrap();
     assert!((t - 0.3).abs() < 1e-9, "{e}");
     let message = e["message"].as_str().unwrap();
-    assert!(message.contains("signal 6 (SIGABRT)") && message.contains("component 'b'") && message.contains("signals.partial.csv"), "{message}");
+    assert!(
+        message.contains("signal 6 (SIGABRT)")
+            && message.contains("component 'b'")
+            && message.contains("signals.partial.csv"),
+        "{message}"
+    );
     assert!(stdout.contains("FAILED"), "{stdout}");
     // The preliminary run.json's description survives, and the rows up to the crash.
     assert_eq!(json["system"], "two-mass");
@@ -473,8 +507,11 @@ fn a_crashing_fmu_is_survived_with_run_isolate() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
     assert_eq!(json["complete"], true);
     assert!(json.get("error").is_none());
-    assert!(out.join("signals.csv").is_file() && !out.join("signals.partial.csv").exists() && !out.join("journal").exists());
+    assert!(
+        out.join("signals.csv").is_file() && !out.join("signals.partial.csv").exists() && !out.join("journal").exists()
+    );
 }

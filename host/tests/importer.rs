@@ -74,10 +74,7 @@ fn a_bad_xml() {
     let p = dir.path().join("noguid.fmu");
     common::write_zip(
         &p,
-        &[(
-            "modelDescription.xml",
-            MD.replace(r#" guid="{0d0e0a0d-0000-0000-0000-000000000001}""#, "").as_bytes(),
-        )],
+        &[("modelDescription.xml", MD.replace(r#" guid="{0d0e0a0d-0000-0000-0000-000000000001}""#, "").as_bytes())],
     );
     let e = err(&p);
     assert!(e.contains("schema") && e.contains("guid"), "{e}");
@@ -89,10 +86,7 @@ fn fmi_version_3() {
     let p = dir.path().join("fmi3.fmu");
     common::write_zip(
         &p,
-        &[(
-            "modelDescription.xml",
-            MD.replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"").as_bytes(),
-        )],
+        &[("modelDescription.xml", MD.replace("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\"").as_bytes())],
     );
     let e = err(&p);
     assert!(e.contains("fmiVersion=\"3.0\"") && e.contains("only FMI 2.0"), "{e}");
@@ -102,10 +96,7 @@ fn fmi_version_3() {
 fn not_co_simulation() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("me.fmu");
-    let md = MD.replace(
-        r#"<CoSimulation modelIdentifier="stub"/>"#,
-        r#"<ModelExchange modelIdentifier="stub"/>"#,
-    );
+    let md = MD.replace(r#"<CoSimulation modelIdentifier="stub"/>"#, r#"<ModelExchange modelIdentifier="stub"/>"#);
     common::write_zip(&p, &[("modelDescription.xml", md.as_bytes())]);
     let e = err(&p);
     assert!(e.contains("not a co-simulation FMU"), "{e}");
@@ -118,7 +109,8 @@ fn missing_binary() {
     common::write_zip(&p, &[("modelDescription.xml", MD.as_bytes()), ("binaries/win64/stub.dll", b"MZ")]);
     let e = err(&p);
     assert!(
-        e.contains("no binary for linux64: expected binaries/linux64/stub.so") && e.contains("it has: binaries/win64/stub.dll"),
+        e.contains("no binary for linux64: expected binaries/linux64/stub.so")
+            && e.contains("it has: binaries/win64/stub.dll"),
         "{e}"
     );
 }
@@ -126,10 +118,7 @@ fn missing_binary() {
 #[test]
 fn entries_that_could_escape_are_refused() {
     let dir = tempfile::tempdir().unwrap();
-    for (k, name) in ["../evil.txt", "resources/../../evil.txt", "/abs.txt", "resources\\win.txt"]
-        .iter()
-        .enumerate()
-    {
+    for (k, name) in ["../evil.txt", "resources/../../evil.txt", "/abs.txt", "resources\\win.txt"].iter().enumerate() {
         let p = dir.path().join(format!("evil{k}.fmu"));
         common::write_zip(&p, &[("modelDescription.xml", MD.as_bytes()), (name, b"x")]);
         let e = err(&p);
@@ -145,21 +134,12 @@ fn a_binary_without_every_fmi_function() {
     let p = dir.path().join("nocancel.fmu");
     common::write_zip(
         &p,
-        &[
-            ("modelDescription.xml", MD.as_bytes()),
-            ("binaries/linux64/stub.so", &std::fs::read(lib).unwrap()),
-        ],
+        &[("modelDescription.xml", MD.as_bytes()), ("binaries/linux64/stub.so", &std::fs::read(lib).unwrap())],
     );
     let e = err(&p);
     assert!(e.contains("does not export fmi2CancelStep"), "{e}");
     let p = dir.path().join("garbage.fmu");
-    common::write_zip(
-        &p,
-        &[
-            ("modelDescription.xml", MD.as_bytes()),
-            ("binaries/linux64/stub.so", b"not an ELF file"),
-        ],
-    );
+    common::write_zip(&p, &[("modelDescription.xml", MD.as_bytes()), ("binaries/linux64/stub.so", b"not an ELF file")]);
     let e = err(&p);
     assert!(e.contains("cannot load binaries/linux64/stub.so"), "{e}");
 }
@@ -171,23 +151,14 @@ fn instantiate_returning_null_reports_what_the_fmu_logged() {
     let p = dir.path().join("stub.fmu");
     common::write_zip(
         &p,
-        &[
-            ("modelDescription.xml", MD.as_bytes()),
-            ("binaries/linux64/stub.so", &std::fs::read(lib).unwrap()),
-        ],
+        &[("modelDescription.xml", MD.as_bytes()), ("binaries/linux64/stub.so", &std::fs::read(lib).unwrap())],
     );
     let fmu = Fmu::open(&p).unwrap();
     assert_eq!(fmu.model_identifier(), "stub");
     let e = fmu.instantiate("inst", SlaveOptions::default()).unwrap_err();
     let s = e.to_string();
     assert!(matches!(e, FmuError::Instantiate { .. }));
-    assert!(
-        s.contains("stub.fmu") && s.contains("fmi2Instantiate of 'inst' returned NULL"),
-        "{s}"
-    );
+    assert!(s.contains("stub.fmu") && s.contains("fmi2Instantiate of 'inst' returned NULL"), "{s}");
     // The printf-style message, formatted by the C logger shim, with the resource URI passed.
-    assert!(
-        s.contains("license 42 missing") && s.contains("from file:///") && s.contains("/resources"),
-        "{s}"
-    );
+    assert!(s.contains("license 42 missing") && s.contains("from file:///") && s.contains("/resources"), "{s}");
 }

@@ -12,12 +12,7 @@ fn checked_in_model_descriptions_are_fresh() {
     let root = common::workspace();
     let checked_in = root.join("modelDescription");
     let mut systems: Vec<_> = std::fs::read_dir(root.join("examples"))
-        .map(|d| {
-            d.filter_map(Result::ok)
-                .map(|e| e.path().join("system.toml"))
-                .filter(|p| p.is_file())
-                .collect()
-        })
+        .map(|d| d.filter_map(Result::ok).map(|e| e.path().join("system.toml")).filter(|p| p.is_file()).collect())
         .unwrap_or_default();
     systems.sort();
     let mut names = Vec::new();
@@ -25,14 +20,8 @@ fn checked_in_model_descriptions_are_fresh() {
     for path in &systems {
         let system = System::load(path).unwrap_or_else(|e| panic!("{e}"));
         names.push(system.name.clone());
-        let texts = model_description_texts(
-            &system,
-            &PackOptions {
-                quiet: true,
-                ..PackOptions::default()
-            },
-        )
-        .unwrap_or_else(|e| panic!("{e}"));
+        let texts = model_description_texts(&system, &PackOptions { quiet: true, ..PackOptions::default() })
+            .unwrap_or_else(|e| panic!("{e}"));
         for (component, xml) in texts {
             let file = checked_in.join(&system.name).join(format!("{component}.xml"));
             if !file.exists() && std::env::var("UPDATE_GENERATED").as_deref() != Ok("1") {

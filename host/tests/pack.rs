@@ -81,12 +81,9 @@ fn packs_a_unit_into_a_deterministic_fmu_that_runs() {
             "resources/tables/note.txt"
         ]
     );
-    let doc = String::from_utf8(
-        host::fmu::archive::read_entry(&fmu_path, "documentation/index.html")
-            .unwrap()
-            .unwrap(),
-    )
-    .unwrap();
+    let doc =
+        String::from_utf8(host::fmu::archive::read_entry(&fmu_path, "documentation/index.html").unwrap().unwrap())
+            .unwrap();
     assert!(doc.contains("<code>y</code>") && doc.contains("k*u + p"), "{doc}");
 
     // The same sources give the same bytes.
@@ -145,10 +142,7 @@ fn a_packed_unit_saves_restores_and_serializes_its_state() {
     let e = s.setup_experiment(None, 0.0, None).unwrap_err().to_string();
     assert!(e.contains("fmi2SetupExperiment"), "{e}");
     let e = s.do_step(0.7, 0.5).unwrap_err().to_string();
-    assert!(
-        e.contains("fmi2DoStep at t = 0.7 s returned fmi2Error") && e.contains("not the expected"),
-        "{e}"
-    );
+    assert!(e.contains("fmi2DoStep at t = 0.7 s returned fmi2Error") && e.contains("not the expected"), "{e}");
 }
 
 #[test]
@@ -167,10 +161,7 @@ fn a_connection_to_an_unknown_variable_is_found_at_pack_time() {
     let dir = tempfile::tempdir().unwrap();
     let sys = system(dir.path(), "");
     let mut bad = sys.clone();
-    bad.connections.push(host::system::Connection {
-        from: "g.y".into(),
-        to: "g.uu".into(),
-    });
+    bad.connections.push(host::system::Connection { from: "g.y".into(), to: "g.uu".into() });
     let e = pack(&bad, &dir.path().join("out"), &opts()).unwrap_err().to_string();
     assert!(
         e.contains("[[connection]] #1") && e.contains("g has no variable 'uu'") && e.contains("close names: u"),
@@ -189,7 +180,11 @@ fn fmpy_validates_the_packed_fmu_and_simulates_it_like_the_host() {
     let py = &common::pyenv().python;
     let o = std::process::Command::new(py).args(["-m", "fmpy", "validate"]).arg(fmu).output().unwrap();
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(o.status.success() && stdout.contains("No problems found"), "fmpy validate: {stdout}{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.status.success() && stdout.contains("No problems found"),
+        "fmpy validate: {stdout}{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let script = format!(
         "import fmpy\nr = fmpy.simulate_fmu({:?}, stop_time=1.0, output_interval=0.25, start_values={{'u': 2.0, 'k': 3.0}}, output=['y', 'x'])\nprint(' '.join(repr(float(v)) for row in r for v in row))\n",
         fmu.display().to_string()

@@ -106,18 +106,8 @@ fn jacobi_and_gauss_seidel_give_the_hand_computed_values() {
     let dir = tempfile::tempdir().unwrap();
     let cases = [
         ("jacobi", "", vec![0.0, 0.5, 2.5, 4.5], vec![0.0, 0.0, 0.1, 0.3]),
-        (
-            "gauss-seidel",
-            r#"order = ["counter", "gain"]"#,
-            vec![0.0, 2.5, 4.5, 6.5],
-            vec![0.0, 0.1, 0.3, 0.6],
-        ),
-        (
-            "gauss-seidel",
-            r#"order = ["gain", "counter"]"#,
-            vec![0.0, 0.5, 2.5, 4.5],
-            vec![0.0, 0.0, 0.1, 0.3],
-        ),
+        ("gauss-seidel", r#"order = ["counter", "gain"]"#, vec![0.0, 2.5, 4.5, 6.5], vec![0.0, 0.1, 0.3, 0.6]),
+        ("gauss-seidel", r#"order = ["gain", "counter"]"#, vec![0.0, 0.5, 2.5, 4.5], vec![0.0, 0.0, 0.1, 0.3]),
     ];
     for (k, (algorithm, order, y, x)) in cases.into_iter().enumerate() {
         let sub = dir.path().join(format!("case{k}"));
@@ -149,14 +139,7 @@ fn a_run_that_fails_part_way_keeps_what_it_computed_and_says_so() {
     let dir = tempfile::tempdir().unwrap();
     let system = two_fmu_system(dir.path(), "jacobi", "", 3.0);
     // pythonfmu forwards the messages of its Python slave (errors too) only with loggingOn.
-    let run = run_system(
-        &system,
-        &RunOptions {
-            logging_on: true,
-            ..RunOptions::default()
-        },
-    )
-    .unwrap();
+    let run = run_system(&system, &RunOptions { logging_on: true, ..RunOptions::default() }).unwrap();
     assert!(!run.complete);
     let e = run.error.as_ref().unwrap();
     assert_eq!(e.component.as_deref(), Some("counter"));
@@ -169,7 +152,8 @@ fn a_run_that_fails_part_way_keeps_what_it_computed_and_says_so() {
     let csv = run.write(&out).unwrap();
     assert_eq!(csv.file_name().unwrap(), "signals.partial.csv");
     assert!(!out.join("signals.csv").exists());
-    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
     assert_eq!(json["complete"], false);
     assert_eq!(json["error"]["component"], "counter");
     assert_eq!(json["error"]["time"], 0.2);

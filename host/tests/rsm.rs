@@ -7,8 +7,8 @@
 use std::path::PathBuf;
 
 use host::doe::{
-    optimize_desirability, optimize_response, rotatable_alpha, rsm_cli, Alpha, Criterion, Dataset, Design, DoeError, Factor, Goal,
-    ModelOrder, ResponseSurface, SumOfSquares, Table, Term,
+    optimize_desirability, optimize_response, rotatable_alpha, rsm_cli, Alpha, Criterion, Dataset, Design, DoeError,
+    Factor, Goal, ModelOrder, ResponseSurface, SumOfSquares, Table, Term,
 };
 
 /// A file of the seed data set (shared/data/seeds beside the workspace, or /work/shared).
@@ -35,15 +35,10 @@ fn table(name: &str) -> Table {
 /// decimal, plus a hair for binary rounding).
 fn assert_printed(actual: f64, printed: &str, what: &str) {
     let t = printed.trim().replace('\u{2212}', "-");
-    let value: f64 = t
-        .parse()
-        .unwrap_or_else(|_| panic!("{what}: printed value `{printed}` is not a number"));
+    let value: f64 = t.parse().unwrap_or_else(|_| panic!("{what}: printed value `{printed}` is not a number"));
     let decimals = t.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
     let tol = 0.5 * 10f64.powi(-decimals) * (1.0 + 1e-9) + 1e-12;
-    assert!(
-        (actual - value).abs() <= tol,
-        "{what}: computed {actual}, printed {printed} (tolerance {tol})"
-    );
+    assert!((actual - value).abs() <= tol, "{what}: computed {actual}, printed {printed} (tolerance {tol})");
 }
 
 /// Asserts a printed p value, "<0.0001" included.
@@ -177,11 +172,7 @@ fn seed001_backward_elimination_drops_v2_and_refits() {
     assert_eq!(reduced.term_names(), ["Intercept", "H", "V", "H*V", "H^2"]);
     for [term, _, _, refit] in derived("001 B") {
         if refit != "(dropped)" {
-            assert_printed(
-                reduced.natural_coefficient(&term).unwrap(),
-                &refit,
-                &format!("B reduced refit {term}"),
-            );
+            assert_printed(reduced.natural_coefficient(&term).unwrap(), &refit, &format!("B reduced refit {term}"));
         }
     }
 }
@@ -192,7 +183,8 @@ fn seed001_seeding_depth_optimum() {
     let bounds = [(27.5, 32.5), (1.5, 7.5)];
     // B = 25 mm is reached on a whole curve of (H, V); the paper's point (28.54, 4.54) keeps
     // the forward speed at its centre value. The second goal says exactly that.
-    let opt = optimize_desirability(&[Criterion::target(&s, 25.0), Criterion::factor(1, Goal::Target(4.5))], &bounds).unwrap();
+    let opt = optimize_desirability(&[Criterion::target(&s, 25.0), Criterion::factor(1, Goal::Target(4.5))], &bounds)
+        .unwrap();
     let h = opt.factor("H").unwrap();
     let v = opt.factor("V").unwrap();
     eprintln!("B target with V target: {opt:?}");
@@ -341,13 +333,7 @@ fn seed002_optimum_minimises_cvsc() {
 fn multiset(runs: &[Vec<f64>], decimals: &[usize]) -> Vec<String> {
     let mut v: Vec<String> = runs
         .iter()
-        .map(|r| {
-            r.iter()
-                .zip(decimals)
-                .map(|(x, &d)| format!("{x:.d$}"))
-                .collect::<Vec<_>>()
-                .join(",")
-        })
+        .map(|r| r.iter().zip(decimals).map(|(x, &d)| format!("{x:.d$}")).collect::<Vec<_>>().join(","))
         .collect();
     v.sort();
     v
@@ -370,11 +356,7 @@ fn ccd_k2_matches_seed001_tables_5_and_6() {
     for (i, r) in rdr.records().enumerate() {
         let r = r.unwrap();
         // ±1.414 is the printed α; the design uses (2^2)^{1/4} exactly.
-        let x = if coded[i].abs() > 1.0 {
-            coded[i].signum() * rotatable_alpha(2)
-        } else {
-            coded[i]
-        };
+        let x = if coded[i].abs() > 1.0 { coded[i].signum() * rotatable_alpha(2) } else { coded[i] };
         assert_printed(h.decode(x), &r[1], "Table 5 H");
         assert_printed(v.decode(x), &r[2], "Table 5 V");
         assert!((h.encode(hs[i]) - x).abs() < 0.015 && (v.encode(vs[i]) - x).abs() < 0.015);
@@ -396,7 +378,8 @@ fn bbd_k3_matches_seed001_tables_8_and_9() {
     assert_eq!(d.coded_runs().iter().filter(|r| r.iter().all(|&x| x == 0.0)).count(), 5);
     let t9 = table("001_T9_BBD_design_results.csv").dataset(&names, "M").unwrap();
     assert_eq!(multiset(&d.runs(), &[2, 2, 2]), multiset(&t9.x, &[2, 2, 2]));
-    let four = Design::box_behnken((0..4).map(|i| Factor::new(format!("x{i}"), -1.0, 1.0).unwrap()).collect(), 3).unwrap();
+    let four =
+        Design::box_behnken((0..4).map(|i| Factor::new(format!("x{i}"), -1.0, 1.0).unwrap()).collect(), 3).unwrap();
     assert_eq!(four.len(), 24 + 3);
 }
 
@@ -417,16 +400,11 @@ fn ccd_k3_matches_seed002_tables_2_and_3() {
         for (x, p) in codes.iter().zip(printed) {
             let x = if x.abs() > 1.0 { x.signum() * rotatable_alpha(3) } else { *x };
             // Table 2 prints the axial levels rounded to whole units (99.77 → 100).
-            assert!(
-                (factors[j].decode(x) - p).abs() <= 0.5,
-                "{col} at {x}: {} vs {p}",
-                factors[j].decode(x)
-            );
+            assert!((factors[j].decode(x) - p).abs() <= 0.5, "{col} at {x}: {} vs {p}", factors[j].decode(x));
         }
     }
-    let t3 = table("002_T3_design_results.csv")
-        .dataset(&["A_coded_L_ky", "B_coded_L_kz", "C_coded_delta"], "CVSC")
-        .unwrap();
+    let t3 =
+        table("002_T3_design_results.csv").dataset(&["A_coded_L_ky", "B_coded_L_kz", "C_coded_delta"], "CVSC").unwrap();
     let coded: Vec<Vec<f64>> = d.coded_runs().to_vec();
     assert_eq!(multiset(&coded, &[3, 3, 3]), multiset(&t3.x, &[3, 3, 3]));
     let face = Design::central_composite(factors, Alpha::FaceCentred, 1).unwrap();
@@ -446,11 +424,8 @@ fn latin_hypercube_is_deterministic_and_stratified() {
     assert_eq!(a.runs(), b.runs());
     assert_ne!(a.runs(), c.runs());
     for i in 0..3 {
-        let mut strata: Vec<usize> = a
-            .coded_runs()
-            .iter()
-            .map(|r| ((r[i] + 1.0) / 2.0 * 20.0).floor() as usize)
-            .collect();
+        let mut strata: Vec<usize> =
+            a.coded_runs().iter().map(|r| ((r[i] + 1.0) / 2.0 * 20.0).floor() as usize).collect();
         strata.sort();
         assert_eq!(strata, (0..20).collect::<Vec<_>>(), "factor {i} has one run per stratum");
     }
@@ -534,7 +509,9 @@ fn error_missing_column_lists_the_available_ones() {
     let msg = e.to_string();
     assert!(matches!(e, DoeError::MissingColumn { .. }), "{msg}");
     assert!(
-        msg.contains("001_T6_CCD_design_results.csv") && msg.contains("`Q`") && msg.contains("forward_speed_V_km_per_h"),
+        msg.contains("001_T6_CCD_design_results.csv")
+            && msg.contains("`Q`")
+            && msg.contains("forward_speed_V_km_per_h"),
         "{msg}"
     );
     let e = rsm_cli(&file, &["H".to_string(), "V".to_string()], "Z", false).unwrap_err();
@@ -553,7 +530,10 @@ fn error_non_numeric_cell_names_line_and_column() {
     let msg = e.to_string();
     assert!(matches!(e, DoeError::NonNumeric { line: 4, .. }), "{msg}");
     assert!(
-        msg.contains("line 4") && msg.contains("column `V`") && msg.contains("`six`") && msg.contains("doe_bad_cell.csv"),
+        msg.contains("line 4")
+            && msg.contains("column `V`")
+            && msg.contains("`six`")
+            && msg.contains("doe_bad_cell.csv"),
         "{msg}"
     );
 }
@@ -571,20 +551,12 @@ fn error_too_few_runs_names_the_numbers() {
     ];
     let e = ResponseSurface::fit_order(&few, &coding, ModelOrder::Quadratic, SumOfSquares::Partial).unwrap_err();
     let msg = e.to_string();
+    assert!(matches!(e, DoeError::TooFewRuns { terms: 10, needed: 11, runs: 8, .. }), "{msg}");
     assert!(
-        matches!(
-            e,
-            DoeError::TooFewRuns {
-                terms: 10,
-                needed: 11,
-                runs: 8,
-                ..
-            }
-        ),
-        "{msg}"
-    );
-    assert!(
-        msg.contains("10 terms") && msg.contains("at least 11 runs") && msg.contains("have 8") && msg.contains("`CVSC`"),
+        msg.contains("10 terms")
+            && msg.contains("at least 11 runs")
+            && msg.contains("have 8")
+            && msg.contains("`CVSC`"),
         "{msg}"
     );
     // Factorial plus centre runs: enough runs, but B^2 is aliased with A^2.

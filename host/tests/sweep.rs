@@ -128,7 +128,10 @@ fn a_ccd_sweep_reproduces_the_analytic_responses_and_their_surface() {
     assert!(o.status.success(), "{stdout}\n{stderr}");
     assert!(stdout.contains("central composite design: 9 runs, 2 at a time"), "{stdout}");
     assert!(stdout.contains("sweep: 9 runs (9 run now), 9 complete, 0 left out"), "{stdout}");
-    assert!(stdout.contains("=== Response y=last(g.y) ===") && stdout.contains("Equation in natural units"), "{stdout}");
+    assert!(
+        stdout.contains("=== Response y=last(g.y) ===") && stdout.contains("Equation in natural units"),
+        "{stdout}"
+    );
 
     // One self-contained spec per run, naming the packed system, the parameters, seed and folder.
     let spec = json(&out.join("runs/001/spec.json"));
@@ -166,7 +169,9 @@ fn a_ccd_sweep_reproduces_the_analytic_responses_and_their_surface() {
         assert!((y[term] - value).abs() < 1e-9, "y: {term} = {} (expected {value})", y[term]);
     }
     let x = natural(&anova, "x");
-    for (term, value) in [("Intercept", 0.0), ("g.k", 0.0), ("g.u", 1.0), ("g.k*g.u", 0.0), ("g.k^2", 0.0), ("g.u^2", 0.0)] {
+    for (term, value) in
+        [("Intercept", 0.0), ("g.k", 0.0), ("g.u", 1.0), ("g.k*g.u", 0.0), ("g.k^2", 0.0), ("g.u^2", 0.0)]
+    {
         assert!((x[term] - value).abs() < 1e-9, "x: {term} = {} (expected {value})", x[term]);
     }
     let yr = &anova["responses"][0]["report"];
@@ -176,7 +181,19 @@ fn a_ccd_sweep_reproduces_the_analytic_responses_and_their_surface() {
     assert!(txt.contains("=== Response m=mean(g.y, 0.25, 1) ===") && txt.contains("ANOVA"), "{txt}");
     assert!(!out.join("failed.csv").exists());
     // The same surface from results.csv through `seedsim rsm`.
-    let o = seedsim(&["rsm", "--data", out.join("results.csv").to_str().unwrap(), "--factors", "k=g.k,u=g.u", "--response", "y", "--json"], &[]);
+    let o = seedsim(
+        &[
+            "rsm",
+            "--data",
+            out.join("results.csv").to_str().unwrap(),
+            "--factors",
+            "k=g.k,u=g.u",
+            "--response",
+            "y",
+            "--json",
+        ],
+        &[],
+    );
     let (stdout, stderr) = text(&o);
     assert!(o.status.success(), "{stderr}");
     let rsm: serde_json::Value = serde_json::from_str(&stdout).unwrap();
@@ -243,7 +260,10 @@ fn a_resumed_sweep_runs_only_the_runs_without_a_completion_marker() {
     // Nothing left to run: nothing runs.
     let o = run(args("g.u=1:2"));
     let (stdout, _) = text(&o);
-    assert!(stdout.contains("resuming: 4 of 4 runs already complete, 0 to run") && stdout.contains("(0 run now)"), "{stdout}");
+    assert!(
+        stdout.contains("resuming: 4 of 4 runs already complete, 0 to run") && stdout.contains("(0 run now)"),
+        "{stdout}"
+    );
 
     // Another design into the same folder is refused, not mixed in.
     let o = run(args("g.u=1:5"));
@@ -260,7 +280,10 @@ fn a_resumed_sweep_runs_only_the_runs_without_a_completion_marker() {
     assert!(stderr.contains("(the system file or an FMU has changed since)"), "{stderr}");
     let o = seedsim(&["run-spec", out.join("runs/002/spec.json").to_str().unwrap()], &[]);
     let (_, stderr) = text(&o);
-    assert!(!o.status.success() && stderr.contains("the system file or an FMU changed since this run was planned"), "{stderr}");
+    assert!(
+        !o.status.success() && stderr.contains("the system file or an FMU changed since this run was planned"),
+        "{stderr}"
+    );
     assert!(out.join("runs/002/complete.json").is_file(), "a refused run leaves the earlier results alone");
 }
 
@@ -307,7 +330,8 @@ fn a_failing_run_is_reported_and_left_out_of_the_fit() {
     assert!(stdout.contains("sweep: 9 runs (9 run now), 6 complete, 3 left out"), "{stdout}");
     for k in [4, 5, 6] {
         let w = format!("warning: run {k:03} left out of the results and the fit: ");
-        let line = stderr.lines().find(|l| l.starts_with(&w)).unwrap_or_else(|| panic!("no warning for run {k}:\n{stderr}"));
+        let line =
+            stderr.lines().find(|l| l.starts_with(&w)).unwrap_or_else(|| panic!("no warning for run {k}:\n{stderr}"));
         assert!(line.contains("fmi2DoStep") && line.contains("exit status 1"), "{line}");
         let d = out.join(format!("runs/{k:03}"));
         assert!(!d.join("complete.json").exists(), "a failed run is never marked complete");
@@ -334,7 +358,10 @@ fn a_failing_run_is_reported_and_left_out_of_the_fit() {
     let notes = y["report"]["notes"].to_string();
     assert!(notes.contains("3 run(s) left out of the fit: 004, 005, 006"), "{notes}");
     let c = natural(&anova, "y");
-    assert!((c["g.k"] - 2.0).abs() < 1e-9 && (c["Intercept"] - 0.25).abs() < 1e-9 && c["c.fail_at"].abs() < 1e-9, "{c:?}");
+    assert!(
+        (c["g.k"] - 2.0).abs() < 1e-9 && (c["Intercept"] - 0.25).abs() < 1e-9 && c["c.fail_at"].abs() < 1e-9,
+        "{c:?}"
+    );
     assert!(anova["responses"][1]["error"].as_str().unwrap().contains("same value 4"), "n is 4 in every complete run");
     let txt = std::fs::read_to_string(out.join("anova.txt")).unwrap();
     assert!(txt.contains("Runs left out:\n  run 004 (g.k = 1, c.fail_at = 4): "), "{txt}");
@@ -342,7 +369,11 @@ fn a_failing_run_is_reported_and_left_out_of_the_fit() {
     // Resuming re-runs the failed runs only (they fail again, deterministically).
     let o = seedsim(&args, &preload);
     let (stdout, _) = text(&o);
-    assert!(stdout.contains("resuming: 6 of 9 runs already complete, 3 to run") && stdout.contains("(3 run now), 6 complete, 3 left out"), "{stdout}");
+    assert!(
+        stdout.contains("resuming: 6 of 9 runs already complete, 3 to run")
+            && stdout.contains("(3 run now), 6 complete, 3 left out"),
+        "{stdout}"
+    );
 }
 
 #[test]
@@ -358,20 +389,50 @@ fn bad_factors_and_responses_are_refused_before_any_run() {
         ("g.y=1:3", "B=last(g.y)", "--factor 'g.y=1:3': g.y is not a parameter (its causality is output)"),
         ("h.k=1:3", "B=last(g.y)", "--factor 'h.k=1:3': no component named 'h' (components: g)"),
         ("g.k=1:3", "B=last(g.yy)", "--response 'B=last(g.yy)': g has no variable 'yy'; close names: y"),
-        ("g.k=1:3", "B=mean(g.y, 0, 2)", "--response 'B=mean(g.y, 0, 2)': the window [0, 2] s is not inside the experiment's [0, 1] s"),
+        (
+            "g.k=1:3",
+            "B=mean(g.y, 0, 2)",
+            "--response 'B=mean(g.y, 0, 2)': the window [0, 2] s is not inside the experiment's [0, 1] s",
+        ),
         ("g.k=1:3", "g.k=last(g.y)", "letters, digits and '_'"),
     ] {
         let o = seedsim(
-            &["sweep", ex.to_str().unwrap(), "--design", "single", "--factor", factor, "--response", response, "--out", out.to_str().unwrap(), "--quiet"],
+            &[
+                "sweep",
+                ex.to_str().unwrap(),
+                "--design",
+                "single",
+                "--factor",
+                factor,
+                "--response",
+                response,
+                "--out",
+                out.to_str().unwrap(),
+                "--quiet",
+            ],
             &[],
         );
         let (stdout, stderr) = text(&o);
         assert!(!o.status.success(), "{factor} {response} accepted: {stdout}");
         assert!(stderr.contains(expect), "{factor} {response}:\n{stderr}");
     }
-    assert!(!out.join("runs").exists() || std::fs::read_dir(out.join("runs")).unwrap().next().is_none(), "no run was planned");
+    assert!(
+        !out.join("runs").exists() || std::fs::read_dir(out.join("runs")).unwrap().next().is_none(),
+        "no run was planned"
+    );
     let o = seedsim(
-        &["sweep", ex.to_str().unwrap(), "--design", "ccd", "--factor", "g.k=1:3", "--levels", "3", "--out", out.to_str().unwrap()],
+        &[
+            "sweep",
+            ex.to_str().unwrap(),
+            "--design",
+            "ccd",
+            "--factor",
+            "g.k=1:3",
+            "--levels",
+            "3",
+            "--out",
+            out.to_str().unwrap(),
+        ],
         &[],
     );
     assert!(text(&o).1.contains("--levels applies only to --design full or single"), "{}", text(&o).1);
@@ -385,8 +446,23 @@ fn a_latin_hypercube_gives_each_run_its_seed() {
     // p receives the seed S + n - 1 of run n, so y = 2k + S + n - 1.
     let o = seedsim(
         &[
-            "sweep", ex.to_str().unwrap(), "--design", "lhs", "--runs", "4", "--seed", "5", "--seed-param", "g.p", "--factor", "g.k=1:3",
-            "--response", "y=last(g.y)", "--out", out.to_str().unwrap(), "--quiet",
+            "sweep",
+            ex.to_str().unwrap(),
+            "--design",
+            "lhs",
+            "--runs",
+            "4",
+            "--seed",
+            "5",
+            "--seed-param",
+            "g.p",
+            "--factor",
+            "g.k=1:3",
+            "--response",
+            "y=last(g.y)",
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
         ],
         &[],
     );
@@ -401,7 +477,18 @@ fn a_latin_hypercube_gives_each_run_its_seed() {
     assert_eq!(strata, [true; 4], "one run in each quarter of [1, 3]: {:?}", r["g.k"]);
     assert_eq!(json(&out.join("runs/004/spec.json"))["seed"], 8);
     let o = seedsim(
-        &["sweep", ex.to_str().unwrap(), "--design", "lhs", "--seed-param", "g.q", "--factor", "g.k=1:3", "--out", dir.path().join("o2").to_str().unwrap()],
+        &[
+            "sweep",
+            ex.to_str().unwrap(),
+            "--design",
+            "lhs",
+            "--seed-param",
+            "g.q",
+            "--factor",
+            "g.k=1:3",
+            "--out",
+            dir.path().join("o2").to_str().unwrap(),
+        ],
         &[],
     );
     assert!(text(&o).1.contains("--seed-param 'g.q': g has no variable 'q'"), "{}", text(&o).1);
@@ -413,7 +500,18 @@ fn a_planned_sweep_runs_spec_by_spec_as_a_scheduler_would() {
     let ex = example(dir.path(), "");
     let out = dir.path().join("sweep");
     let sweep = |extra: &[&str]| {
-        let mut a = vec!["sweep", ex.to_str().unwrap(), "--design", "full", "--factor", "g.k=1:3", "--factor", "g.u=1:2", "--response", "y=last(g.y)"];
+        let mut a = vec![
+            "sweep",
+            ex.to_str().unwrap(),
+            "--design",
+            "full",
+            "--factor",
+            "g.k=1:3",
+            "--factor",
+            "g.u=1:2",
+            "--response",
+            "y=last(g.y)",
+        ];
         a.extend_from_slice(&["--out", out.to_str().unwrap(), "--quiet"]);
         a.extend_from_slice(extra);
         seedsim(&a, &[])
@@ -421,7 +519,12 @@ fn a_planned_sweep_runs_spec_by_spec_as_a_scheduler_would() {
     let o = sweep(&["--plan-only"]);
     let (stdout, stderr) = text(&o);
     assert!(o.status.success(), "{stdout}\n{stderr}");
-    assert!(stdout.contains("full factorial design: 4 runs planned, 4 without a completion marker; run each with: seedsim run-spec"), "{stdout}");
+    assert!(
+        stdout.contains(
+            "full factorial design: 4 runs planned, 4 without a completion marker; run each with: seedsim run-spec"
+        ),
+        "{stdout}"
+    );
     assert!(stdout.trim_end().ends_with("sweep/runs/NNN/spec.json"), "{stdout}");
     assert!(!out.join("runs/001/complete.json").exists() && !out.join("results.csv").exists());
     // One array task: run 2 alone, from its spec.
@@ -432,7 +535,11 @@ fn a_planned_sweep_runs_spec_by_spec_as_a_scheduler_would() {
     let o = sweep(&[]);
     let (stdout, stderr) = text(&o);
     assert!(o.status.success(), "{stdout}\n{stderr}");
-    assert!(stdout.contains("resuming: 1 of 4 runs already complete, 3 to run") && stdout.contains("4 complete, 0 left out"), "{stdout}");
+    assert!(
+        stdout.contains("resuming: 1 of 4 runs already complete, 3 to run")
+            && stdout.contains("4 complete, 0 left out"),
+        "{stdout}"
+    );
     assert_eq!(results(&out)["y"], [1.25, 3.25, 2.25, 6.25]);
 }
 
@@ -447,7 +554,8 @@ fn run_writes_plots_and_a_report_and_plot_redraws_them_identically() {
     let ex = example(dir.path(), "");
     let (a, b) = (dir.path().join("a"), dir.path().join("b"));
     for out in [&a, &b] {
-        let o = seedsim(&["run", ex.to_str().unwrap(), "--out", out.to_str().unwrap(), "--set", "g.k=3", "--quiet"], &[]);
+        let o =
+            seedsim(&["run", ex.to_str().unwrap(), "--out", out.to_str().unwrap(), "--set", "g.k=3", "--quiet"], &[]);
         let (stdout, stderr) = text(&o);
         assert!(o.status.success(), "{stdout}\n{stderr}");
         assert_eq!(stdout.lines().count(), 1, "{stdout}");

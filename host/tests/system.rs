@@ -75,11 +75,10 @@ fn a_good_file_parses_and_round_trips() {
     let back = System::from_toml(&s.to_toml(), &s.path).unwrap();
     assert_eq!(back, s);
     // Defaults: start 0, Gauss–Seidel in component order.
-    let minimal = parse("name = \"m\"\n[experiment]\nstop = 1\nstep = 0.5\n[[component]]\nname = \"a\"\nfmu = \"a.fmu\"\n").unwrap();
-    assert_eq!(
-        (minimal.experiment.start, minimal.experiment.algorithm),
-        (0.0, AlgorithmKind::GaussSeidel)
-    );
+    let minimal =
+        parse("name = \"m\"\n[experiment]\nstop = 1\nstep = 0.5\n[[component]]\nname = \"a\"\nfmu = \"a.fmu\"\n")
+            .unwrap();
+    assert_eq!((minimal.experiment.start, minimal.experiment.algorithm), (0.0, AlgorithmKind::GaussSeidel));
 }
 
 #[test]
@@ -118,18 +117,13 @@ fn component_and_connection_errors_name_the_entry() {
         "{e}"
     );
     let e = invalid(&GOOD.replace("from = \"mbd.frame.pos.z\"", "from = \"framepos\""));
-    assert!(
-        e.contains("[[connection]] #1") && e.contains("not of the form component.variable"),
-        "{e}"
-    );
+    assert!(e.contains("[[connection]] #1") && e.contains("not of the form component.variable"), "{e}");
     let e = invalid(&GOOD.replace("loads_from = \"dem\"", "loads_from = \"soil\""));
-    assert!(
-        e.contains("[[coupling]] #1 (body = \"roller\")") && e.contains("no component named 'soil'"),
-        "{e}"
-    );
+    assert!(e.contains("[[coupling]] #1 (body = \"roller\")") && e.contains("no component named 'soil'"), "{e}");
     let e = invalid(&GOOD.replace("to = \"dem.frame.pos.z\"", "to = \"dem.roller.pos.z\""));
     assert!(
-        e.contains("[[connection]] #1") && e.contains("input dem.roller.pos.z is already the target of [[coupling]] #1"),
+        e.contains("[[connection]] #1")
+            && e.contains("input dem.roller.pos.z is already the target of [[coupling]] #1"),
         "{e}"
     );
     let e = invalid(&GOOD.replace("fmu = \"dem.fmu\"", "fmu = \"dem.fmu\"\nunit = \"fmu-dem\""));
@@ -141,15 +135,8 @@ fn component_and_connection_errors_name_the_entry() {
     let e = invalid(&GOOD.replace("signals = [\"mbd.roller.pos.z\"", "signals = [\"xyz.a\""));
     assert!(e.contains("[output] signals") && e.contains("xyz"), "{e}");
     // Several problems are all listed.
-    let e = invalid(
-        &GOOD
-            .replace("step = 1e-3", "step = 0")
-            .replace("loads_from = \"dem\"", "loads_from = \"soil\""),
-    );
-    assert!(
-        e.contains("problems:") && e.contains("[experiment] step") && e.contains("[[coupling]] #1"),
-        "{e}"
-    );
+    let e = invalid(&GOOD.replace("step = 1e-3", "step = 0").replace("loads_from = \"dem\"", "loads_from = \"soil\""));
+    assert!(e.contains("problems:") && e.contains("[experiment] step") && e.contains("[[coupling]] #1"), "{e}");
 }
 
 fn md(vars: &[(&str, &str)]) -> ModelDescription {
@@ -219,7 +206,8 @@ to = "b.v"
         "{text}"
     );
     assert!(
-        problems[2].entry.starts_with("[[connection]] #3") && problems[2].problem.contains("a has no variable 'yy'; close names: y"),
+        problems[2].entry.starts_with("[[connection]] #3")
+            && problems[2].problem.contains("a has no variable 'yy'; close names: y"),
         "{text}"
     );
 
@@ -228,10 +216,7 @@ to = "b.v"
     s2.check_against(&mds).unwrap();
     s2.components[0].parameters.insert("gian".into(), 1.0);
     let e = s2.check_against(&mds).unwrap_err().to_string();
-    assert!(
-        e.contains("[[component]] 'a' parameter 'gian'") && e.contains("close names: gain"),
-        "{e}"
-    );
+    assert!(e.contains("[[component]] 'a' parameter 'gian'") && e.contains("close names: gain"), "{e}");
     s2.components[0].parameters.remove("gian");
     s2.components[0].parameters.insert("y".into(), 1.0);
     let e = s2.check_against(&mds).unwrap_err().to_string();
@@ -241,10 +226,7 @@ to = "b.v"
 #[test]
 fn set_overrides_parse_and_apply() {
     let o: Override = "mbd.roller_spring.stiffness=16700".parse().unwrap();
-    assert_eq!(
-        (o.component.as_str(), o.parameter.as_str(), o.value),
-        ("mbd", "roller_spring.stiffness", 16700.0)
-    );
+    assert_eq!((o.component.as_str(), o.parameter.as_str(), o.value), ("mbd", "roller_spring.stiffness", 16700.0));
     let o: Override = "dem.soil.surface_energy = 1.5e-2".parse().unwrap();
     assert_eq!(o.value, 1.5e-2);
     assert!(matches!("mbd.k".parse::<Override>(), Err(OverrideError::NoEquals(_))));
@@ -260,11 +242,8 @@ fn set_overrides_parse_and_apply() {
     assert!("mbd.k=NaN".parse::<Override>().is_err());
 
     let mut s = parse(GOOD).unwrap();
-    s.apply_overrides(&[
-        "mbd.roller_spring.stiffness=2e4".parse().unwrap(),
-        "dem.bed.seed=7".parse().unwrap(),
-    ])
-    .unwrap();
+    s.apply_overrides(&["mbd.roller_spring.stiffness=2e4".parse().unwrap(), "dem.bed.seed=7".parse().unwrap()])
+        .unwrap();
     assert_eq!(s.components[0].parameters["roller_spring.stiffness"], 2e4);
     assert_eq!(s.components[1].parameters["bed.seed"], 7.0);
     let e = s.apply_overrides(&["soil.k=1".parse().unwrap()]).unwrap_err().to_string();

@@ -82,7 +82,9 @@ impl PairModel {
             normal: match laws.normal {
                 NormalLaw::Hertz => NormalCoeffs::Hertz,
                 NormalLaw::Eepa(p) => NormalCoeffs::Eepa(EepaCoeffs::new(c.e_star, &p)),
-                NormalLaw::Hysteretic(p) => NormalCoeffs::Hysteretic(HystereticCoeffs::new(p.yield_strength, restitution)),
+                NormalLaw::Hysteretic(p) => {
+                    NormalCoeffs::Hysteretic(HystereticCoeffs::new(p.yield_strength, restitution))
+                }
             },
             cohesion: match laws.cohesion {
                 CohesionLaw::None => CohesionCoeffs::None,
@@ -99,7 +101,10 @@ impl PairModel {
     /// Hertz + no cohesion + CDT.
     #[must_use]
     pub fn is_plain(&self) -> bool {
-        matches!((self.normal, self.cohesion, self.rolling), (NormalCoeffs::Hertz, CohesionCoeffs::None, RollingCoeffs::Cdt))
+        matches!(
+            (self.normal, self.cohesion, self.rolling),
+            (NormalCoeffs::Hertz, CohesionCoeffs::None, RollingCoeffs::Cdt)
+        )
     }
 
     /// Does the force reach into a gap (JKR)?
@@ -225,7 +230,8 @@ mod tests {
         for allow_tension in [false, true] {
             let hm = HertzMindlin { allow_tension };
             for _ in 0..2000 {
-                let n = Vec3::new(rng.uniform_in(-1.0, 1.0), rng.uniform_in(-1.0, 1.0), rng.uniform_in(-1.0, 1.0)).normalize();
+                let n = Vec3::new(rng.uniform_in(-1.0, 1.0), rng.uniform_in(-1.0, 1.0), rng.uniform_in(-1.0, 1.0))
+                    .normalize();
                 let k = ContactKinematics {
                     normal: n,
                     overlap: rng.uniform_in(1e-7, 1e-4),
@@ -233,7 +239,8 @@ mod tests {
                     r_eff: rng.uniform_in(1e-3, 5e-3),
                     m_eff: rng.uniform_in(1e-4, 1e-3),
                 };
-                let s0 = Vec3::new(rng.uniform_in(-1e-5, 1e-5), rng.uniform_in(-1e-5, 1e-5), rng.uniform_in(-1e-5, 1e-5));
+                let s0 =
+                    Vec3::new(rng.uniform_in(-1e-5, 1e-5), rng.uniform_in(-1e-5, 1e-5), rng.uniform_in(-1e-5, 1e-5));
                 let (mut s1, mut s2, mut h) = (s0, s0, 0.0);
                 let a = hm.force(&k, &c, &mut s1, 1e-5);
                 let b = composed_force(&pm, allow_tension, &k, &mut s2, &mut h, 1e-5).unwrap();

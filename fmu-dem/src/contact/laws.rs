@@ -218,7 +218,13 @@ pub(crate) mod toml_form {
     }
 
     /// Deserialize a bare string (only the parameterless kinds) or a tagged table.
-    fn visit<'de, D, T, Tagged>(d: D, what: &'static str, kinds: &'static [&'static str], bare: fn(&str) -> Option<T>, from: fn(Tagged) -> T) -> Result<T, D::Error>
+    fn visit<'de, D, T, Tagged>(
+        d: D,
+        what: &'static str,
+        kinds: &'static [&'static str],
+        bare: fn(&str) -> Option<T>,
+        from: fn(Tagged) -> T,
+    ) -> Result<T, D::Error>
     where
         D: Deserializer<'de>,
         Tagged: Deserialize<'de>,
@@ -342,7 +348,11 @@ mod tests {
             pull_off_force: 0.0,
             tangential_stiffness_multiplier: 0.59,
         };
-        let l = ContactLaws { normal: NormalLaw::Eepa(eepa), cohesion: CohesionLaw::Jkr { surface_energy: 0.1 }, ..Default::default() };
+        let l = ContactLaws {
+            normal: NormalLaw::Eepa(eepa),
+            cohesion: CohesionLaw::Jkr { surface_energy: 0.1 },
+            ..Default::default()
+        };
         let e = l.validate("soil_soil").unwrap_err().to_string();
         assert!(e.contains("soil_soil.cohesion") && e.contains("EEPA"), "{e}");
         let l = ContactLaws {
@@ -351,9 +361,11 @@ mod tests {
             ..Default::default()
         };
         assert!(l.validate("soil_wall").unwrap_err().to_string().contains("soil_wall.cohesion"));
-        let l = ContactLaws { normal: NormalLaw::Eepa(EepaParams { slope_exponent: 1.2, ..eepa }), ..Default::default() };
+        let l =
+            ContactLaws { normal: NormalLaw::Eepa(EepaParams { slope_exponent: 1.2, ..eepa }), ..Default::default() };
         assert!(l.validate("p").unwrap_err().to_string().contains("p.normal.slope_exponent"));
-        let l = ContactLaws { normal: NormalLaw::Eepa(EepaParams { pull_off_force: 0.1, ..eepa }), ..Default::default() };
+        let l =
+            ContactLaws { normal: NormalLaw::Eepa(EepaParams { pull_off_force: 0.1, ..eepa }), ..Default::default() };
         assert!(l.validate("p").unwrap_err().to_string().contains("p.normal.pull_off_force"));
         let l = ContactLaws { rolling: RollingLaw::Epsd { damping: -1.0 }, ..Default::default() };
         assert!(l.validate("p").unwrap_err().to_string().contains("p.rolling.damping"));

@@ -74,18 +74,30 @@ impl EepaCoeffs {
     #[inline]
     #[must_use]
     pub fn k1(&self, r_eff: f64) -> f64 {
-        if self.linear { self.k1_factor * r_eff } else { self.k1_factor * r_eff.sqrt() }
+        if self.linear {
+            self.k1_factor * r_eff
+        } else {
+            self.k1_factor * r_eff.sqrt()
+        }
     }
 
     #[inline]
     fn pow_n(&self, x: f64) -> f64 {
-        if self.linear { x } else { x * x.sqrt() }
+        if self.linear {
+            x
+        } else {
+            x * x.sqrt()
+        }
     }
 
     #[inline]
     fn root_n(&self, x: f64) -> f64 {
         // x^{1/n}: n = 1.5 gives x^{2/3} = cbrt(x²).
-        if self.linear { x } else { (x * x).cbrt() }
+        if self.linear {
+            x
+        } else {
+            (x * x).cbrt()
+        }
     }
 
     /// Branch boundaries of a contact with plastic-overlap power `dp_n` = δpⁿ [mⁿ]: the largest
@@ -112,7 +124,12 @@ impl EepaCoeffs {
     pub fn force(&self, overlap: f64, r_eff: f64, dp_n: &mut f64) -> EepaForce {
         let k1 = self.k1(r_eff);
         let dn = self.pow_n(overlap);
-        let (sn, k_secant) = if self.linear { (k1, k1) } else { let s = k1 * overlap.sqrt(); (1.5 * s, s) };
+        let (sn, k_secant) = if self.linear {
+            (k1, k1)
+        } else {
+            let s = k1 * overlap.sqrt();
+            (1.5 * s, s)
+        };
         let f = if *dp_n <= self.plasticity_ratio * dn {
             *dp_n = self.plasticity_ratio * dn;
             k1 * dn
@@ -195,7 +212,10 @@ mod tests {
                 at = d;
             }
         }
-        println!("EEPA pull-off: min force {fmin_seen:.6e} N at {at:.4e} m; formula {:.6e} N at {d_min:.4e} m", f0 - f_min);
+        println!(
+            "EEPA pull-off: min force {fmin_seen:.6e} N at {at:.4e} m; formula {:.6e} N at {d_min:.4e} m",
+            f0 - f_min
+        );
         // The minimum is the corner where the branches meet: exact at δ_min, and the scan (step
         // δp/20000) comes within one step's slope of it.
         assert!(rel(c.force(d_min, R, &mut h).force, f0 - f_min) < 1e-9);

@@ -26,7 +26,14 @@ impl NormalForce {
 /// caller, `e_star` E* [Pa], `m_eff` m* [kg], `damping` = −2√(5/6)β [1].
 #[inline]
 #[must_use]
-pub fn hertz_normal(overlap: f64, overlap_rate: f64, sqrt_rd: f64, e_star: f64, m_eff: f64, damping: f64) -> NormalForce {
+pub fn hertz_normal(
+    overlap: f64,
+    overlap_rate: f64,
+    sqrt_rd: f64,
+    e_star: f64,
+    m_eff: f64,
+    damping: f64,
+) -> NormalForce {
     // Sn = 2 E* √(R* δ); (4/3) E* √R* δ^{3/2} = (2/3) Sn δ.
     let sn = 2.0 * e_star * sqrt_rd;
     let elastic = (2.0 / 3.0) * sn * overlap;

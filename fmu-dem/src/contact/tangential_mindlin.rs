@@ -22,7 +22,15 @@ const RESCALE_SKIP: f64 = 2e-12;
 // Always inlined: it is the bulk of the contact kernels, and with two call sites (plain and
 // composed) the inliner would otherwise keep it out of line.
 #[inline(always)]
-pub fn mindlin_tangential(spring: &mut Vec3, normal: &Vec3, vt: &Vec3, st: f64, gamma_t: f64, cap: f64, dt: f64) -> Vec3 {
+pub fn mindlin_tangential(
+    spring: &mut Vec3,
+    normal: &Vec3,
+    vt: &Vec3,
+    st: f64,
+    gamma_t: f64,
+    cap: f64,
+    dt: f64,
+) -> Vec3 {
     let len2 = spring.norm_squared();
     if len2 > 0.0 {
         let sn = spring.dot(normal);
@@ -35,7 +43,11 @@ pub fn mindlin_tangential(spring: &mut Vec3, normal: &Vec3, vt: &Vec3, st: f64, 
             proj
         } else {
             let p2 = proj.norm_squared();
-            if p2 > 0.0 { proj * (len2 / p2).sqrt() } else { Vec3::zeros() }
+            if p2 > 0.0 {
+                proj * (len2 / p2).sqrt()
+            } else {
+                Vec3::zeros()
+            }
         };
     }
     *spring += vt * dt;

@@ -51,7 +51,10 @@ fn settled_bed_weight_is_carried_by_the_walls() {
     let weight: f64 = w.particles().masses().iter().sum::<f64>() * g;
     let floor = w.wall_force(0).unwrap().force_avg[2];
     let all: f64 = (0..w.walls().len()).map(|k| w.wall_force(k).unwrap().force_avg[2]).sum();
-    println!("weight {weight:.5} N, wall z-force sum {all:.5} N (err {:.3} %), floor alone {floor:.5} N", 100.0 * rel(-all, weight));
+    println!(
+        "weight {weight:.5} N, wall z-force sum {all:.5} N (err {:.3} %), floor alone {floor:.5} N",
+        100.0 * rel(-all, weight)
+    );
     // Forces are on the walls: the bed pushes the floor down.
     assert!(rel(-all, weight) < 0.01);
     assert!(-floor > 0.8 * weight);
@@ -68,7 +71,10 @@ fn plate_resting_on_bed_gets_upward_force() {
     w.set_tool_motion(plate, [0.05, 0.05, z], [1.0, 0.0, 0.0, 0.0], [0.0; 3], [0.0; 3]).unwrap();
     let rep = w.advance(0.02).unwrap();
     let l = w.tool_force(plate).unwrap();
-    println!("plate: force_avg {:?} N, torque_avg {:?} N.m, force_inst {:?} ({} substeps)", l.force_avg, l.torque_avg, l.force_inst, rep.substeps);
+    println!(
+        "plate: force_avg {:?} N, torque_avg {:?} N.m, force_inst {:?} ({} substeps)",
+        l.force_avg, l.torque_avg, l.force_inst, rep.substeps
+    );
     assert!(l.force_avg.iter().chain(&l.torque_avg).chain(&l.force_inst).chain(&l.torque_inst).all(|v| v.is_finite()));
     assert!(l.force_avg[2] > 0.0);
     // The vertical force dominates.
@@ -84,7 +90,8 @@ fn cylinder_pressed_into_bed_gets_growing_upward_force() {
     let roller = w.tool_index("roller").unwrap();
     let (radius, v) = (0.02, 0.05);
     // Start with the lowest line 1 mm above the surface; press down at v for 120 ms (6 mm).
-    w.set_tool_motion(roller, [0.05, 0.05, s + radius + 0.001], [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, -v], [0.0; 3]).unwrap();
+    w.set_tool_motion(roller, [0.05, 0.05, s + radius + 0.001], [1.0, 0.0, 0.0, 0.0], [0.0, 0.0, -v], [0.0; 3])
+        .unwrap();
     let mut fz = Vec::new();
     for _ in 0..12 {
         // As an MBD master would: feed back the pose reached.

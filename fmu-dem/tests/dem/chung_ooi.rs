@@ -14,7 +14,13 @@ struct Measured {
 }
 
 /// Run an impact one step at a time; `overlap` reads the current overlap from the world.
-fn run(mut w: fmu_dem::World, dt: f64, steps: usize, overlap: impl Fn(&fmu_dem::World) -> f64, speed: impl Fn(&fmu_dem::World) -> f64) -> Measured {
+fn run(
+    mut w: fmu_dem::World,
+    dt: f64,
+    steps: usize,
+    overlap: impl Fn(&fmu_dem::World) -> f64,
+    speed: impl Fn(&fmu_dem::World) -> f64,
+) -> Measured {
     let mut m = Measured { delta_max: 0.0, f_max: 0.0, t_c: 0.0, v_out: 0.0 };
     let mut prev = overlap(&w);
     let mut t_in = None;
@@ -84,12 +90,20 @@ fn two_spheres(mat: Material, label: &str, table: (f64, f64, f64)) {
 
 #[test]
 fn test1_two_spheres_glass() {
-    two_spheres(Material { density: 2800.0, youngs_modulus: 48e9, poisson: 0.20 }, "glass", (274.1e-6, 10.70e3, 40.3e-6));
+    two_spheres(
+        Material { density: 2800.0, youngs_modulus: 48e9, poisson: 0.20 },
+        "glass",
+        (274.1e-6, 10.70e3, 40.3e-6),
+    );
 }
 
 #[test]
 fn test1_two_spheres_limestone() {
-    two_spheres(Material { density: 2500.0, youngs_modulus: 20e9, poisson: 0.25 }, "limestone", (368.3e-6, 7.11e3, 54.2e-6));
+    two_spheres(
+        Material { density: 2500.0, youngs_modulus: 20e9, poisson: 0.25 },
+        "limestone",
+        (368.3e-6, 7.11e3, 54.2e-6),
+    );
 }
 
 fn sphere_plane(mat: Material, label: &str, table: (f64, f64, f64)) {
@@ -131,10 +145,18 @@ fn sphere_plane(mat: Material, label: &str, table: (f64, f64, f64)) {
 
 #[test]
 fn test2_sphere_plane_aluminium() {
-    sphere_plane(Material { density: 2699.0, youngs_modulus: 70e9, poisson: 0.30 }, "Al alloy", (49.7e-6, 11.37e3, 732e-6));
+    sphere_plane(
+        Material { density: 2699.0, youngs_modulus: 70e9, poisson: 0.30 },
+        "Al alloy",
+        (49.7e-6, 11.37e3, 732e-6),
+    );
 }
 
 #[test]
 fn test2_sphere_plane_magnesium() {
-    sphere_plane(Material { density: 1800.0, youngs_modulus: 40e9, poisson: 0.35 }, "Mg alloy", (52.1e-6, 7.23e3, 767e-6));
+    sphere_plane(
+        Material { density: 1800.0, youngs_modulus: 40e9, poisson: 0.35 },
+        "Mg alloy",
+        (52.1e-6, 7.23e3, 767e-6),
+    );
 }

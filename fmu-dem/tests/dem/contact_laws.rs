@@ -8,8 +8,8 @@ use std::f64::consts::PI;
 
 use fmu_dem::contact::cohesion_jkr::JkrCoeffs;
 use fmu_dem::{
-    CohesionLaw, ContactLaws, EepaParams, HystereticParams, InteractionPair, Material, NormalLaw, ParticleSpec, RollingLaw,
-    Scenario, TimeStep, Wall, World, WorldBuilder,
+    CohesionLaw, ContactLaws, EepaParams, HystereticParams, InteractionPair, Material, NormalLaw, ParticleSpec,
+    RollingLaw, Scenario, TimeStep, Wall, World, WorldBuilder,
 };
 
 use crate::common::{rel, small_bed_toml, state_bits};
@@ -30,7 +30,12 @@ fn jkr_two_spheres_separate_at_the_pull_off_force() {
     let mut b = WorldBuilder::new();
     let id = b.add_material("soil", mat).unwrap();
     b.set_interaction(id, id, InteractionPair { restitution: 1.0, friction: 0.0, rolling_friction: 0.0 }).unwrap();
-    b.set_contact_laws(id, id, ContactLaws { cohesion: CohesionLaw::Jkr { surface_energy: gamma }, ..Default::default() }).unwrap();
+    b.set_contact_laws(
+        id,
+        id,
+        ContactLaws { cohesion: CohesionLaw::Jkr { surface_energy: gamma }, ..Default::default() },
+    )
+    .unwrap();
     let (r_eff, e_star) = (r / 2.0, e_star_same(&mat));
     let a0 = (9.0 * PI * gamma * r_eff * r_eff / (2.0 * e_star)).cbrt();
     let d0 = a0 * a0 / (3.0 * r_eff);
@@ -69,14 +74,23 @@ fn jkr_two_spheres_separate_at_the_pull_off_force() {
     assert!(rel(-fmin, f_po) < 0.01);
     assert!((f_po - 1.178e-3).abs() < 1e-6);
     assert!(first.unwrap().abs() < 0.02 * f_po, "starts near the zero-force overlap");
-    assert!(last_overlap < 0.0 && last_overlap > dc && last_overlap < dc + 4.0 * v * dt, "force acts across the gap to delta_c");
+    assert!(
+        last_overlap < 0.0 && last_overlap > dc && last_overlap < dc + 4.0 * v * dt,
+        "force acts across the gap to delta_c"
+    );
     assert_eq!(w.contact_count().0, 0, "separated");
     // Kinetic energy lost = adhesion work −∫_{δc}^{δ0} F dδ (Simpson).
     let n = 20000;
     let h = (d0 - dc) / n as f64;
     let mut work = 0.0;
     for k in 0..=n {
-        let wgt = if k == 0 || k == n { 1.0 } else if k % 2 == 1 { 4.0 } else { 2.0 };
+        let wgt = if k == 0 || k == n {
+            1.0
+        } else if k % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
         work -= wgt * j.force(dc + k as f64 * h, r_eff).0;
     }
     work *= h / 3.0;
@@ -96,7 +110,12 @@ fn linear_cohesion_sphere_rests_at_the_cohesive_overlap() {
     let mut b = WorldBuilder::new();
     let id = b.add_material("ball", mat).unwrap();
     b.set_interaction(id, id, InteractionPair { restitution: 0.5, friction: 0.5, rolling_friction: 0.0 }).unwrap();
-    b.set_contact_laws(id, id, ContactLaws { cohesion: CohesionLaw::Linear { energy_density: k }, ..Default::default() }).unwrap();
+    b.set_contact_laws(
+        id,
+        id,
+        ContactLaws { cohesion: CohesionLaw::Linear { energy_density: k }, ..Default::default() },
+    )
+    .unwrap();
     b.add_wall(Wall::plane("floor", [0.0; 3], [0.0, 0.0, 1.0], id).unwrap());
     let e_star = e_star_same(&mat);
     let m = mat.density * 4.0 / 3.0 * PI * r.powi(3);
@@ -111,7 +130,11 @@ fn linear_cohesion_sphere_rests_at_the_cohesive_overlap() {
     let (mut lo, mut hi) = (hertz0, 10.0 * hertz0);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
-        if f(mid) > 0.0 { hi = mid } else { lo = mid }
+        if f(mid) > 0.0 {
+            hi = mid
+        } else {
+            lo = mid
+        }
     }
     let cohesion = PI * k * r * lo;
     println!(
@@ -133,7 +156,10 @@ fn hysteretic_spring_restitution_is_sqrt_k1_over_k2() {
         let mut b = WorldBuilder::new();
         let id = b.add_material("ball", mat).unwrap();
         b.set_interaction(id, id, InteractionPair { restitution: e, friction: 0.3, rolling_friction: 0.0 }).unwrap();
-        let laws = ContactLaws { normal: NormalLaw::Hysteretic(HystereticParams { yield_strength: 1e6 }), ..Default::default() };
+        let laws = ContactLaws {
+            normal: NormalLaw::Hysteretic(HystereticParams { yield_strength: 1e6 }),
+            ..Default::default()
+        };
         b.set_contact_laws(id, id, laws).unwrap();
         let gap = 5e-4;
         b.add_wall(Wall::plane("floor", [0.0; 3], [0.0, 0.0, 1.0], id).unwrap());

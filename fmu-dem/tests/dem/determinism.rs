@@ -19,7 +19,13 @@ fn loads_bits(w: &World) -> Vec<u64> {
     (0..w.tools().len())
         .flat_map(|k| {
             let l = w.tool_force(k).unwrap();
-            l.force_avg.into_iter().chain(l.torque_avg).chain(l.force_inst).chain(l.torque_inst).map(f64::to_bits).collect::<Vec<_>>()
+            l.force_avg
+                .into_iter()
+                .chain(l.torque_avg)
+                .chain(l.force_inst)
+                .chain(l.torque_inst)
+                .map(f64::to_bits)
+                .collect::<Vec<_>>()
         })
         .collect()
 }
@@ -56,7 +62,15 @@ fn save_restore_continues_bit_identically() {
     let roller = w.tool_index("roller").unwrap();
     for world in [&mut w, &mut r] {
         world.advance(0.03).unwrap();
-        world.set_tool_motion(roller, [0.06, 0.05, 0.09], [0.9950041652780258, 0.0, 0.09983341664682815, 0.0], [0.0, 0.0, -0.1], [0.0, 1.0, 0.0]).unwrap();
+        world
+            .set_tool_motion(
+                roller,
+                [0.06, 0.05, 0.09],
+                [0.9950041652780258, 0.0, 0.09983341664682815, 0.0],
+                [0.0, 0.0, -0.1],
+                [0.0, 1.0, 0.0],
+            )
+            .unwrap();
         world.advance(0.03).unwrap();
     }
     assert!(state_bits(&w) == state_bits(&r));

@@ -35,7 +35,24 @@ fn unit_runs_a_step_and_restores_bit_identically() {
     assert!(err.contains("scenario.toml"), "{err}");
     std::fs::write(dir.path().join("scenario.toml"), small_bed_toml(150)).unwrap();
     let mut u = DemUnit::load(dir.path()).unwrap();
-    for n in ["plate.pos.x", "plate.quat.w", "plate.vel.z", "plate.omega.y", "plate.force.z", "plate.torque.x", "plate.force_inst.z", "plate.torque_inst.y", "roller.force.z", "dem.kinetic_energy", "dem.particle_count", "dem.max_speed", "dem.removed_count", "bed.surface_z", "soil.youngs_modulus", "soil_soil.friction"] {
+    for n in [
+        "plate.pos.x",
+        "plate.quat.w",
+        "plate.vel.z",
+        "plate.omega.y",
+        "plate.force.z",
+        "plate.torque.x",
+        "plate.force_inst.z",
+        "plate.torque_inst.y",
+        "roller.force.z",
+        "dem.kinetic_energy",
+        "dem.particle_count",
+        "dem.max_speed",
+        "dem.removed_count",
+        "bed.surface_z",
+        "soil.youngs_modulus",
+        "soil_soil.friction",
+    ] {
         vr(&u, n);
     }
     let md = ModelDescription::generate(&DemUnit::info(), u.variables()).to_xml();

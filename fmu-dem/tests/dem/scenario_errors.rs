@@ -21,7 +21,8 @@ fn malformed_toml_names_the_field() {
     assert!(e.contains("soil_soil.restitution"), "{e}");
     let e = err(&ok.replace("count = 100", "count = 100\nfill_height = 0.05"));
     assert!(e.contains("bed.count") && e.contains("fill_height"), "{e}");
-    let e = err(&ok.replace("position = [0.05, 0.05, 0.17]", "position = [0.05, 0.05, 0.17]\nquaternion = [1.0, 1.0, 0.0, 0.0]"));
+    let e = err(&ok
+        .replace("position = [0.05, 0.05, 0.17]", "position = [0.05, 0.05, 0.17]\nquaternion = [1.0, 1.0, 0.0, 0.0]"));
     assert!(e.contains("plate.quaternion"), "{e}");
     let e = err(&ok.replace("type = \"box\"", "type = \"sphere\""));
     assert!(e.contains("sphere"), "{e}");
@@ -40,7 +41,16 @@ fn malformed_toml_names_the_field() {
 fn parameters_can_be_listed_and_overridden() {
     let mut s = Scenario::from_toml_str(&small_bed_toml(100)).unwrap();
     let names: Vec<String> = s.param_names().into_iter().map(|p| p.name).collect();
-    for n in ["soil.youngs_modulus", "soil.poisson", "soil_soil.friction", "soil_tool.restitution", "soil_wall.rolling_friction", "bed.radius", "simulation.dt_fraction_of_rayleigh", "simulation.gravity"] {
+    for n in [
+        "soil.youngs_modulus",
+        "soil.poisson",
+        "soil_soil.friction",
+        "soil_tool.restitution",
+        "soil_wall.rolling_friction",
+        "bed.radius",
+        "simulation.dt_fraction_of_rayleigh",
+        "simulation.gravity",
+    ] {
         assert!(names.iter().any(|x| x == n), "{n} missing from {names:?}");
     }
     s.set_param("soil.youngs_modulus", 1e7).unwrap();
@@ -123,11 +133,17 @@ fn advance_ends_exactly_and_validates_inputs() {
     assert_eq!(w.time(), 1e-3 + 1.05e-4);
     assert!(w.advance(0.0).is_err());
     assert!(w.advance(f64::NAN).is_err());
-    assert!(matches!(w.set_tool_motion(0, [0.0; 3], [1.0, 0.0, 0.0, 0.0], [0.0; 3], [0.0; 3]), Err(DemError::UnknownTool { .. })));
+    assert!(matches!(
+        w.set_tool_motion(0, [0.0; 3], [1.0, 0.0, 0.0, 0.0], [0.0; 3], [0.0; 3]),
+        Err(DemError::UnknownTool { .. })
+    ));
     let mut w = World::new(&Scenario::from_toml_str(&small_bed_toml(50)).unwrap()).unwrap();
     let p = w.tool_index("plate").unwrap();
     let e = w.set_tool_motion(p, [0.0; 3], [0.5, 0.0, 0.0, 0.0], [0.0; 3], [0.0; 3]).unwrap_err().to_string();
     assert!(e.contains("plate") && e.contains("quat"), "{e}");
-    let e = w.set_tool_motion(p, [0.0; 3], [1.0, 0.0, 0.0, 0.0], [f64::INFINITY, 0.0, 0.0], [0.0; 3]).unwrap_err().to_string();
+    let e = w
+        .set_tool_motion(p, [0.0; 3], [1.0, 0.0, 0.0, 0.0], [f64::INFINITY, 0.0, 0.0], [0.0; 3])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("vel"), "{e}");
 }

@@ -10,7 +10,10 @@ use fmu_dem::{CohesionLaw, DemError, NormalLaw, RollingLaw, Scenario, World};
 use crate::common::small_bed_toml;
 
 fn with_soil_soil(extra: &str) -> String {
-    small_bed_toml(60).replace("[soil_soil]\nrestitution = 0.5\nfriction = 0.5", &format!("[soil_soil]\nrestitution = 0.5\nfriction = 0.5\n{extra}"))
+    small_bed_toml(60).replace(
+        "[soil_soil]\nrestitution = 0.5\nfriction = 0.5",
+        &format!("[soil_soil]\nrestitution = 0.5\nfriction = 0.5\n{extra}"),
+    )
 }
 
 fn err(toml: &str) -> String {
@@ -22,7 +25,8 @@ fn law_keys_parse_and_default_to_plain_hertz_mindlin() {
     let s = Scenario::from_toml_str(&small_bed_toml(60)).unwrap();
     assert_eq!(s.soil_soil.normal, NormalLaw::Hertz);
     assert!(World::new(&s).unwrap().materials().all_plain());
-    let s = Scenario::from_toml_str(&with_soil_soil("normal = \"hertz\"\ncohesion = \"none\"\nrolling = \"cdt\"")).unwrap();
+    let s =
+        Scenario::from_toml_str(&with_soil_soil("normal = \"hertz\"\ncohesion = \"none\"\nrolling = \"cdt\"")).unwrap();
     assert!(World::new(&s).unwrap().materials().all_plain());
     let s = Scenario::from_toml_str(&with_soil_soil(
         "rolling_friction = 0.1\nnormal = { kind = \"hysteretic\", yield_strength = 2e6 }\ncohesion = { kind = \"linear\", energy_density = 3e4 }\nrolling = { kind = \"epsd\", damping = 0.3 }",
@@ -36,7 +40,10 @@ fn law_keys_parse_and_default_to_plain_hertz_mindlin() {
     // Round trip through TOML keeps the laws.
     assert_eq!(Scenario::from_toml_str(&s.to_toml_string().unwrap()).unwrap(), s);
     // JKR on the walls: the contact search reaches across the gap.
-    let t = small_bed_toml(60).replace("[soil_wall]\nrestitution = 0.5", "[soil_wall]\nrestitution = 0.5\ncohesion = { kind = \"jkr\", surface_energy = 0.55 }");
+    let t = small_bed_toml(60).replace(
+        "[soil_wall]\nrestitution = 0.5",
+        "[soil_wall]\nrestitution = 0.5\ncohesion = { kind = \"jkr\", surface_energy = 0.55 }",
+    );
     let w = World::new(&Scenario::from_toml_str(&t).unwrap()).unwrap();
     assert!(w.neighbours().gap() > 0.0);
     // A tool's own interaction may choose laws too.
@@ -69,7 +76,9 @@ fn law_errors_name_the_field_and_refuse_incompatible_combinations() {
         "normal = { kind = \"eepa\", plasticity_ratio = 0.3, tensile_exponent = 2.0, surface_energy = 1.0 }\ncohesion = { kind = \"linear\", energy_density = 1e4 }",
     ));
     assert!(e.contains("soil_soil.cohesion") && e.contains("EEPA has its own adhesive branch"), "{e}");
-    let e = err(&with_soil_soil("normal = { kind = \"hysteretic\", yield_strength = 1e6 }\ncohesion = { kind = \"jkr\", surface_energy = 0.5 }"));
+    let e = err(&with_soil_soil(
+        "normal = { kind = \"hysteretic\", yield_strength = 1e6 }\ncohesion = { kind = \"jkr\", surface_energy = 0.5 }",
+    ));
     assert!(e.contains("soil_soil.cohesion") && e.contains("JKR"), "{e}");
     let e = err(&with_soil_soil("rolling = { kind = \"epsd\" }"));
     assert!(e.contains("damping"), "{e}");
@@ -82,7 +91,14 @@ fn law_parameters_are_listed_and_settable() {
     ))
     .unwrap();
     let names: Vec<String> = s.param_names().into_iter().map(|p| p.name).collect();
-    for n in ["soil_soil.normal.plasticity_ratio", "soil_soil.normal.tensile_exponent", "soil_soil.normal.surface_energy", "soil_soil.normal.pull_off_force", "soil_soil.normal.tangential_stiffness_multiplier", "soil_soil.rolling.damping"] {
+    for n in [
+        "soil_soil.normal.plasticity_ratio",
+        "soil_soil.normal.tensile_exponent",
+        "soil_soil.normal.surface_energy",
+        "soil_soil.normal.pull_off_force",
+        "soil_soil.normal.tangential_stiffness_multiplier",
+        "soil_soil.rolling.damping",
+    ] {
         assert!(names.iter().any(|x| x == n), "{n} missing");
     }
     assert!(!names.iter().any(|x| x == "soil_wall.rolling.damping"));
@@ -120,7 +136,14 @@ fn moisture_table_interpolates_into_the_scenario_and_the_world() {
     let info = s.param_names().into_iter().find(|p| p.name == "soil.moisture").unwrap();
     assert_eq!((info.unit.as_str(), info.min, info.max, info.value), ("%", 0.0, 50.0, 25.0));
     let names: Vec<String> = s.param_names().into_iter().map(|p| p.name).collect();
-    for hidden in ["soil.density", "soil.poisson", "soil.youngs_modulus", "soil_soil.friction", "soil_soil.restitution", "soil_soil.rolling_friction"] {
+    for hidden in [
+        "soil.density",
+        "soil.poisson",
+        "soil.youngs_modulus",
+        "soil_soil.friction",
+        "soil_soil.restitution",
+        "soil_soil.rolling_friction",
+    ] {
         assert!(!names.iter().any(|x| x == hidden), "{hidden} should be set by the table");
     }
     assert!(names.iter().any(|x| x == "soil_wall.friction"));
@@ -169,7 +192,10 @@ table = [
     let e = err(&format!("{}{table}", small_bed_toml(60)));
     assert!(e.contains("cohesion_energy_density") && e.contains("soil_soil"), "{e}");
     // A missing cell names the row and column.
-    let e = err(&format!("{base}{}", table.replace("restitution = 0.6, cohesion_energy_density = 3260.0", "cohesion_energy_density = 3260.0")));
+    let e = err(&format!(
+        "{base}{}",
+        table.replace("restitution = 0.6, cohesion_energy_density = 3260.0", "cohesion_energy_density = 3260.0")
+    ));
     assert!(e.contains("soil_moisture.table[2].restitution"), "{e}");
 }
 
@@ -184,5 +210,8 @@ fn moisture_is_an_fmi_parameter() {
     assert_eq!(u.get_real(vr).unwrap(), 40.0);
     assert!((u.scenario().soil_soil.friction - (0.4 * 1.17 + 0.6 * 1.42)).abs() < 1e-12);
     assert!(u.set_real(vr, 51.0).is_err());
-    assert!(matches!(Scenario::from_toml_str(&small_bed_toml(60)).unwrap().set_param("soil.moisture", 1.0), Err(DemError::UnknownParameter(_))));
+    assert!(matches!(
+        Scenario::from_toml_str(&small_bed_toml(60)).unwrap().set_param("soil.moisture", 1.0),
+        Err(DemError::UnknownParameter(_))
+    ));
 }

@@ -46,7 +46,11 @@ fn run(t_end: f64, dt: f64) -> (f64, f64, System) {
 #[test]
 fn a01_first_10_s_within_1e_3() {
     let (err, at, sys) = run(10.0, 1e-3);
-    eprintln!("A01 10 s: max error {err:.3e} at t = {at} s, drift {:.2e}, energy {:.9}", sys.constraint_drift(), sys.energy());
+    eprintln!(
+        "A01 10 s: max error {err:.3e} at t = {at} s, drift {:.2e}, energy {:.9}",
+        sys.constraint_drift(),
+        sys.energy()
+    );
     assert!(err < 1e-3, "max error {err} at t = {at}");
     assert!(sys.constraint_drift() < 1e-9);
 }
@@ -67,6 +71,10 @@ fn a01_full_2000_s_low_precision() {
 fn a01_full_2000_s_high_precision() {
     let start = std::time::Instant::now();
     let (err, at, sys) = run(2000.0, 1.8e-4);
-    eprintln!("A01 2000 s at dt 1.8e-4: max error {err:.3e} at t = {at} s in {:.1} s wall, {} steps", start.elapsed().as_secs_f64(), sys.state().steps);
+    eprintln!(
+        "A01 2000 s at dt 1.8e-4: max error {err:.3e} at t = {at} s in {:.1} s wall, {} steps",
+        start.elapsed().as_secs_f64(),
+        sys.state().steps
+    );
     assert!(err < 1e-3, "max error {err} at t = {at}");
 }

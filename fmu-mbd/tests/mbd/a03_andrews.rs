@@ -127,7 +127,9 @@ pub fn model_toml(q0: &[f64; 7], dt: f64) -> String {
     ] {
         t += &format!("[[joint]]\nname = \"{n}\"\ntype = \"revolute\"\ni = \"{i}\"\nj = \"{j}\"\n");
     }
-    t += &format!("[[spring_damper]]\nname = \"cd\"\ni = \"ground.c\"\nj = \"b3.d\"\nstiffness = {C0}\nfree_length = {L0}\n");
+    t += &format!(
+        "[[spring_damper]]\nname = \"cd\"\ni = \"ground.c\"\nj = \"b3.d\"\nstiffness = {C0}\nfree_length = {L0}\n"
+    );
     t += &format!("[[force]]\nname = \"drive\"\nat = \"b1\"\ntorque = [0.0, 0.0, {MOM}]\n");
     t
 }
@@ -151,7 +153,12 @@ fn initial_state_and_accelerations_match_the_reference() {
     // β̈ = crank angular acceleration; Θ̈ = link 2's minus the crank's.
     let w1 = sys.body_acceleration(0).1[2];
     let w2 = sys.body_acceleration(1).1[2];
-    eprintln!("A03 t = 0: β'' {w1:.10e} (reference {:.10e}), Θ'' {:.10e} (reference {:.10e})", qdd0[0], w2 - w1, qdd0[1]);
+    eprintln!(
+        "A03 t = 0: β'' {w1:.10e} (reference {:.10e}), Θ'' {:.10e} (reference {:.10e})",
+        qdd0[0],
+        w2 - w1,
+        qdd0[1]
+    );
     assert!((w1 - qdd0[0]).abs() < 1e-6 * qdd0[0].abs());
     assert!((w2 - w1 - qdd0[1]).abs() < 1e-6 * qdd0[1].abs());
 }
@@ -176,7 +183,13 @@ fn angles_at_30_ms_match_pside_and_the_energy_invariant_holds() {
     let names = ["beta", "Theta", "gamma", "Phi", "delta", "Omega", "epsilon"];
     let mut worst: f64 = 0.0;
     for k in 0..7 {
-        eprintln!("A03 t = 0.03 s: {:8} {:+.10} (PSIDE {:+.10}, error {:.2e} rad)", names[k], q[k], qref[k], (q[k] - qref[k]).abs());
+        eprintln!(
+            "A03 t = 0.03 s: {:8} {:+.10} (PSIDE {:+.10}, error {:.2e} rad)",
+            names[k],
+            q[k],
+            qref[k],
+            (q[k] - qref[k]).abs()
+        );
         worst = worst.max((q[k] - qref[k]).abs());
     }
     eprintln!(

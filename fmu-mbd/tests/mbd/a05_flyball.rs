@@ -67,7 +67,12 @@ pub fn model_toml(dt: f64) -> String {
         t += &body(name, m, [i_axial, i_perp, i_perp], p, q, &rod_markers);
     }
     t += "[[marker]]\nname = \"o\"\nbody = \"ground\"\n";
-    for (n, kind, i, j) in [("spin", "revolute", "ground.o", "shaft.base"), ("slide", "prismatic", "shaft.base", "slider"), ("hr", "revolute", "shaft.hinge_r", "rod_r.hinge"), ("hl", "revolute", "shaft.hinge_l", "rod_l.hinge")] {
+    for (n, kind, i, j) in [
+        ("spin", "revolute", "ground.o", "shaft.base"),
+        ("slide", "prismatic", "shaft.base", "slider"),
+        ("hr", "revolute", "shaft.hinge_r", "rod_r.hinge"),
+        ("hl", "revolute", "shaft.hinge_l", "rod_l.hinge"),
+    ] {
         t += &format!("[[joint]]\nname = \"{n}\"\ntype = \"{kind}\"\ni = \"{i}\"\nj = \"{j}\"\n");
     }
     for (n, i, j) in [("spring_r", "slider.side_r", "rod_r.mid"), ("spring_l", "slider.side_l", "rod_l.mid")] {
@@ -82,7 +87,8 @@ pub fn axial_momentum(s: &System) -> f64 {
         .map(|b| {
             let (p, q) = s.body_pose(b);
             let (v, w) = s.body_velocity(b);
-            let r = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3])).to_rotation_matrix();
+            let r =
+                UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0], q[1], q[2], q[3])).to_rotation_matrix();
             let j = r * s.model().bodies[b].inertia * r.transpose();
             let body = &s.model().bodies[b];
             (j * Vector3::from(w)).z + body.mass * Vector3::from(p).cross(&Vector3::from(v)).z
@@ -94,7 +100,9 @@ pub fn axial_momentum(s: &System) -> f64 {
 fn stiff_governor_is_stable_and_loses_energy_only_to_the_dampers() {
     // (step, ρ∞, bound on |E + W_d − E0| / E0, bound on a single step's rise / E0, E ≤ E0
     // throughout, bound on the relative change of the axial angular momentum)
-    for (dt, rho, balance_tol, rise_tol, below, h_tol) in [(1e-3, 0.8, 5e-6, 5e-7, true, 1e-5), (1e-3, 0.5, 5e-6, 3e-8, true, 1e-5), (1e-2, 0.8, 3e-4, 2e-4, false, 1e-4)] {
+    for (dt, rho, balance_tol, rise_tol, below, h_tol) in
+        [(1e-3, 0.8, 5e-6, 5e-7, true, 1e-5), (1e-3, 0.5, 5e-6, 3e-8, true, 1e-5), (1e-2, 0.8, 3e-4, 2e-4, false, 1e-4)]
+    {
         let mut model = Model::from_toml_str(&model_toml(dt)).unwrap();
         model.solver.rho_inf = rho;
         let mut sys = System::new(model).unwrap();
@@ -102,7 +110,8 @@ fn stiff_governor_is_stable_and_loses_energy_only_to_the_dampers() {
         let slide = sys.joint_index("slide").unwrap();
         let (e0, h0) = (sys.energy(), axial_momentum(&sys));
         assert!((sys.joint_coordinate(slide) - 0.5).abs() < 1e-12);
-        let damper_power = |s: &System| (0..2).map(|i| s.model().springs[i].damping * s.spring_rate(i).powi(2)).sum::<f64>();
+        let damper_power =
+            |s: &System| (0..2).map(|i| s.model().springs[i].damping * s.spring_rate(i).powi(2)).sum::<f64>();
         let (mut prev, mut p_prev, mut wd) = (e0, damper_power(&sys), 0.0);
         let (mut worst_rise, mut worst_balance, mut highest): (f64, f64, f64) = (0.0, 0.0, f64::NEG_INFINITY);
         let mut s_range = (f64::INFINITY, f64::NEG_INFINITY);

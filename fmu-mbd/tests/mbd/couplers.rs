@@ -72,7 +72,12 @@ fn gear_pair_keeps_its_ratio_and_torque_ratio() {
         assert!((sys.driver_effort(0).unwrap() - 1.5).abs() < 1e-6, "driver {}", sys.driver_effort(0).unwrap());
     }
     assert!((sys.joint_coordinate(0) - 8.0).abs() < 1e-9);
-    eprintln!("gear pair: θ_in {:.6} rad, θ_out {:.6} rad, driver torque {:.9} N m (r T_L = 1.5)", sys.joint_coordinate(0), sys.joint_coordinate(1), sys.driver_effort(0).unwrap());
+    eprintln!(
+        "gear pair: θ_in {:.6} rad, θ_out {:.6} rad, driver torque {:.9} N m (r T_L = 1.5)",
+        sys.joint_coordinate(0),
+        sys.joint_coordinate(1),
+        sys.driver_effort(0).unwrap()
+    );
 }
 
 #[test]
@@ -80,7 +85,11 @@ fn efficiency_scales_the_driven_side() {
     for (load, expect) in [(3.0, 1.5 / 0.9), (-3.0, -1.5 * 0.9)] {
         // load > 0 opposes the output's motion (θ_out decreases): the input drives, power flows
         // forward; load < 0 drives the output and the input brakes: power flows backward.
-        let text = pair(2.0, load, "type = \"gear\"\ninput = \"in\"\noutput = \"out\"\npitch_diameters = [0.1, 0.2]\nefficiency = 0.9\n");
+        let text = pair(
+            2.0,
+            load,
+            "type = \"gear\"\ninput = \"in\"\noutput = \"out\"\npitch_diameters = [0.1, 0.2]\nefficiency = 0.9\n",
+        );
         let mut sys = System::new(Model::from_toml_str(&text).unwrap()).unwrap();
         sys.advance(0.5).unwrap();
         let effort = sys.driver_effort(0).unwrap();
@@ -305,7 +314,11 @@ fn noncircular_gear_follows_its_law_and_the_torque_ratio_is_its_derivative() {
         })
         .collect();
     let load = 2.0;
-    let text = pair(TAU, load, &format!("type = \"noncircular\"\ninput = \"in\"\noutput = \"out\"\ntable = [{}]\n", pts.join(", ")));
+    let text = pair(
+        TAU,
+        load,
+        &format!("type = \"noncircular\"\ninput = \"in\"\noutput = \"out\"\ntable = [{}]\n", pts.join(", ")),
+    );
     let mut model = Model::from_toml_str(&text).unwrap();
     model.solver.dt_max = 5e-4;
     let mut sys = System::new(model).unwrap();

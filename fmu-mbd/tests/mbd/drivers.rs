@@ -86,7 +86,10 @@ fn position_drivers_step_step5_and_cubic_table() {
     use fmu_mbd::driver::{step, step5};
     let half_pi = std::f64::consts::FRAC_PI_2;
     let table = "[[0.0, 0.0], [0.5, 0.1], [1.0, 0.15], [1.5, 0.12]]";
-    for (rev, kind) in [(format!("{{ type = \"step\", of = \"position\", t = [0.0, 1.0], value = [0.0, {half_pi}] }}"), "step"), (format!("{{ type = \"step5\", of = \"position\", t = [0.0, 1.0], value = [0.0, {half_pi}] }}"), "step5")] {
+    for (rev, kind) in [
+        (format!("{{ type = \"step\", of = \"position\", t = [0.0, 1.0], value = [0.0, {half_pi}] }}"), "step"),
+        (format!("{{ type = \"step5\", of = \"position\", t = [0.0, 1.0], value = [0.0, {half_pi}] }}"), "step5"),
+    ] {
         let pri = format!("{{ type = \"table\", of = \"position\", points = {table}, interpolation = \"cubic\" }}");
         let model = Model::from_toml_str(&driven(&rev, &pri)).unwrap();
         let curve = match &model.joints[1].driver.as_ref().unwrap().motion {
@@ -110,7 +113,10 @@ fn position_drivers_step_step5_and_cubic_table() {
 
 #[test]
 fn velocity_driver_scale_is_a_parameter_and_keeps_the_coordinate_continuous() {
-    let text = driven("{ type = \"constant\", of = \"velocity\", value = 2.0 }", "{ type = \"constant\", of = \"position\", value = 0.05 }");
+    let text = driven(
+        "{ type = \"constant\", of = \"velocity\", value = 2.0 }",
+        "{ type = \"constant\", of = \"position\", value = 0.05 }",
+    );
     let model = Model::from_toml_str(&text).unwrap();
     let names: Vec<String> = model.param_names().into_iter().map(|p| p.name).collect();
     assert!(names.contains(&"spin.scale".to_string()) && !names.iter().any(|n| n.starts_with("slide.")), "{names:?}");

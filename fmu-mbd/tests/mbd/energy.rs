@@ -83,7 +83,13 @@ pub fn four_bar(omega: f64) -> String {
     let h = (l3 * l3 - x * x).sqrt();
     let u = (o4 - a) / d;
     let b = a + u * x + nalgebra::Vector2::new(-u.y, u.x) * h;
-    let rod = |name: &str, m: f64, l: f64, p: nalgebra::Vector2<f64>, q: nalgebra::Vector2<f64>, tip: (&str, &str), w: f64| {
+    let rod = |name: &str,
+               m: f64,
+               l: f64,
+               p: nalgebra::Vector2<f64>,
+               q: nalgebra::Vector2<f64>,
+               tip: (&str, &str),
+               w: f64| {
         let c = (p + q) * 0.5;
         let ang = (q.y - p.y).atan2(q.x - p.x);
         let (s, co) = (0.5 * ang).sin_cos();
@@ -100,7 +106,12 @@ pub fn four_bar(omega: f64) -> String {
     t += &rod("coupler", 1.0, l3, a, b, ("a", "b"), 0.0);
     t += &rod("rocker", 0.8, l4, o4, b, ("o", "b"), 0.0);
     t += "[[marker]]\nname = \"o2\"\nbody = \"ground\"\n[[marker]]\nname = \"o4\"\nbody = \"ground\"\nposition = [0.4, 0.0, 0.0]\n";
-    for (n, i, j) in [("p2", "ground.o2", "crank.o"), ("pa", "crank.a", "coupler.a"), ("pb", "coupler.b", "rocker.b"), ("p4", "ground.o4", "rocker.o")] {
+    for (n, i, j) in [
+        ("p2", "ground.o2", "crank.o"),
+        ("pa", "crank.a", "coupler.a"),
+        ("pb", "coupler.b", "rocker.b"),
+        ("p4", "ground.o4", "rocker.o"),
+    ] {
         t += &format!("[[joint]]\nname = \"{n}\"\ntype = \"revolute\"\ni = \"{i}\"\nj = \"{j}\"\n");
     }
     t

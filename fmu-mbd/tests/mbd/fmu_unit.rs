@@ -23,7 +23,8 @@ fn header_is_fresh() {
 }
 
 fn resources() -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("fmu-mbd-unit-{}-{:?}", std::process::id(), std::thread::current().id()));
+    let dir =
+        std::env::temp_dir().join(format!("fmu-mbd-unit-{}-{:?}", std::process::id(), std::thread::current().id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("model.toml"), crate::press_roller::PRESS_ROLLER).unwrap();
     dir
@@ -38,7 +39,24 @@ fn unit_runs_like_the_system() {
     let dir = resources();
     let mut u = MbdUnit::load(&dir).unwrap();
     let names: Vec<&str> = u.variables().iter().map(|v| v.name.as_str()).collect();
-    for n in ["roller.force.z", "roller.torque.y", "roller.pos.z", "roller.quat.w", "roller.vel.x", "roller.omega.y", "downforce.length", "downforce.force", "travel.q", "travel.effort", "axle.q", "mbd.energy", "mbd.drift", "downforce.stiffness", "travel.speed", "carriage.mass"] {
+    for n in [
+        "roller.force.z",
+        "roller.torque.y",
+        "roller.pos.z",
+        "roller.quat.w",
+        "roller.vel.x",
+        "roller.omega.y",
+        "downforce.length",
+        "downforce.force",
+        "travel.q",
+        "travel.effort",
+        "axle.q",
+        "mbd.energy",
+        "mbd.drift",
+        "downforce.stiffness",
+        "travel.speed",
+        "carriage.mass",
+    ] {
         assert!(names.contains(&n), "{n} missing");
     }
     assert!(!names.contains(&"carriage.pos.x"), "only coupled bodies have pose outputs");
@@ -141,7 +159,16 @@ fn new_elements_have_their_variables() {
     );
     let u = MbdUnit::from_model(Model::from_toml_str(&text).unwrap()).unwrap();
     let names: Vec<&str> = u.variables().iter().map(|v| v.name.as_str()).collect();
-    for n in ["coil.stiffness", "coil.damping", "coil.free_angle", "coil.preload", "coil.angle", "coil.torque", "mount.force.z", "mount.torque.x"] {
+    for n in [
+        "coil.stiffness",
+        "coil.damping",
+        "coil.free_angle",
+        "coil.preload",
+        "coil.angle",
+        "coil.torque",
+        "mount.force.z",
+        "mount.torque.x",
+    ] {
         assert!(names.contains(&n), "{n} missing");
     }
     let base = MbdUnit::from_model(Model::from_toml_str(crate::press_roller::PRESS_ROLLER).unwrap()).unwrap();

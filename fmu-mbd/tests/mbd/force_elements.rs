@@ -49,7 +49,10 @@ fn torsion_spring_frequency_energy_preload_and_damping() {
     assert!((sys.torsion_torque(0) + k * (sys.joint_coordinate(0) - 0.3)).abs() < 1e-12);
 
     // Preload T0 and damping: settles at θ0 + T0/k; the swing decays at c/(2J).
-    let mut sys = System::new(Model::from_toml_str(&flywheel("stiffness = 2.0\ndamping = 0.02\nfree_angle = 0.0\npreload = 0.5")).unwrap()).unwrap();
+    let mut sys = System::new(
+        Model::from_toml_str(&flywheel("stiffness = 2.0\ndamping = 0.02\nfree_angle = 0.0\npreload = 0.5")).unwrap(),
+    )
+    .unwrap();
     let mut peaks = Vec::new();
     let mut prev = (0.0, 0.0);
     for _ in 0..4000 {
@@ -61,9 +64,12 @@ fn torsion_spring_frequency_energy_preload_and_damping() {
         prev = (prev.1, th);
     }
     let rate = (peaks[0].1 / peaks[2].1).ln() / (peaks[2].0 - peaks[0].0);
-    eprintln!("torsion spring with preload 0.5 N m and c 0.02: swing decay rate {rate:.5} 1/s (c/2J = 0.2), centre 0.25 rad");
+    eprintln!(
+        "torsion spring with preload 0.5 N m and c 0.02: swing decay rate {rate:.5} 1/s (c/2J = 0.2), centre 0.25 rad"
+    );
     assert!((rate - 0.2).abs() < 2e-3, "{rate}");
-    let mut sys = System::new(Model::from_toml_str(&flywheel("stiffness = 2.0\ndamping = 0.6\npreload = 0.5")).unwrap()).unwrap();
+    let mut sys =
+        System::new(Model::from_toml_str(&flywheel("stiffness = 2.0\ndamping = 0.6\npreload = 0.5")).unwrap()).unwrap();
     sys.advance(5.0).unwrap();
     assert!((sys.joint_coordinate(0) - 0.25).abs() < 1e-6, "{}", sys.joint_coordinate(0));
 }
@@ -95,7 +101,12 @@ torque = [0.0, 0.0, 1.6]
     sys.advance(3.0).unwrap();
     let (p, q) = sys.body_pose(0);
     let yaw = 2.0 * q[3].atan2(q[0]);
-    eprintln!("bushing: x {:.6e} m (F/kx = 2e-3), z {:.6e} m (−m g/kz = {:.6e}), yaw {yaw:.6e} rad (T/k_rz = 2e-2)", p[0], p[2], -4.0 * 9.81 / 4e4);
+    eprintln!(
+        "bushing: x {:.6e} m (F/kx = 2e-3), z {:.6e} m (−m g/kz = {:.6e}), yaw {yaw:.6e} rad (T/k_rz = 2e-2)",
+        p[0],
+        p[2],
+        -4.0 * 9.81 / 4e4
+    );
     assert!((p[0] - 20.0 / 1e4).abs() < 1e-8);
     assert!((p[2] + 4.0 * 9.81 / 4e4).abs() < 1e-9);
     assert!((yaw - 1.6 / 80.0).abs() < 1e-8);
@@ -143,23 +154,34 @@ fn tabulated_spring_settles_where_its_force_equals_the_weight() {
         ("[[-0.1, -100.0], [0.0, 0.0], [0.05, 50.0], [0.06, 90.0]]", "linear", 0.06 + (w - 90.0) / 4000.0),
         ("[[0.0, 0.0], [0.05, 50.0], [0.1, 200.0]]", "linear", 0.05 + (w - 50.0) / 3000.0),
     ] {
-        let mut sys = System::new(Model::from_toml_str(&hanging(&format!("force_table = {table}\ninterpolation = \"{interp}\""))).unwrap()).unwrap();
+        let mut sys = System::new(
+            Model::from_toml_str(&hanging(&format!("force_table = {table}\ninterpolation = \"{interp}\""))).unwrap(),
+        )
+        .unwrap();
         sys.advance(4.0).unwrap();
         let x = sys.spring_length(0) - 0.8;
-        eprintln!("table spring ({interp}, {table}): deflection {x:.6} m (expected {expect:.6}), force {:.4} N", sys.spring_force(0));
+        eprintln!(
+            "table spring ({interp}, {table}): deflection {x:.6} m (expected {expect:.6}), force {:.4} N",
+            sys.spring_force(0)
+        );
         assert!((x - expect).abs() < 1e-7, "{x} vs {expect}");
         assert!((sys.spring_force(0) - w).abs() < 1e-4);
     }
     // Cubic: a natural spline through F = 2e4 x² at 0, 0.02, …, 0.1 m; the weight is carried
     // where the spline gives 98.1 N (near √(98.1/2e4) = 0.0700 m).
-    let pts: Vec<String> = (0..=5).map(|k| format!("[{}, {}]", 0.02 * k as f64, 2e4 * (0.02 * k as f64).powi(2))).collect();
+    let pts: Vec<String> =
+        (0..=5).map(|k| format!("[{}, {}]", 0.02 * k as f64, 2e4 * (0.02 * k as f64).powi(2))).collect();
     let text = hanging(&format!("force_table = [{}]\ninterpolation = \"cubic\"", pts.join(", ")));
     let model = Model::from_toml_str(&text).unwrap();
     let table = model.springs[0].table.clone().unwrap();
     let mut sys = System::new(model).unwrap();
     sys.advance(4.0).unwrap();
     let x = sys.spring_length(0) - 0.8;
-    eprintln!("cubic table spring: deflection {x:.6} m, table force there {:.5} N (weight 98.1 N), x² law {:.6} m", table.eval(x).0, (w / 2e4f64).sqrt());
+    eprintln!(
+        "cubic table spring: deflection {x:.6} m, table force there {:.5} N (weight 98.1 N), x² law {:.6} m",
+        table.eval(x).0,
+        (w / 2e4f64).sqrt()
+    );
     assert!((table.eval(x).0 - w).abs() < 1e-4);
     assert!((x - (w / 2e4f64).sqrt()).abs() < 1e-3);
     // Undamped, the tabulated spring conserves energy (its potential is the table's integral).

@@ -103,7 +103,10 @@ j = "shaft2.yoke"
         let e = (t2 - expect + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
         worst = worst.max(e.abs());
     }
-    eprintln!("Cardan joint at 30°, 2 turns: |θ2 − atan(cos α tan θ1)| ≤ {worst:.1e} rad; output turned {:.6} rad", sys.joint_coordinate(1));
+    eprintln!(
+        "Cardan joint at 30°, 2 turns: |θ2 − atan(cos α tan θ1)| ≤ {worst:.1e} rad; output turned {:.6} rad",
+        sys.joint_coordinate(1)
+    );
     assert!(worst < 1e-9);
     assert!((sys.joint_coordinate(1) - 2.0 * std::f64::consts::TAU).abs() < 1e-6);
 }

@@ -22,7 +22,11 @@ use std::path::PathBuf;
 /// Path of a file under the shared benchmark data.
 pub fn benchmark_file(name: &str) -> PathBuf {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    for base in [here.join("../../shared/data/mbd-benchmarks"), here.join("../shared/data/mbd-benchmarks"), PathBuf::from("/work/shared/data/mbd-benchmarks")] {
+    for base in [
+        here.join("../../shared/data/mbd-benchmarks"),
+        here.join("../shared/data/mbd-benchmarks"),
+        PathBuf::from("/work/shared/data/mbd-benchmarks"),
+    ] {
         let p = base.join(name);
         if p.exists() {
             return p;
@@ -34,7 +38,11 @@ pub fn benchmark_file(name: &str) -> PathBuf {
 /// Path of a file under the shared seed data.
 pub fn seed_file(name: &str) -> PathBuf {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    for base in [here.join("../../shared/data/seeds"), here.join("../shared/data/seeds"), PathBuf::from("/work/shared/data/seeds")] {
+    for base in [
+        here.join("../../shared/data/seeds"),
+        here.join("../shared/data/seeds"),
+        PathBuf::from("/work/shared/data/seeds"),
+    ] {
         let p = base.join(name);
         if p.exists() {
             return p;

@@ -22,7 +22,8 @@ fn held_slide_stays_and_reactions_balance() {
     assert_eq!(sys.dof().dof, 2, "{}", sys.dof());
     let roller = sys.body_index("roller").unwrap();
     let (carriage, slide) = (sys.body_index("carriage").unwrap(), sys.body_index("slide").unwrap());
-    let (travel, lift, axle) = (sys.joint_index("travel").unwrap(), sys.joint_index("lift").unwrap(), sys.joint_index("axle").unwrap());
+    let (travel, lift, axle) =
+        (sys.joint_index("travel").unwrap(), sys.joint_index("lift").unwrap(), sys.joint_index("axle").unwrap());
     close(sys.spring_force(0), -SPRING_PUSH, 1e-9, "initial spring force");
     let hold = SPRING_PUSH + (20.0 + 30.0) * G;
     sys.set_external_load(roller, [0.0, 0.0, hold], [0.0; 3]).unwrap();

@@ -126,7 +126,10 @@ fn stiff_spring_damper_is_stable_at_large_steps() {
         rises = rises.max(e - e_prev);
         e_prev = e;
     }
-    eprintln!("stiff: z {:.9} (static {z_static:.9}), largest energy rise per step {rises:.2e} J", sys.body_pose(0).0[2]);
+    eprintln!(
+        "stiff: z {:.9} (static {z_static:.9}), largest energy rise per step {rises:.2e} J",
+        sys.body_pose(0).0[2]
+    );
     assert!(rises <= 1e-9, "energy rose by {rises} J in a step");
     assert!((sys.body_pose(0).0[2] - z_static).abs() < 1e-9);
 }

@@ -7,7 +7,8 @@ use fmu_mbd::{Model, System};
 #[test]
 fn two_coincident_revolutes_run_like_one() {
     let single = crate::a01_pendulum::A01;
-    let double = format!("{single}\n[[joint]]\nname = \"pivot2\"\ntype = \"revolute\"\ni = \"ground\"\nj = \"bob.rod_end\"\n");
+    let double =
+        format!("{single}\n[[joint]]\nname = \"pivot2\"\ntype = \"revolute\"\ni = \"ground\"\nj = \"bob.rod_end\"\n");
     let mut a = System::new(Model::from_toml_str(single).unwrap()).unwrap();
     let mut b = System::new(Model::from_toml_str(&double).unwrap()).unwrap();
     let d = b.dof();

@@ -251,6 +251,7 @@ fn grooving_roller_programme_free_fall_then_ramp_then_constant_speed() {
         runs.push(trace);
     }
     // The ramp and the equivalent table integrate to the same motion.
-    let diff = runs[0].iter().zip(&runs[1]).map(|(a, b)| (f64::from_bits(*a) - f64::from_bits(*b)).abs()).fold(0.0, f64::max);
+    let diff =
+        runs[0].iter().zip(&runs[1]).map(|(a, b)| (f64::from_bits(*a) - f64::from_bits(*b)).abs()).fold(0.0, f64::max);
     assert!(diff < 1e-12, "ramp and table drivers differ by {diff} m");
 }

@@ -204,7 +204,10 @@ impl Design {
             });
         }
         if levels < 2 {
-            return Err(DoeError::InvalidDesign { design: NAME, problem: format!("{levels} levels; at least 2 are needed") });
+            return Err(DoeError::InvalidDesign {
+                design: NAME,
+                problem: format!("{levels} levels; at least 2 are needed"),
+            });
         }
         let k = factors.len();
         let coded = (0..levels)
@@ -224,11 +227,17 @@ impl Design {
         check_factors(NAME, &factors)?;
         let k = factors.len();
         if k < 2 {
-            return Err(DoeError::InvalidDesign { design: NAME, problem: format!("{k} factor; at least 2 are needed") });
+            return Err(DoeError::InvalidDesign {
+                design: NAME,
+                problem: format!("{k} factor; at least 2 are needed"),
+            });
         }
         let a = alpha.value(k);
         if !(a.is_finite() && a > 0.0) {
-            return Err(DoeError::InvalidDesign { design: NAME, problem: format!("axial distance {a} is not positive") });
+            return Err(DoeError::InvalidDesign {
+                design: NAME,
+                problem: format!("axial distance {a} is not positive"),
+            });
         }
         let mut design = Self::two_level_factorial(factors)?;
         for i in 0..k {
@@ -250,7 +259,10 @@ impl Design {
         check_factors(NAME, &factors)?;
         let k = factors.len();
         if !(3..=4).contains(&k) {
-            return Err(DoeError::InvalidDesign { design: NAME, problem: format!("{k} factors; this design is defined here for 3 or 4") });
+            return Err(DoeError::InvalidDesign {
+                design: NAME,
+                problem: format!("{k} factors; this design is defined here for 3 or 4"),
+            });
         }
         let mut coded = Vec::new();
         for i in 0..k {
@@ -274,7 +286,10 @@ impl Design {
         const NAME: &str = "Latin hypercube";
         check_factors(NAME, &factors)?;
         if runs < 2 {
-            return Err(DoeError::InvalidDesign { design: NAME, problem: format!("{runs} runs; at least 2 are needed") });
+            return Err(DoeError::InvalidDesign {
+                design: NAME,
+                problem: format!("{runs} runs; at least 2 are needed"),
+            });
         }
         let k = factors.len();
         let mut rng = SplitMix64::new(seed);
@@ -303,7 +318,10 @@ impl Design {
                 });
             }
             if run.iter().any(|v| !v.is_finite()) {
-                return Err(DoeError::InvalidDesign { design: NAME, problem: format!("run {} has a non-finite level", r + 1) });
+                return Err(DoeError::InvalidDesign {
+                    design: NAME,
+                    problem: format!("run {} has a non-finite level", r + 1),
+                });
             }
         }
         Ok(Self { kind: DesignKind::Custom, factors, coded, centre_points: 0 })

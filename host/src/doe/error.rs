@@ -99,7 +99,9 @@ pub enum DoeError {
         runs: usize,
     },
     /// A term cannot be estimated because the design aliases it with earlier terms.
-    #[error("response `{response}`: term `{term}` cannot be estimated from this design (aliased with the terms before it)")]
+    #[error(
+        "response `{response}`: term `{term}` cannot be estimated from this design (aliased with the terms before it)"
+    )]
     AliasedTerm {
         /// The response.
         response: String,

@@ -28,9 +28,14 @@ use std::path::Path;
 
 pub use design::{rotatable_alpha, Alpha, Design, DesignKind, Factor};
 pub use error::DoeError;
-pub use optimize::{maximize_in_box, optimize_desirability, optimize_response, Criterion, Goal, GoalValue, Optimum, SearchOptions};
+pub use optimize::{
+    maximize_in_box, optimize_desirability, optimize_response, Criterion, Goal, GoalValue, Optimum, SearchOptions,
+};
 pub use report::RsmReport;
-pub use rsm::{Anova, AnovaRow, Coefficient, EliminatedTerm, FitStatistics, NaturalCoefficient, Prediction, ResponseSurface, SumOfSquares};
+pub use rsm::{
+    Anova, AnovaRow, Coefficient, EliminatedTerm, FitStatistics, NaturalCoefficient, Prediction, ResponseSurface,
+    SumOfSquares,
+};
 pub use table::{Dataset, Table};
 pub use terms::{ModelOrder, Term};
 
@@ -58,7 +63,12 @@ impl Default for RsmOptions {
 /// header (`H` for `protrusion_height_H_mm`), or `NAME=COLUMN`; entries may also be
 /// comma-separated lists (`"H,V"`). The coding (coded ±1) is inferred from the runs with
 /// [`Dataset::infer_factors`].
-pub fn rsm_analyze(data: &Path, factors: &[String], response: &str, options: &RsmOptions) -> Result<RsmReport, DoeError> {
+pub fn rsm_analyze(
+    data: &Path,
+    factors: &[String],
+    response: &str,
+    options: &RsmOptions,
+) -> Result<RsmReport, DoeError> {
     let table = Table::read(data)?;
     let specs: Vec<&str> = factors.iter().flat_map(|f| f.split(',')).map(str::trim).filter(|s| !s.is_empty()).collect();
     let dataset = table.dataset(&specs, response)?;

@@ -252,11 +252,18 @@ impl Default for SearchOptions {
 
 fn check_bounds(names: &[String], bounds: &[(f64, f64)]) -> Result<(), DoeError> {
     if bounds.len() != names.len() {
-        return Err(DoeError::DimensionMismatch { context: "optimisation bounds".into(), expected: names.len(), got: bounds.len() });
+        return Err(DoeError::DimensionMismatch {
+            context: "optimisation bounds".into(),
+            expected: names.len(),
+            got: bounds.len(),
+        });
     }
     for (n, &(lo, hi)) in names.iter().zip(bounds) {
         if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
-            return Err(DoeError::InvalidGoal { response: n.clone(), problem: format!("search bounds {lo} … {hi} are not increasing") });
+            return Err(DoeError::InvalidGoal {
+                response: n.clone(),
+                problem: format!("search bounds {lo} … {hi} are not increasing"),
+            });
         }
     }
     Ok(())
@@ -300,7 +307,10 @@ pub fn optimize_desirability(criteria: &[Criterion<'_>], bounds: &[(f64, f64)]) 
         Source::Factor(_) => None,
     });
     let Some(first) = first else {
-        return Err(DoeError::InvalidGoal { response: "(none)".into(), problem: "at least one response goal is needed".into() });
+        return Err(DoeError::InvalidGoal {
+            response: "(none)".into(),
+            problem: "at least one response goal is needed".into(),
+        });
     };
     let names = first.factor_names().to_vec();
     check_bounds(&names, bounds)?;
@@ -351,7 +361,9 @@ pub fn optimize_desirability(criteria: &[Criterion<'_>], bounds: &[(f64, f64)]) 
 /// best value the one nearest the centre of the box is returned.
 pub fn maximize_in_box(f: &dyn Fn(&[f64]) -> f64, bounds: &[(f64, f64)], options: &SearchOptions) -> (Vec<f64>, f64) {
     let k = bounds.len();
-    let to_x = |u: &[f64]| -> Vec<f64> { u.iter().zip(bounds).map(|(&u, &(lo, hi))| lo + u.clamp(0.0, 1.0) * (hi - lo)).collect() };
+    let to_x = |u: &[f64]| -> Vec<f64> {
+        u.iter().zip(bounds).map(|(&u, &(lo, hi))| lo + u.clamp(0.0, 1.0) * (hi - lo)).collect()
+    };
     let g = |u: &[f64]| -> f64 {
         let v = f(&to_x(u));
         if v.is_nan() {

@@ -8,7 +8,9 @@ use std::fmt::Write as _;
 use serde::Serialize;
 
 use super::error::DoeError;
-use super::rsm::{Anova, AnovaRow, Coefficient, EliminatedTerm, FitStatistics, NaturalCoefficient, ResponseSurface, SumOfSquares};
+use super::rsm::{
+    Anova, AnovaRow, Coefficient, EliminatedTerm, FitStatistics, NaturalCoefficient, ResponseSurface, SumOfSquares,
+};
 
 /// A factor as it entered the analysis.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -173,7 +175,8 @@ impl RsmReport {
         );
 
         out.push_str("\nCoefficients (coded units)\n");
-        let mut crow: Vec<[String; 7]> = vec![["Term", "Estimate", "Std. Error", "95% CI Low", "95% CI High", "VIF", ""].map(String::from)];
+        let mut crow: Vec<[String; 7]> =
+            vec![["Term", "Estimate", "Std. Error", "95% CI Low", "95% CI High", "VIF", ""].map(String::from)];
         for c in &self.coefficients {
             crow.push([
                 c.term.clone(),
@@ -189,7 +192,11 @@ impl RsmReport {
 
         let _ = write!(out, "\nEquation in natural units:\n{} =", self.response);
         for (i, c) in self.natural_coefficients.iter().enumerate() {
-            let value = if i == 0 { g6(c.value) } else { format!("{} {}", if c.value < 0.0 { '-' } else { '+' }, g6(c.value.abs())) };
+            let value = if i == 0 {
+                g6(c.value)
+            } else {
+                format!("{} {}", if c.value < 0.0 { '-' } else { '+' }, g6(c.value.abs()))
+            };
             if c.term == "Intercept" {
                 let _ = write!(out, " {value}");
             } else {

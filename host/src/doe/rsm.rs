@@ -214,7 +214,12 @@ pub struct ResponseSurface {
 
 impl ResponseSurface {
     /// Fits one of the standard models.
-    pub fn fit_order(data: &Dataset, factors: &[Factor], order: ModelOrder, ss: SumOfSquares) -> Result<Self, DoeError> {
+    pub fn fit_order(
+        data: &Dataset,
+        factors: &[Factor],
+        order: ModelOrder,
+        ss: SumOfSquares,
+    ) -> Result<Self, DoeError> {
         let terms = order.terms(data.factor_names.len());
         Self::fit_labelled(data, factors, &terms, order.label(), ss)
     }
@@ -232,11 +237,21 @@ impl ResponseSurface {
         Self::fit_labelled(data, factors, terms, "custom", ss)
     }
 
-    fn fit_labelled(data: &Dataset, factors: &[Factor], terms: &[Term], model: &str, ss: SumOfSquares) -> Result<Self, DoeError> {
+    fn fit_labelled(
+        data: &Dataset,
+        factors: &[Factor],
+        terms: &[Term],
+        model: &str,
+        ss: SumOfSquares,
+    ) -> Result<Self, DoeError> {
         let k = data.factor_names.len();
         let response = data.response_name.clone();
         if factors.len() != k {
-            return Err(DoeError::DimensionMismatch { context: format!("coding of `{response}`"), expected: k, got: factors.len() });
+            return Err(DoeError::DimensionMismatch {
+                context: format!("coding of `{response}`"),
+                expected: k,
+                got: factors.len(),
+            });
         }
         for (f, n) in factors.iter().zip(&data.factor_names) {
             f.validate()?;
@@ -275,7 +290,8 @@ impl ResponseSurface {
             return Err(DoeError::ConstantResponse { response, value: ymin });
         }
         let names = &data.factor_names;
-        let coded: Vec<Vec<f64>> = data.x.iter().map(|run| run.iter().zip(factors).map(|(&z, f)| f.encode(z)).collect()).collect();
+        let coded: Vec<Vec<f64>> =
+            data.x.iter().map(|run| run.iter().zip(factors).map(|(&z, f)| f.encode(z)).collect()).collect();
         let x = DMatrix::from_fn(n, p, |r, c| list[c].eval(&coded[r]));
         let y = DVector::from_column_slice(&data.y);
 
@@ -289,7 +305,9 @@ impl ResponseSurface {
             }
         }
         let qty = q.transpose() * &y;
-        let coef = r.solve_upper_triangular(&qty).ok_or_else(|| DoeError::AliasedTerm { response: response.clone(), term: "?".into() })?;
+        let coef = r
+            .solve_upper_triangular(&qty)
+            .ok_or_else(|| DoeError::AliasedTerm { response: response.clone(), term: "?".into() })?;
         let r_inv = r
             .solve_upper_triangular(&DMatrix::identity(p, p))
             .ok_or_else(|| DoeError::AliasedTerm { response: response.clone(), term: "?".into() })?;
@@ -321,7 +339,10 @@ impl ResponseSurface {
         // Pure error: groups of runs with the same coded settings.
         let mut groups: Vec<(usize, Vec<f64>)> = Vec::new();
         for (i, run) in coded.iter().enumerate() {
-            match groups.iter_mut().find(|(g, _)| coded[*g].iter().zip(run).all(|(a, b)| (a - b).abs() <= 1e-9 * (1.0 + a.abs()))) {
+            match groups
+                .iter_mut()
+                .find(|(g, _)| coded[*g].iter().zip(run).all(|(a, b)| (a - b).abs() <= 1e-9 * (1.0 + a.abs())))
+            {
                 Some((_, ys)) => ys.push(data.y[i]),
                 None => groups.push((i, vec![data.y[i]])),
             }
@@ -337,13 +358,23 @@ impl ResponseSurface {
         let (lack_of_fit, pure_error) = if df_pe > 0 {
             let pe = AnovaRow::plain("Pure Error", ss_pe, df_pe, true);
             let df_lof = df_res.saturating_sub(df_pe);
-            let lof = (df_lof > 0).then(|| AnovaRow::tested("Lack of Fit", (ss_res - ss_pe).max(0.0), df_lof, ss_pe / df_pe as f64, df_pe));
+            let lof = (df_lof > 0).then(|| {
+                AnovaRow::tested("Lack of Fit", (ss_res - ss_pe).max(0.0), df_lof, ss_pe / df_pe as f64, df_pe)
+            });
             (lof, Some(pe))
         } else {
             (None, None)
         };
         let cor_total = AnovaRow::plain("Cor Total", ss_total, n - 1, false);
-        let anova = Anova { sum_of_squares_type: ss, model: model_row, terms: term_rows, residual, lack_of_fit, pure_error, cor_total };
+        let anova = Anova {
+            sum_of_squares_type: ss,
+            model: model_row,
+            terms: term_rows,
+            residual,
+            lack_of_fit,
+            pure_error,
+            cor_total,
+        };
 
         let std_dev = mse.sqrt();
         let press = if leverage.iter().all(|&h| h < 1.0 - 1e-10) {
@@ -555,7 +586,13 @@ impl ResponseSurface {
         let t = t_quantile(0.5 + 0.5 * level, self.df_residual);
         let se = (self.mse * v).sqrt();
         let sp = (self.mse * (1.0 + v)).sqrt();
-        Ok(Prediction { mean, std_error_mean: se, level, ci: (mean - t * se, mean + t * se), pi: (mean - t * sp, mean + t * sp) })
+        Ok(Prediction {
+            mean,
+            std_error_mean: se,
+            level,
+            ci: (mean - t * se, mean + t * se),
+            pi: (mean - t * sp, mean + t * sp),
+        })
     }
 
     /// The observed response range (default limits of desirability goals).
@@ -591,7 +628,11 @@ impl ResponseSurface {
                     continue;
                 }
                 let ss = current.coef[j] * current.coef[j] / current.cov[(j, j)];
-                let p = if current.mse > 0.0 { f_upper_tail(ss / current.mse, 1, current.df_residual).unwrap_or(0.0) } else { 0.0 };
+                let p = if current.mse > 0.0 {
+                    f_upper_tail(ss / current.mse, 1, current.df_residual).unwrap_or(0.0)
+                } else {
+                    0.0
+                };
                 let worse = match worst {
                     Some((_, q)) => p > q,
                     None => true,
@@ -604,7 +645,11 @@ impl ResponseSurface {
             removed.push(EliminatedTerm { term: current.terms[j].name(&names), p_value: p });
             let mut terms = current.terms.clone();
             terms.remove(j);
-            let label = if current.model.starts_with("reduced") { current.model.clone() } else { format!("reduced {}", current.model) };
+            let label = if current.model.starts_with("reduced") {
+                current.model.clone()
+            } else {
+                format!("reduced {}", current.model)
+            };
             current = Self::fit_labelled(&current.data, &current.factors, &terms, &label, current.ss_type)?;
         }
         Ok((current, removed))

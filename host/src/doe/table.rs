@@ -74,11 +74,20 @@ impl Table {
         if let Some(i) = self.headers.iter().position(|h| h == name) {
             return Ok(i);
         }
-        let hits: Vec<usize> =
-            self.headers.iter().enumerate().filter(|(_, h)| h.split('_').any(|tok| tok == name)).map(|(i, _)| i).collect();
+        let hits: Vec<usize> = self
+            .headers
+            .iter()
+            .enumerate()
+            .filter(|(_, h)| h.split('_').any(|tok| tok == name))
+            .map(|(i, _)| i)
+            .collect();
         match hits.as_slice() {
             [i] => Ok(*i),
-            [] => Err(DoeError::MissingColumn { file: self.file.clone(), column: name.to_string(), available: self.headers.clone() }),
+            [] => Err(DoeError::MissingColumn {
+                file: self.file.clone(),
+                column: name.to_string(),
+                available: self.headers.clone(),
+            }),
             _ => Err(DoeError::AmbiguousColumn {
                 file: self.file.clone(),
                 column: name.to_string(),
@@ -162,11 +171,19 @@ pub struct Dataset {
 impl Dataset {
     /// A data set built in code; checks that every run has one value per factor and that all
     /// values are finite.
-    pub fn new(factor_names: Vec<String>, x: Vec<Vec<f64>>, response_name: impl Into<String>, y: Vec<f64>) -> Result<Self, DoeError> {
+    pub fn new(
+        factor_names: Vec<String>,
+        x: Vec<Vec<f64>>,
+        response_name: impl Into<String>,
+        y: Vec<f64>,
+    ) -> Result<Self, DoeError> {
         let response_name = response_name.into();
         for (i, n) in factor_names.iter().enumerate() {
             if n.is_empty() || factor_names[..i].contains(n) {
-                return Err(DoeError::InvalidFactor { factor: n.clone(), problem: "empty or repeated factor name".into() });
+                return Err(DoeError::InvalidFactor {
+                    factor: n.clone(),
+                    problem: "empty or repeated factor name".into(),
+                });
             }
         }
         if x.len() != y.len() {
@@ -185,7 +202,15 @@ impl Dataset {
                 });
             }
         }
-        Ok(Self { source: String::new(), factor_names, factor_columns: Vec::new(), response_name, response_column: String::new(), x, y })
+        Ok(Self {
+            source: String::new(),
+            factor_names,
+            factor_columns: Vec::new(),
+            response_name,
+            response_column: String::new(),
+            x,
+            y,
+        })
     }
 
     /// Number of runs.

@@ -24,11 +24,7 @@ impl Unpacked {
 
 /// Checks one entry name; returns the relative path it may be written to.
 pub fn safe_entry_path(archive: &Path, name: &str) -> Result<PathBuf, FmuError> {
-    let refuse = |why| FmuError::UnsafeEntry {
-        path: archive.to_owned(),
-        entry: name.to_owned(),
-        why,
-    };
+    let refuse = |why| FmuError::UnsafeEntry { path: archive.to_owned(), entry: name.to_owned(), why };
     if name.contains('\\') {
         return Err(refuse("it contains a backslash (FMI 2.0 requires forward slashes)"));
     }
@@ -58,28 +54,17 @@ pub fn unpack(path: &Path) -> Result<Unpacked, FmuError> {
         move |source| FmuError::Io { path: p, source }
     };
     let file = fs::File::open(path).map_err(io(path))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| FmuError::NotZip {
-        path: path.to_owned(),
-        message: e.to_string(),
-    })?;
-    let dir = tempfile::Builder::new()
-        .prefix("seedsim-fmu-")
-        .tempdir()
-        .map_err(io(&std::env::temp_dir()))?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| FmuError::NotZip { path: path.to_owned(), message: e.to_string() })?;
+    let dir = tempfile::Builder::new().prefix("seedsim-fmu-").tempdir().map_err(io(&std::env::temp_dir()))?;
     let mut entries = Vec::new();
     for k in 0..zip.len() {
-        let mut entry = zip.by_index(k).map_err(|e| FmuError::NotZip {
-            path: path.to_owned(),
-            message: e.to_string(),
-        })?;
+        let mut entry =
+            zip.by_index(k).map_err(|e| FmuError::NotZip { path: path.to_owned(), message: e.to_string() })?;
         let name = entry.name().to_owned();
         let rel = safe_entry_path(path, &name)?;
         if entry.is_symlink() {
-            return Err(FmuError::UnsafeEntry {
-                path: path.to_owned(),
-                entry: name,
-                why: "it is a symbolic link",
-            });
+            return Err(FmuError::UnsafeEntry { path: path.to_owned(), entry: name, why: "it is a symbolic link" });
         }
         let target = dir.path().join(&rel);
         if entry.is_dir() {
@@ -90,10 +75,9 @@ pub fn unpack(path: &Path) -> Result<Unpacked, FmuError> {
             fs::create_dir_all(parent).map_err(io(parent))?;
         }
         let mut bytes = Vec::with_capacity(entry.size() as usize);
-        entry.read_to_end(&mut bytes).map_err(|e| FmuError::NotZip {
-            path: path.to_owned(),
-            message: format!("entry '{name}': {e}"),
-        })?;
+        entry
+            .read_to_end(&mut bytes)
+            .map_err(|e| FmuError::NotZip { path: path.to_owned(), message: format!("entry '{name}': {e}") })?;
         let mut out = fs::File::create(&target).map_err(io(&target))?;
         out.write_all(&bytes).map_err(io(&target))?;
         entries.push(name);
@@ -103,29 +87,18 @@ pub fn unpack(path: &Path) -> Result<Unpacked, FmuError> {
 
 /// Reads one entry of the archive at `path` (`None` when it has no such entry).
 pub fn read_entry(path: &Path, name: &str) -> Result<Option<Vec<u8>>, FmuError> {
-    let file = fs::File::open(path).map_err(|source| FmuError::Io {
-        path: path.to_owned(),
-        source,
-    })?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| FmuError::NotZip {
-        path: path.to_owned(),
-        message: e.to_string(),
-    })?;
+    let file = fs::File::open(path).map_err(|source| FmuError::Io { path: path.to_owned(), source })?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| FmuError::NotZip { path: path.to_owned(), message: e.to_string() })?;
     let mut entry = match zip.by_name(name) {
         Ok(e) => e,
         Err(zip::result::ZipError::FileNotFound) => return Ok(None),
-        Err(e) => {
-            return Err(FmuError::NotZip {
-                path: path.to_owned(),
-                message: e.to_string(),
-            })
-        }
+        Err(e) => return Err(FmuError::NotZip { path: path.to_owned(), message: e.to_string() }),
     };
     let mut bytes = Vec::new();
-    entry.read_to_end(&mut bytes).map_err(|e| FmuError::NotZip {
-        path: path.to_owned(),
-        message: format!("entry '{name}': {e}"),
-    })?;
+    entry
+        .read_to_end(&mut bytes)
+        .map_err(|e| FmuError::NotZip { path: path.to_owned(), message: format!("entry '{name}': {e}") })?;
     Ok(Some(bytes))
 }
 

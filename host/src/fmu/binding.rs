@@ -109,8 +109,8 @@ impl Binding {
         use libloading::os::unix::{Library, RTLD_LOCAL, RTLD_NOW};
         // SAFETY: loading a library runs its initializers; an FMU binary is trusted code by the
         // nature of co-simulation (the same as fmpy or any master).
-        let lib =
-            unsafe { Library::open(Some(path), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE) }.map_err(|e| BindError::Load(e.to_string()))?;
+        let lib = unsafe { Library::open(Some(path), RTLD_NOW | RTLD_LOCAL | RTLD_NODELETE) }
+            .map_err(|e| BindError::Load(e.to_string()))?;
         // SAFETY: the symbols are the FMI 2.0 functions with the types of the standard.
         let f = unsafe { Functions::resolve(&lib) }.map_err(BindError::Missing)?;
         Ok(Self { f, _lib: lib })

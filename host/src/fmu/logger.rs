@@ -12,7 +12,13 @@ use fmu_core::types::{fmi2CallbackFunctions, fmi2Status};
 use super::error::LogMessage;
 
 /// The non-variadic function the C shim forwards to.
-type SinkFn = unsafe extern "C" fn(ctx: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, text: *const c_char);
+type SinkFn = unsafe extern "C" fn(
+    ctx: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    text: *const c_char,
+);
 
 /// Layout shared with `seedsim_logger_env` in `csrc/logger.c`.
 #[repr(C)]
@@ -57,10 +63,7 @@ struct Kept {
 impl MessageLog {
     /// A log that also prints every message to stderr when `verbose`.
     pub fn new(verbose: bool) -> Self {
-        Self {
-            inner: Mutex::new(Kept::default()),
-            verbose,
-        }
+        Self { inner: Mutex::new(Kept::default()), verbose }
     }
 
     fn kept(&self) -> std::sync::MutexGuard<'_, Kept> {
@@ -99,14 +102,8 @@ impl MessageLog {
     /// The last `n` messages of status Warning or worse.
     pub fn last_problems(&self, n: usize) -> Vec<LogMessage> {
         let k = self.kept();
-        let mut out: Vec<LogMessage> = k
-            .last
-            .iter()
-            .rev()
-            .filter(|x| x.status >= fmi2Status::fmi2Warning)
-            .take(n)
-            .cloned()
-            .collect();
+        let mut out: Vec<LogMessage> =
+            k.last.iter().rev().filter(|x| x.status >= fmi2Status::fmi2Warning).take(n).cloned().collect();
         out.reverse();
         out
     }
@@ -133,7 +130,13 @@ fn status_from(s: c_int) -> fmi2Status {
 }
 
 /// The function the C shim calls with the formatted text. `ctx` is a `*const MessageLog`.
-unsafe extern "C" fn sink(ctx: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, msg: *const c_char) {
+unsafe extern "C" fn sink(
+    ctx: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    msg: *const c_char,
+) {
     if ctx.is_null() {
         return;
     }
@@ -173,10 +176,7 @@ impl Callbacks {
     /// Callbacks collecting into a new log.
     pub fn new(verbose: bool) -> Self {
         let log = Box::new(MessageLog::new(verbose));
-        let mut env = Box::new(LoggerEnv {
-            sink,
-            ctx: (&*log as *const MessageLog) as *mut c_void,
-        });
+        let mut env = Box::new(LoggerEnv { sink, ctx: (&*log as *const MessageLog) as *mut c_void });
         let functions = Box::new(fmi2CallbackFunctions {
             logger: Some(seedsim_fmi2_logger),
             allocateMemory: Some(calloc),

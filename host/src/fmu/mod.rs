@@ -46,10 +46,7 @@ struct Inner {
 
 impl std::fmt::Debug for Fmu {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Fmu")
-            .field("path", &self.inner.path)
-            .field("model", &self.inner.md.model_name)
-            .finish()
+        f.debug_struct("Fmu").field("path", &self.inner.path).field("model", &self.inner.md.model_name).finish()
     }
 }
 
@@ -58,23 +55,14 @@ impl Fmu {
     pub fn open(path: impl AsRef<Path>) -> Result<Self, FmuError> {
         let path = path.as_ref().to_owned();
         let unpacked = archive::unpack(&path)?;
-        if !unpacked
-            .entries
-            .iter()
-            .any(|e| e == "modelDescription.xml" || e == "./modelDescription.xml")
-        {
+        if !unpacked.entries.iter().any(|e| e == "modelDescription.xml" || e == "./modelDescription.xml") {
             return Err(FmuError::MissingModelDescription { path });
         }
         let md_path = unpacked.dir().join("modelDescription.xml");
-        let bytes = std::fs::read(&md_path).map_err(|source| FmuError::Io {
-            path: md_path.clone(),
-            source,
-        })?;
+        let bytes = std::fs::read(&md_path).map_err(|source| FmuError::Io { path: md_path.clone(), source })?;
         let xml = String::from_utf8(bytes).map_err(|_| FmuError::NotText { path: path.clone() })?;
-        let md = ModelDescription::from_xml(xml.trim_start_matches('\u{feff}')).map_err(|source| FmuError::ModelDescription {
-            path: path.clone(),
-            source,
-        })?;
+        let md = ModelDescription::from_xml(xml.trim_start_matches('\u{feff}'))
+            .map_err(|source| FmuError::ModelDescription { path: path.clone(), source })?;
         let id = md.cs().model_identifier.clone();
         if id.contains('/') || id.contains('\\') || id.starts_with('.') {
             return Err(FmuError::ModelDescription {
@@ -85,17 +73,9 @@ impl Fmu {
         let rel = format!("binaries/{PLATFORM}/{id}.so");
         let library = unpacked.dir().join(&rel);
         if !library.is_file() {
-            let found = unpacked
-                .entries
-                .iter()
-                .filter(|e| e.starts_with("binaries/") && !e.ends_with('/'))
-                .cloned()
-                .collect();
-            return Err(FmuError::MissingBinary {
-                path,
-                expected: rel,
-                found,
-            });
+            let found =
+                unpacked.entries.iter().filter(|e| e.starts_with("binaries/") && !e.ends_with('/')).cloned().collect();
+            return Err(FmuError::MissingBinary { path, expected: rel, found });
         }
         let binding = Binding::load(&library).map_err(|e| match e {
             BindError::Load(mut message) => FmuError::Load {
@@ -116,28 +96,10 @@ impl Fmu {
         })?;
         let resources = unpacked.dir().join("resources");
         if !resources.exists() {
-            std::fs::create_dir_all(&resources).map_err(|source| FmuError::Io {
-                path: resources.clone(),
-                source,
-            })?;
+            std::fs::create_dir_all(&resources).map_err(|source| FmuError::Io { path: resources.clone(), source })?;
         }
-        let index = md
-            .model_variables
-            .variables
-            .iter()
-            .enumerate()
-            .map(|(k, v)| (v.name.clone(), k))
-            .collect();
-        Ok(Self {
-            inner: Arc::new(Inner {
-                path,
-                md,
-                index,
-                library,
-                binding,
-                unpacked,
-            }),
-        })
+        let index = md.model_variables.variables.iter().enumerate().map(|(k, v)| (v.name.clone(), k)).collect();
+        Ok(Self { inner: Arc::new(Inner { path, md, index, library, binding, unpacked }) })
     }
 
     /// Reads and checks only the modelDescription.xml of the FMU file at `path`, without
@@ -147,10 +109,8 @@ impl Fmu {
         let xml = archive::read_entry(path, "modelDescription.xml")?
             .ok_or_else(|| FmuError::MissingModelDescription { path: path.to_owned() })?;
         let xml = String::from_utf8(xml).map_err(|_| FmuError::NotText { path: path.to_owned() })?;
-        ModelDescription::from_xml(xml.trim_start_matches('\u{feff}')).map_err(|source| FmuError::ModelDescription {
-            path: path.to_owned(),
-            source,
-        })
+        ModelDescription::from_xml(xml.trim_start_matches('\u{feff}'))
+            .map_err(|source| FmuError::ModelDescription { path: path.to_owned(), source })
     }
 
     /// The FMU file.
@@ -199,7 +159,11 @@ impl Fmu {
         self.variable(name).ok_or_else(|| FmuError::UnknownVariable {
             instance: instance.to_owned(),
             name: name.to_owned(),
-            close: crate::suggest::close_names(name, self.inner.md.model_variables.variables.iter().map(|v| v.name.as_str()), 5),
+            close: crate::suggest::close_names(
+                name,
+                self.inner.md.model_variables.variables.iter().map(|v| v.name.as_str()),
+                5,
+            ),
         })
     }
 

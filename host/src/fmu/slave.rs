@@ -80,11 +80,7 @@ pub struct Slave {
 
 impl std::fmt::Debug for Slave {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Slave")
-            .field("name", &self.name)
-            .field("phase", &self.phase)
-            .field("time", &self.time)
-            .finish()
+        f.debug_struct("Slave").field("name", &self.name).field("phase", &self.phase).field("time", &self.time).finish()
     }
 }
 
@@ -119,12 +115,7 @@ impl Slave {
                 messages: callbacks.log.since(0),
             });
         }
-        let start = fmu
-            .model_description()
-            .default_experiment
-            .as_ref()
-            .and_then(|d| d.start_time)
-            .unwrap_or(0.0);
+        let start = fmu.model_description().default_experiment.as_ref().and_then(|d| d.start_time).unwrap_or(0.0);
         Ok(Self {
             fmu,
             name: name.to_owned(),
@@ -187,11 +178,7 @@ impl Slave {
     }
 
     fn sequence(&self, call: &'static str, why: impl Into<String>) -> FmuError {
-        FmuError::Sequence {
-            instance: self.name.clone(),
-            call,
-            why: why.into(),
-        }
+        FmuError::Sequence { instance: self.name.clone(), call, why: why.into() }
     }
 
     fn usable(&self, call: &'static str) -> Result<(), FmuError> {
@@ -219,11 +206,7 @@ impl Slave {
                 let at = time.map(|t| format!(" at t = {t} s")).unwrap_or_default();
                 self.warnings.push(format!(
                     "{call}{at}: {}",
-                    if msgs.is_empty() {
-                        "(nothing logged)".to_owned()
-                    } else {
-                        msgs.join(" | ")
-                    }
+                    if msgs.is_empty() { "(nothing logged)".to_owned() } else { msgs.join(" | ") }
                 ));
                 Ok(())
             }
@@ -308,10 +291,8 @@ impl Slave {
     /// fmi2EnterInitializationMode (after [`Slave::setup_experiment`]).
     pub fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
         if self.phase != Phase::Instantiated || !self.experiment {
-            return Err(self.sequence(
-                "fmi2EnterInitializationMode",
-                "only in the instantiated state, after fmi2SetupExperiment",
-            ));
+            return Err(self
+                .sequence("fmi2EnterInitializationMode", "only in the instantiated state, after fmi2SetupExperiment"));
         }
         let t = self.now();
         // SAFETY: plain call on a live instance.
@@ -351,10 +332,9 @@ impl Slave {
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Result<(), FmuError> {
         if !matches!(self.phase, Phase::StepComplete | Phase::StepFailed) {
-            return Err(self.sequence(
-                "fmi2Terminate",
-                format!("only after initialization (the slave is {:?})", self.phase),
-            ));
+            return Err(
+                self.sequence("fmi2Terminate", format!("only after initialization (the slave is {:?})", self.phase))
+            );
         }
         let t = self.now();
         // SAFETY: plain call on a live instance.
@@ -371,12 +351,7 @@ impl Slave {
         self.phase = Phase::Instantiated;
         self.experiment = false;
         self.set_since_step = false;
-        self.time = self
-            .model_description()
-            .default_experiment
-            .as_ref()
-            .and_then(|d| d.start_time)
-            .unwrap_or(0.0);
+        self.time = self.model_description().default_experiment.as_ref().and_then(|d| d.start_time).unwrap_or(0.0);
         Ok(())
     }
 
@@ -391,9 +366,7 @@ impl Slave {
         }
         let t = self.now();
         // SAFETY: both slices have vrs.len() elements.
-        self.call("fmi2SetReal", t, |f, c| unsafe {
-            (f.set_real)(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
-        })?;
+        self.call("fmi2SetReal", t, |f, c| unsafe { (f.set_real)(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })?;
         if self.phase == Phase::StepComplete {
             self.set_since_step = true;
         }
@@ -417,9 +390,7 @@ impl Slave {
         }
         let t = self.now();
         // SAFETY: both slices have vrs.len() elements.
-        self.call("fmi2GetReal", t, |f, c| unsafe {
-            (f.get_real)(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
-        })
+        self.call("fmi2GetReal", t, |f, c| unsafe { (f.get_real)(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) })
     }
 
     /// The value reference of the Real variable named `name`, or an error listing close names.
@@ -441,7 +412,9 @@ impl Slave {
             (_, Variability::Constant) => return Err(not("it is a constant")),
             (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => {}
             (Causality::Parameter, _) if before_init => {}
-            (Causality::Parameter, _) => return Err(not("it is a fixed parameter, settable only before fmi2ExitInitializationMode")),
+            (Causality::Parameter, _) => {
+                return Err(not("it is a fixed parameter, settable only before fmi2ExitInitializationMode"))
+            }
             (Causality::Output | Causality::CalculatedParameter | Causality::Independent, _) => {
                 return Err(not(&format!("its causality is {}", v.causality().as_str())))
             }
@@ -463,11 +436,7 @@ impl Slave {
         if on {
             Ok(())
         } else {
-            Err(FmuError::Unsupported {
-                instance: self.name.clone(),
-                call,
-                flag,
-            })
+            Err(FmuError::Unsupported { instance: self.name.clone(), call, flag })
         }
     }
 
@@ -502,12 +471,7 @@ impl Slave {
         // SAFETY: ptr is a valid out-pointer (NULL asks for a new state).
         self.call("fmi2GetFMUstate", t, |f, c| unsafe { (f.get_fmu_state)(c, &mut ptr) })?;
         self.states.push(ptr);
-        Ok(FmuState {
-            ptr,
-            owner: self.id,
-            phase: self.phase,
-            time: Some(self.time),
-        })
+        Ok(FmuState { ptr, owner: self.id, phase: self.phase, time: Some(self.time) })
     }
 
     fn own(&self, call: &'static str, state: &FmuState) -> Result<(), FmuError> {
@@ -579,12 +543,7 @@ impl Slave {
             (f.deserialize_fmu_state)(c, bytes.as_ptr() as *const c_char, bytes.len(), &mut ptr)
         })?;
         self.states.push(ptr);
-        Ok(FmuState {
-            ptr,
-            owner: self.id,
-            phase: Phase::StepComplete,
-            time: None,
-        })
+        Ok(FmuState { ptr, owner: self.id, phase: Phase::StepComplete, time: None })
     }
 }
 

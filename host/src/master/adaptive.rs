@@ -102,12 +102,7 @@ fn is_discard(e: &MasterError) -> bool {
 impl Adaptive {
     /// `inner` with step-size control.
     pub fn new(inner: Box<dyn Algorithm>, settings: AdaptiveSettings, extrapolation: Extrapolation) -> Self {
-        Self {
-            inner,
-            settings,
-            extrapolation,
-            err_prev: None,
-        }
+        Self { inner, settings, extrapolation, err_prev: None }
     }
 
     fn shrink(&self, h: f64, err: f64, q: u32) -> f64 {
@@ -126,7 +121,11 @@ impl Adaptive {
         let e = err.max(1e-10);
         let e_prev = self.err_prev.unwrap_or(e).max(1e-10);
         let mut fac = (s.safety / e).powf(AdaptiveSettings::K_I / q) * (e_prev / e).powf(AdaptiveSettings::K_P / q);
-        fac = if fac.is_finite() { fac.clamp(AdaptiveSettings::FAC_MIN, AdaptiveSettings::FAC_MAX) } else { AdaptiveSettings::FAC_MIN };
+        fac = if fac.is_finite() {
+            fac.clamp(AdaptiveSettings::FAC_MIN, AdaptiveSettings::FAC_MAX)
+        } else {
+            AdaptiveSettings::FAC_MIN
+        };
         if after_rejection {
             fac = fac.min(1.0);
         }
@@ -150,10 +149,7 @@ impl Algorithm for Adaptive {
     }
 
     fn needs(&self) -> Needs {
-        self.inner.needs().and(Needs {
-            rollback: self.settings.rollback,
-            variable_step: true,
-        })
+        self.inner.needs().and(Needs { rollback: self.settings.rollback, variable_step: true })
     }
 
     fn init(&mut self, world: &mut World) -> Result<(), MasterError> {
@@ -169,7 +165,11 @@ impl Algorithm for Adaptive {
         loop {
             let states = if self.settings.rollback { Some(world.save_states()?) } else { None };
             let attempt = self.inner.step(world, t, h);
-            let retry = |this: &Self, world: &mut World, states: Option<Vec<crate::fmu::FmuState>>, new_h: f64| -> Result<Option<f64>, MasterError> {
+            let retry = |this: &Self,
+                         world: &mut World,
+                         states: Option<Vec<crate::fmu::FmuState>>,
+                         new_h: f64|
+             -> Result<Option<f64>, MasterError> {
                 let Some(states) = states else { return Ok(None) };
                 if this.at_minimum(h) {
                     world.free_states(states);
@@ -199,7 +199,8 @@ impl Algorithm for Adaptive {
                 Ok(s) => s,
             };
             iterations += s.iterations;
-            let (err, q) = world.interface_error(self.extrapolation, self.settings.tolerance, self.settings.absolute_tolerance);
+            let (err, q) =
+                world.interface_error(self.extrapolation, self.settings.tolerance, self.settings.absolute_tolerance);
             let progress = err < AdaptiveSettings::NO_PROGRESS * last_err;
             last_err = err;
             if (err > 1.0 && progress) || !s.converged {

@@ -24,10 +24,7 @@ impl Needs {
     /// Both sets of needs.
     #[must_use]
     pub fn and(self, other: Needs) -> Needs {
-        Needs {
-            rollback: self.rollback || other.rollback,
-            variable_step: self.variable_step || other.variable_step,
-        }
+        Needs { rollback: self.rollback || other.rollback, variable_step: self.variable_step || other.variable_step }
     }
 }
 
@@ -54,15 +51,7 @@ pub struct Step {
 impl Step {
     /// A plain step of `h` \[s\]: one pass, nothing rejected.
     pub fn taken(h: f64) -> Self {
-        Self {
-            h,
-            next: None,
-            iterations: 1,
-            rejected: 0,
-            converged: true,
-            error: None,
-            forced: false,
-        }
+        Self { h, next: None, iterations: 1, rejected: 0, converged: true, error: None, forced: false }
     }
 }
 

@@ -46,7 +46,13 @@ pub struct Bond {
 }
 
 impl Bond {
-    pub(crate) fn new(label: (String, String), f_src: (usize, usize), f_feed: (usize, usize), v_src: (usize, usize), v_feed: (usize, usize)) -> Self {
+    pub(crate) fn new(
+        label: (String, String),
+        f_src: (usize, usize),
+        f_feed: (usize, usize),
+        v_src: (usize, usize),
+        v_feed: (usize, usize),
+    ) -> Self {
         Self {
             force: label.0,
             velocity: label.1,

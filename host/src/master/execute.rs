@@ -48,10 +48,9 @@ const WHOLE: f64 = 1e-9;
 impl Plan {
     /// A plan from start, stop, step and recording interval \[s\].
     pub fn new(start: f64, stop: f64, step: f64, interval: Option<f64>) -> Result<Self, MasterError> {
-        if step.is_nan() || step <= 0.0 || !step.is_finite() || !start.is_finite() || !stop.is_finite() || stop < start {
-            return Err(MasterError::Plan(format!(
-                "cannot step from {start} s to {stop} s with step {step} s"
-            )));
+        if step.is_nan() || step <= 0.0 || !step.is_finite() || !start.is_finite() || !stop.is_finite() || stop < start
+        {
+            return Err(MasterError::Plan(format!("cannot step from {start} s to {stop} s with step {step} s")));
         }
         let ratio = (stop - start) / step;
         let whole = ratio.round();
@@ -72,16 +71,7 @@ impl Plan {
                 r.round() as usize
             }
         };
-        Ok(Self {
-            start,
-            stop,
-            step,
-            tolerance: None,
-            steps,
-            short_last,
-            record_every,
-            interval,
-        })
+        Ok(Self { start, stop, step, tolerance: None, steps, short_last, record_every, interval })
     }
 
     /// The plan of a system's experiment, checked against its FMUs' capabilities.
@@ -133,10 +123,10 @@ pub fn initialize(world: &mut World, plan: &Plan, order: &[usize]) -> Result<(),
         let member = &mut world.members[m];
         let params: Vec<(String, f64)> = member.parameters.iter().map(|(k, v)| (k.clone(), *v)).collect();
         for (name, value) in params {
-            member.slave.set(&name, value).map_err(|source| MasterError::Component {
-                component: member.name.clone(),
-                source,
-            })?;
+            member
+                .slave
+                .set(&name, value)
+                .map_err(|source| MasterError::Component { component: member.name.clone(), source })?;
         }
     }
     for m in 0..n {
@@ -146,10 +136,7 @@ pub fn initialize(world: &mut World, plan: &Plan, order: &[usize]) -> Result<(),
             .slave
             .setup_experiment(plan.tolerance, plan.start, Some(plan.stop))
             .and_then(|()| member.slave.enter_initialization_mode());
-        r.map_err(|source| MasterError::Component {
-            component: member.name.clone(),
-            source,
-        })?;
+        r.map_err(|source| MasterError::Component { component: member.name.clone(), source })?;
     }
     for &m in order {
         world.note(m, "fmi2GetReal (initialization)", Some(plan.start));
@@ -163,10 +150,10 @@ pub fn initialize(world: &mut World, plan: &Plan, order: &[usize]) -> Result<(),
     for m in 0..n {
         world.note(m, "fmi2ExitInitializationMode", Some(plan.start));
         let member = &mut world.members[m];
-        member.slave.exit_initialization_mode().map_err(|source| MasterError::Component {
-            component: member.name.clone(),
-            source,
-        })?;
+        member
+            .slave
+            .exit_initialization_mode()
+            .map_err(|source| MasterError::Component { component: member.name.clone(), source })?;
     }
     for m in 0..n {
         world.observe(m)?;
@@ -208,13 +195,14 @@ pub fn require<'a>(
 /// Runs `algorithm` on an instantiated world along `plan`, recording into `run` (rows, times,
 /// steps, and the coupling statistics in `run.coupling`). Stops at the first error, leaving in
 /// `run` what was recorded until then.
-pub fn execute(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, run: &mut Run) -> Result<(), MasterError> {
+pub fn execute(
+    world: &mut World,
+    algorithm: &mut dyn Algorithm,
+    plan: &Plan,
+    run: &mut Run,
+) -> Result<(), MasterError> {
     let needs = algorithm.needs();
-    require(
-        needs,
-        &algorithm.name(),
-        world.members.iter().map(|m| (m.name.as_str(), m.slave.model_description())),
-    )?;
+    require(needs, &algorithm.name(), world.members.iter().map(|m| (m.name.as_str(), m.slave.model_description())))?;
     let order = algorithm.order(world);
     initialize(world, plan, &order)?;
     world.begin(plan.start);
@@ -238,22 +226,21 @@ pub fn execute(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, ru
     for m in 0..world.members.len() {
         world.note(m, "fmi2Terminate", Some(world.members[m].time()));
         let member = &mut world.members[m];
-        member.slave.terminate().map_err(|source| MasterError::Component {
-            component: member.name.clone(),
-            source,
-        })?;
+        member.slave.terminate().map_err(|source| MasterError::Component { component: member.name.clone(), source })?;
     }
     Ok(())
 }
 
-fn fixed_steps(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, run: &mut Run, stats: &mut CouplingStats) -> Result<(), MasterError> {
+fn fixed_steps(
+    world: &mut World,
+    algorithm: &mut dyn Algorithm,
+    plan: &Plan,
+    run: &mut Run,
+    stats: &mut CouplingStats,
+) -> Result<(), MasterError> {
     for k in 0..plan.steps {
         let t = plan.time(k);
-        let h = if k + 1 == plan.steps && plan.short_last {
-            plan.stop - t
-        } else {
-            plan.step
-        };
+        let h = if k + 1 == plan.steps && plan.short_last { plan.stop - t } else { plan.step };
         let s = algorithm.step(world, t, h)?;
         if (s.h - h).abs() > 1e-12 * h {
             return Err(MasterError::Plan(format!(
@@ -272,7 +259,13 @@ fn fixed_steps(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, ru
     Ok(())
 }
 
-fn variable_steps(world: &mut World, algorithm: &mut dyn Algorithm, plan: &Plan, run: &mut Run, stats: &mut CouplingStats) -> Result<(), MasterError> {
+fn variable_steps(
+    world: &mut World,
+    algorithm: &mut dyn Algorithm,
+    plan: &Plan,
+    run: &mut Run,
+    stats: &mut CouplingStats,
+) -> Result<(), MasterError> {
     let eps = 1e-12 * plan.stop.abs().max(plan.start.abs()).max(1.0);
     let mut t = plan.start;
     let mut h = plan.step;

@@ -107,10 +107,7 @@ impl InputValue {
 
     /// A line: `value` at the start, slope `derivative`.
     pub fn line(value: f64, derivative: f64) -> Self {
-        Self {
-            value,
-            derivative: Some(if derivative.is_finite() { derivative } else { 0.0 }),
-        }
+        Self { value, derivative: Some(if derivative.is_finite() { derivative } else { 0.0 }) }
     }
 }
 
@@ -120,21 +117,11 @@ mod tests {
 
     #[test]
     fn rules() {
-        let behind = SourceView {
-            current: 3.0,
-            ahead: None,
-            start: 3.0,
-            start_time: 1.0,
-            prev: Some((0.5, 2.0)),
-        };
+        let behind = SourceView { current: 3.0, ahead: None, start: 3.0, start_time: 1.0, prev: Some((0.5, 2.0)) };
         assert_eq!(Extrapolation::Constant.input(&behind, true), InputValue::held(3.0));
         assert_eq!(Extrapolation::Linear.input(&behind, true), InputValue::line(3.0, 2.0));
         assert_eq!(Extrapolation::Linear.input(&behind, false), InputValue::held(3.0));
-        let ahead = SourceView {
-            current: 5.0,
-            ahead: Some(0.5),
-            ..behind
-        };
+        let ahead = SourceView { current: 5.0, ahead: Some(0.5), ..behind };
         assert_eq!(Extrapolation::Constant.input(&ahead, true), InputValue::held(5.0));
         assert_eq!(Extrapolation::Linear.input(&ahead, true), InputValue::line(3.0, 4.0));
         let first = SourceView { prev: None, ..behind };

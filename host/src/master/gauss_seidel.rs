@@ -26,10 +26,7 @@ pub struct GaussSeidel {
 impl GaussSeidel {
     /// Gauss–Seidel in the given order of member indices, inputs held constant.
     pub fn new(order: Vec<usize>) -> Self {
-        Self {
-            order,
-            extrapolation: Extrapolation::Constant,
-        }
+        Self { order, extrapolation: Extrapolation::Constant }
     }
 
     /// The same with the given extrapolation.
@@ -51,15 +48,19 @@ pub(crate) fn check_order(order: &[usize], n: usize, what: &str) -> Result<(), M
         }
     }
     if !order.is_empty() && seen.iter().any(|s| !s) {
-        return Err(MasterError::Plan(format!(
-            "{what} order {order:?} does not list every one of the {n} components"
-        )));
+        return Err(MasterError::Plan(format!("{what} order {order:?} does not list every one of the {n} components")));
     }
     Ok(())
 }
 
 /// One Gauss–Seidel pass in `order`.
-pub(crate) fn gauss_seidel_pass(world: &mut World, order: &[usize], t: f64, h: f64, extrapolation: Extrapolation) -> Result<(), MasterError> {
+pub(crate) fn gauss_seidel_pass(
+    world: &mut World,
+    order: &[usize],
+    t: f64,
+    h: f64,
+    extrapolation: Extrapolation,
+) -> Result<(), MasterError> {
     for &m in order {
         world.set_inputs_extrapolated(m, extrapolation)?;
         world.do_step(m, t, h)?;

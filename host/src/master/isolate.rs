@@ -62,11 +62,7 @@ impl Journal {
     fn create(dir: &Path) -> std::io::Result<Self> {
         std::fs::create_dir_all(dir)?;
         let last = File::create(dir.join(JOURNAL_FILE))?;
-        Ok(Self {
-            dir: dir.to_owned(),
-            last,
-            csv: None,
-        })
+        Ok(Self { dir: dir.to_owned(), last, csv: None })
     }
 
     /// Notes the FMI call about to be made.
@@ -185,7 +181,8 @@ pub fn run_isolated(exe: &Path, args: &[OsString], out: &Path) -> Result<i32, Is
         }
     }
     let text = serde_json::to_string_pretty(&json).expect("JSON serializes") + "\n";
-    std::fs::write(&json_path, text).map_err(|source| crate::results::ResultsError::Io { path: json_path.clone(), source })?;
+    std::fs::write(&json_path, text)
+        .map_err(|source| crate::results::ResultsError::Io { path: json_path.clone(), source })?;
     println!("{}: FAILED — {}", out.display(), failure.message);
     Ok(1)
 }
@@ -198,7 +195,9 @@ fn crash_failure(out: &Path, how: &str) -> RunFailure {
     let component = component.filter(|c| !c.is_empty()).map(str::to_owned);
     let call = call.map(str::to_owned);
     let time = time.and_then(|t| t.trim().parse::<f64>().ok());
-    let recorded = partial_rows(out).map(|(_, t)| format!("; the rows recorded until t = {t} s are in {SIGNALS_PARTIAL_CSV}")).unwrap_or_default();
+    let recorded = partial_rows(out)
+        .map(|(_, t)| format!("; the rows recorded until t = {t} s are in {SIGNALS_PARTIAL_CSV}"))
+        .unwrap_or_default();
     let message = match (&component, &call) {
         (Some(c), Some(f)) => format!(
             "the run's process {how} in {f} of component '{c}'{}{recorded}",
@@ -206,12 +205,7 @@ fn crash_failure(out: &Path, how: &str) -> RunFailure {
         ),
         _ => format!("the run's process {how} before its first FMU call{recorded}"),
     };
-    RunFailure {
-        component,
-        call,
-        time,
-        message,
-    }
+    RunFailure { component, call, time, message }
 }
 
 /// The number of data rows of the partial CSV and the last recorded time.

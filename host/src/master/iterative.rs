@@ -100,17 +100,26 @@ impl Iterative {
     }
 
     /// Sets member `m`'s inputs along the line from y(t) to the latest iterate of each source.
-    fn set_corrected(&self, world: &mut World, m: usize, h: f64, last: &[Vec<f64>], fresh: bool) -> Result<(), MasterError> {
+    fn set_corrected(
+        &self,
+        world: &mut World,
+        m: usize,
+        h: f64,
+        last: &[Vec<f64>],
+        fresh: bool,
+    ) -> Result<(), MasterError> {
         let feeds: Vec<(usize, usize)> = world.members[m].feeds.iter().map(|f| (f.source, f.slot)).collect();
         let ends: Vec<f64> = feeds
             .iter()
-            .map(|&(s, k)| {
-                if fresh && world.members[s].advanced.is_some() {
-                    world.members[s].values[k]
-                } else {
-                    last[s][k]
-                }
-            })
+            .map(
+                |&(s, k)| {
+                    if fresh && world.members[s].advanced.is_some() {
+                        world.members[s].values[k]
+                    } else {
+                        last[s][k]
+                    }
+                },
+            )
             .collect();
         let mut k = 0usize;
         world.set_inputs_by(m, None, |view, interpolates| {
@@ -149,10 +158,7 @@ impl Algorithm for Iterative {
     }
 
     fn needs(&self) -> Needs {
-        Needs {
-            rollback: self.max_iterations > 1,
-            variable_step: false,
-        }
+        Needs { rollback: self.max_iterations > 1, variable_step: false }
     }
 
     fn init(&mut self, world: &mut World) -> Result<(), MasterError> {
@@ -185,11 +191,7 @@ impl Algorithm for Iterative {
                 passes += 1;
                 let change = self.change(world, &last);
                 if change <= 1.0 || passes >= self.max_iterations {
-                    return Ok(Step {
-                        iterations: passes,
-                        converged: change <= 1.0,
-                        ..Step::taken(h)
-                    });
+                    return Ok(Step { iterations: passes, converged: change <= 1.0, ..Step::taken(h) });
                 }
                 last = ends(world);
             }

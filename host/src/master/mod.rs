@@ -91,30 +91,17 @@ impl MasterError {
             Self::Component { component, source } => {
                 let (call, time) = match source {
                     FmuError::Call(c) => (Some(c.call.to_owned()), c.time),
-                    FmuError::Sequence { call, .. } | FmuError::Unsupported { call, .. } | FmuError::Argument { call, .. } => {
-                        (Some((*call).to_owned()), None)
-                    }
+                    FmuError::Sequence { call, .. }
+                    | FmuError::Unsupported { call, .. }
+                    | FmuError::Argument { call, .. } => (Some((*call).to_owned()), None),
                     _ => (None, None),
                 };
-                RunFailure {
-                    component: Some(component.clone()),
-                    call,
-                    time,
-                    message,
-                }
+                RunFailure { component: Some(component.clone()), call, time, message }
             }
-            Self::Open { component, .. } | Self::NotPacked { component, .. } => RunFailure {
-                component: Some(component.clone()),
-                call: None,
-                time: None,
-                message,
-            },
-            _ => RunFailure {
-                component: None,
-                call: None,
-                time: None,
-                message,
-            },
+            Self::Open { component, .. } | Self::NotPacked { component, .. } => {
+                RunFailure { component: Some(component.clone()), call: None, time: None, message }
+            }
+            _ => RunFailure { component: None, call: None, time: None, message },
         }
     }
 }
@@ -186,22 +173,14 @@ pub fn open_fmus(system: &System) -> Result<Vec<Fmu>, MasterError> {
                 component: c.name.clone(),
                 unit: c.unit.clone().unwrap_or_default(),
             })?;
-            Fmu::open(&path).map_err(|source| MasterError::Open {
-                component: c.name.clone(),
-                source,
-            })
+            Fmu::open(&path).map_err(|source| MasterError::Open { component: c.name.clone(), source })
         })
         .collect()
 }
 
 /// The model descriptions of opened FMUs, keyed by component name.
 pub fn model_descriptions(system: &System, fmus: &[Fmu]) -> BTreeMap<String, fmu_core::ModelDescription> {
-    system
-        .components
-        .iter()
-        .zip(fmus)
-        .map(|(c, f)| (c.name.clone(), f.model_description().clone()))
-        .collect()
+    system.components.iter().zip(fmus).map(|(c, f)| (c.name.clone(), f.model_description().clone())).collect()
 }
 
 /// Runs a system whose components are FMU files: checks it against the FMUs, instantiates,
@@ -253,23 +232,13 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
         error: None,
         coupling: Some(coupling_stats(system)),
     };
-    let slave_options = SlaveOptions {
-        logging_on: options.logging_on,
-        verbose: options.verbose,
-        visible: false,
-    };
+    let slave_options = SlaveOptions { logging_on: options.logging_on, verbose: options.verbose, visible: false };
     let mut members = Vec::new();
     for (c, f) in system.components.iter().zip(&fmus) {
         match f.instantiate(&c.name, slave_options) {
             Ok(s) => members.push(Member::new(c.name.clone(), s, c.parameters.clone())),
             Err(source) => {
-                run.error = Some(
-                    MasterError::Component {
-                        component: c.name.clone(),
-                        source,
-                    }
-                    .failure(),
-                );
+                run.error = Some(MasterError::Component { component: c.name.clone(), source }.failure());
                 run.wall_time_s = t0.elapsed().as_secs_f64();
                 return Ok(run);
             }
@@ -278,7 +247,8 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
     let (wires, recorded) = wiring(system, &fmus);
     let mut world = World::new(members, &wires, &recorded);
     world.journal = isolate::Journal::from_env();
-    let linear = system.experiment.extrapolation == Extrapolation::Linear || system.experiment.algorithm == AlgorithmKind::Iterative;
+    let linear = system.experiment.extrapolation == Extrapolation::Linear
+        || system.experiment.algorithm == AlgorithmKind::Iterative;
     if let Some(stats) = run.coupling.as_mut().filter(|_| linear) {
         stats.zero_order_hold_fallbacks = world
             .held_inputs()
@@ -332,12 +302,7 @@ pub fn wiring(system: &System, fmus: &[Fmu]) -> (Vec<Wire>, Vec<(usize, u32, Str
         .iter()
         .map(|l| {
             let (from, to) = (index(&l.from.component), index(&l.to.component));
-            Wire {
-                from,
-                from_vr: vr(from, &l.from.variable),
-                to,
-                to_vr: vr(to, &l.to.variable),
-            }
+            Wire { from, from_vr: vr(from, &l.from.variable), to, to_vr: vr(to, &l.to.variable) }
         })
         .collect();
     let recorded = system

@@ -70,11 +70,7 @@ pub struct CouplingStats {
 impl CouplingStats {
     /// Empty statistics for the given settings.
     pub fn new(extrapolation: &str, step_control: &str) -> Self {
-        Self {
-            extrapolation: extrapolation.to_owned(),
-            step_control: step_control.to_owned(),
-            ..Self::default()
-        }
+        Self { extrapolation: extrapolation.to_owned(), step_control: step_control.to_owned(), ..Self::default() }
     }
 
     /// Adds an accepted step.
@@ -114,6 +110,7 @@ impl CouplingStats {
             .collect();
         let transferred: f64 = self.energy.iter().map(|e| e.transferred_j).sum();
         let residual: f64 = self.energy.iter().map(|e| e.residual_j.abs()).sum();
-        self.energy_residual_relative = (!self.energy.is_empty()).then(|| if transferred > 0.0 { residual / transferred } else { 0.0 });
+        self.energy_residual_relative =
+            (!self.energy.is_empty()).then(|| if transferred > 0.0 { residual / transferred } else { 0.0 });
     }
 }

@@ -160,13 +160,7 @@ impl World {
     pub fn new(mut members: Vec<Member>, wires: &[Wire], recorded: &[(usize, u32, String)]) -> Self {
         for w in wires {
             let slot = members[w.from].slot(w.from_vr);
-            members[w.to].feeds.push(Feed {
-                vr: w.to_vr,
-                source: w.from,
-                slot,
-                value: f64::NAN,
-                derivative: 0.0,
-            });
+            members[w.to].feeds.push(Feed { vr: w.to_vr, source: w.from, slot, value: f64::NAN, derivative: 0.0 });
         }
         let signals = recorded.iter().map(|(m, vr, _)| (*m, members[*m].slot(*vr))).collect();
         Self {
@@ -191,10 +185,7 @@ impl World {
     }
 
     pub(crate) fn fail(&self, m: usize, source: crate::fmu::FmuError) -> MasterError {
-        MasterError::Component {
-            component: self.members[m].name.clone(),
-            source,
-        }
+        MasterError::Component { component: self.members[m].name.clone(), source }
     }
 
     /// Reads member `m`'s observed values into its cache.
@@ -253,10 +244,7 @@ impl World {
             let vrs: Vec<u32> = with.iter().map(|(k, _)| member.feeds[*k].vr).collect();
             let orders = vec![1; vrs.len()];
             let ders: Vec<f64> = with.iter().map(|(_, i)| i.derivative.unwrap_or(0.0)).collect();
-            member
-                .slave
-                .set_real_input_derivatives(&vrs, &orders, &ders)
-                .map_err(|e| self.fail(m, e))?;
+            member.slave.set_real_input_derivatives(&vrs, &orders, &ders).map_err(|e| self.fail(m, e))?;
         }
         Ok(())
     }
@@ -382,7 +370,8 @@ impl World {
 
     /// Every distinct connected output, as (member, slot).
     pub fn connected_outputs(&self) -> Vec<(usize, usize)> {
-        let mut out: Vec<(usize, usize)> = self.members.iter().flat_map(|m| m.feeds.iter().map(|f| (f.source, f.slot))).collect();
+        let mut out: Vec<(usize, usize)> =
+            self.members.iter().flat_map(|m| m.feeds.iter().map(|f| (f.source, f.slot))).collect();
         out.sort_unstable();
         out.dedup();
         out
@@ -409,7 +398,9 @@ impl World {
             let s = self.view(m, k);
             let h = s.ahead.unwrap_or(0.0);
             let predicted = match (extrapolation, s.prev) {
-                (Extrapolation::Linear, Some((tp, vp))) if s.start_time > tp => s.start + (s.start - vp) / (s.start_time - tp) * h,
+                (Extrapolation::Linear, Some((tp, vp))) if s.start_time > tp => {
+                    s.start + (s.start - vp) / (s.start_time - tp) * h
+                }
                 _ => {
                     order = 1;
                     s.start
@@ -426,15 +417,16 @@ impl World {
     /// Adds a power bond (see [`super::energy`]): `force` = (member, value reference) of a
     /// force or torque output, `velocity` the (linear or angular) velocity output of the member
     /// it acts on; each must feed the other's member. `Err` says which connection is missing.
-    pub fn add_bond(&mut self, force: (usize, u32), velocity: (usize, u32), label: (String, String)) -> Result<(), String> {
+    pub fn add_bond(
+        &mut self,
+        force: (usize, u32),
+        velocity: (usize, u32),
+        label: (String, String),
+    ) -> Result<(), String> {
         let (fm, fvr) = force;
         let (vm, vvr) = velocity;
-        let fslot = self.members[fm]
-            .slot_of(fvr)
-            .ok_or_else(|| format!("{} is not a connected output", label.0))?;
-        let vslot = self.members[vm]
-            .slot_of(vvr)
-            .ok_or_else(|| format!("{} is not a connected output", label.1))?;
+        let fslot = self.members[fm].slot_of(fvr).ok_or_else(|| format!("{} is not a connected output", label.0))?;
+        let vslot = self.members[vm].slot_of(vvr).ok_or_else(|| format!("{} is not a connected output", label.1))?;
         let force_feed = self.members[vm]
             .feeds
             .iter()

@@ -43,10 +43,7 @@ pub fn build_units(crates: &[&str], opts: &PackOptions) -> Result<BTreeMap<Strin
     }
     cmd.stdout(Stdio::piped()).stdin(Stdio::null());
     let line = format!("{cmd:?}");
-    let fail = |message: String| PackError::Cargo {
-        command: line.clone(),
-        message,
-    };
+    let fail = |message: String| PackError::Cargo { command: line.clone(), message };
     let mut child = cmd.spawn().map_err(|e| fail(format!("cannot start: {e}")))?;
     // Read stderr on a thread so neither pipe can fill up and block cargo.
     let stderr = child.stderr.take().map(|mut e| {
@@ -73,12 +70,8 @@ pub fn build_units(crates: &[&str], opts: &PackOptions) -> Result<BTreeMap<Strin
         let Some(name) = msg["package_id"].as_str().and_then(package_name) else {
             continue;
         };
-        if let Some(so) = msg["filenames"]
-            .as_array()
-            .into_iter()
-            .flatten()
-            .filter_map(|f| f.as_str())
-            .find(|f| f.ends_with(".so"))
+        if let Some(so) =
+            msg["filenames"].as_array().into_iter().flatten().filter_map(|f| f.as_str()).find(|f| f.ends_with(".so"))
         {
             libs.insert(name, PathBuf::from(so));
         }
@@ -113,13 +106,7 @@ mod tests {
     #[test]
     fn package_ids_of_every_cargo_format() {
         assert_eq!(package_name("path+file:///work/main/fmu-dem#0.1.0").as_deref(), Some("fmu-dem"));
-        assert_eq!(
-            package_name("path+file:///work/x/unit#counter-unit@0.1.0").as_deref(),
-            Some("counter-unit")
-        );
-        assert_eq!(
-            package_name("fmu-mbd 0.1.0 (path+file:///work/main/fmu-mbd)").as_deref(),
-            Some("fmu-mbd")
-        );
+        assert_eq!(package_name("path+file:///work/x/unit#counter-unit@0.1.0").as_deref(), Some("counter-unit"));
+        assert_eq!(package_name("fmu-mbd 0.1.0 (path+file:///work/main/fmu-mbd)").as_deref(), Some("fmu-mbd"));
     }
 }

@@ -19,26 +19,18 @@ type DescribeFn = unsafe extern "C" fn(*const c_char, *mut c_char, usize) -> i64
 /// resources folder `resources`.
 pub fn unit_model_description(library: &Path, resources: &Path) -> Result<(String, ModelDescription), PackError> {
     use libloading::os::unix::{Library, RTLD_LOCAL, RTLD_NOW};
-    let missing = missing_functions(library).map_err(|message| PackError::Load {
-        library: library.to_owned(),
-        message,
-    })?;
+    let missing =
+        missing_functions(library).map_err(|message| PackError::Load { library: library.to_owned(), message })?;
     if !missing.is_empty() {
-        return Err(PackError::MissingFunctions {
-            library: library.to_owned(),
-            names: missing,
-        });
+        return Err(PackError::MissingFunctions { library: library.to_owned(), names: missing });
     }
     // SAFETY: a unit library built from this workspace; RTLD_NODELETE (0x1000) keeps it mapped
     // as for FMUs, since a unit may leave threads behind.
-    let lib = unsafe { Library::open(Some(library), RTLD_NOW | RTLD_LOCAL | 0x0_1000) }.map_err(|e| PackError::Load {
-        library: library.to_owned(),
-        message: e.to_string(),
-    })?;
+    let lib = unsafe { Library::open(Some(library), RTLD_NOW | RTLD_LOCAL | 0x0_1000) }
+        .map_err(|e| PackError::Load { library: library.to_owned(), message: e.to_string() })?;
     // SAFETY: the symbol has fmu-core's signature.
-    let f: DescribeFn = *unsafe { lib.get::<DescribeFn>(b"fmuCoreModelDescription\0") }.map_err(|_| PackError::NotAUnit {
-        library: library.to_owned(),
-    })?;
+    let f: DescribeFn = *unsafe { lib.get::<DescribeFn>(b"fmuCoreModelDescription\0") }
+        .map_err(|_| PackError::NotAUnit { library: library.to_owned() })?;
     let dir = CString::new(resources.to_string_lossy().as_bytes()).map_err(|_| PackError::Describe {
         library: library.to_owned(),
         resources: resources.to_owned(),
@@ -59,10 +51,8 @@ pub fn unit_model_description(library: &Path, resources: &Path) -> Result<(Strin
             message: text,
         });
     }
-    let md = ModelDescription::from_xml(&text).map_err(|source| PackError::ModelDescription {
-        library: library.to_owned(),
-        source,
-    })?;
+    let md = ModelDescription::from_xml(&text)
+        .map_err(|source| PackError::ModelDescription { library: library.to_owned(), source })?;
     let id = &md.cs().model_identifier;
     if id.is_empty() || !id.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-') {
         return Err(PackError::ModelDescription {

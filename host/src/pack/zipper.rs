@@ -12,7 +12,12 @@ use super::{doc, io, PackError};
 
 /// Collects the files under `dir` (recursively, following links, at most 64 levels) as
 /// `prefix/relative/path` → contents.
-fn collect(dir: &Path, prefix: &str, out: &mut BTreeMap<String, (Vec<u8>, u32)>, depth: usize) -> Result<(), PackError> {
+fn collect(
+    dir: &Path,
+    prefix: &str,
+    out: &mut BTreeMap<String, (Vec<u8>, u32)>,
+    depth: usize,
+) -> Result<(), PackError> {
     if depth > 64 {
         return Err(PackError::Io {
             path: dir.to_owned(),
@@ -40,22 +45,22 @@ fn collect(dir: &Path, prefix: &str, out: &mut BTreeMap<String, (Vec<u8>, u32)>,
 
 /// Writes the FMU `target` from its description (text and parsed), the unit library and the
 /// resources folder.
-pub fn write_fmu(target: &Path, xml: &str, md: &ModelDescription, library: &Path, resources: Option<&Path>) -> Result<(), PackError> {
+pub fn write_fmu(
+    target: &Path,
+    xml: &str,
+    md: &ModelDescription,
+    library: &Path,
+    resources: Option<&Path>,
+) -> Result<(), PackError> {
     let mut entries: BTreeMap<String, (Vec<u8>, u32)> = BTreeMap::new();
     entries.insert("modelDescription.xml".into(), (xml.as_bytes().to_vec(), 0o644));
     let so = std::fs::read(library).map_err(io(library))?;
-    entries.insert(
-        format!("binaries/{}/{}.so", crate::fmu::PLATFORM, md.cs().model_identifier),
-        (so, 0o755),
-    );
+    entries.insert(format!("binaries/{}/{}.so", crate::fmu::PLATFORM, md.cs().model_identifier), (so, 0o755));
     entries.insert("documentation/index.html".into(), (doc::index_html(md).into_bytes(), 0o644));
     if let Some(r) = resources {
         collect(r, "resources", &mut entries, 0)?;
     }
-    let zerr = |e: zip::result::ZipError| PackError::Zip {
-        path: target.to_owned(),
-        message: e.to_string(),
-    };
+    let zerr = |e: zip::result::ZipError| PackError::Zip { path: target.to_owned(), message: e.to_string() };
     let tmp = target.with_extension("fmu.part");
     let file = std::fs::File::create(&tmp).map_err(io(&tmp))?;
     let mut z = zip::ZipWriter::new(file);

@@ -134,7 +134,9 @@ pub fn collect(sweep: &Sweep) -> Result<Collected, SweepError> {
     let failed = sweep.out().join(FAILED_CSV);
     if excluded.is_empty() {
         match std::fs::remove_file(&failed) {
-            Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(SweepError::Io { path: failed, source: e }),
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                return Err(SweepError::Io { path: failed, source: e })
+            }
             _ => {}
         }
     } else {
@@ -226,7 +228,8 @@ pub fn analyze(sweep: &Sweep, collected: &Collected) -> Result<Analysis, SweepEr
     if !collected.excluded.is_empty() {
         text.push_str("\nRuns left out:\n");
         for e in &collected.excluded {
-            let at: Vec<String> = collected.factor_names.iter().zip(&e.factors).map(|(n, v)| format!("{n} = {v}")).collect();
+            let at: Vec<String> =
+                collected.factor_names.iter().zip(&e.factors).map(|(n, v)| format!("{n} = {v}")).collect();
             let _ = writeln!(text, "  run {:0w$} ({}): {}", e.run, at.join(", "), e.reason);
         }
     }

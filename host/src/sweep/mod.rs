@@ -116,7 +116,9 @@ pub enum SweepError {
         message: String,
     },
     /// The output folder holds a different sweep.
-    #[error("{path} was written by a different sweep ({what}); give another --out, or remove the folder to start over")]
+    #[error(
+        "{path} was written by a different sweep ({what}); give another --out, or remove the folder to start over"
+    )]
     Mismatch {
         /// The spec file that differs.
         path: PathBuf,
@@ -166,11 +168,13 @@ impl FromStr for FactorSpec {
         let bad = |problem: &str| SweepError::Factor { text: s.to_owned(), problem: problem.to_owned() };
         let form = "expected component.parameter=low:high, e.g. mbd.roller_spring.stiffness=12000:20000";
         let (name, range) = s.split_once('=').ok_or_else(|| bad(&format!("no '=' found; {form}")))?;
-        let (component, parameter) = name.trim().split_once('.').ok_or_else(|| bad(&format!("no '.' in the name; {form}")))?;
+        let (component, parameter) =
+            name.trim().split_once('.').ok_or_else(|| bad(&format!("no '.' in the name; {form}")))?;
         if component.is_empty() || parameter.is_empty() {
             return Err(bad(form));
         }
-        let (lo, hi) = range.trim().split_once(':').ok_or_else(|| bad(&format!("no ':' between low and high; {form}")))?;
+        let (lo, hi) =
+            range.trim().split_once(':').ok_or_else(|| bad(&format!("no ':' between low and high; {form}")))?;
         let num = |t: &str, which: &str| {
             t.trim()
                 .parse::<f64>()
@@ -182,12 +186,7 @@ impl FromStr for FactorSpec {
         if low >= high {
             return Err(bad(&format!("the low level {low} is not below the high level {high}")));
         }
-        Ok(Self {
-            component: component.to_owned(),
-            parameter: parameter.to_owned(),
-            low,
-            high,
-        })
+        Ok(Self { component: component.to_owned(), parameter: parameter.to_owned(), low, high })
     }
 }
 
@@ -308,11 +307,7 @@ fn run_width(n: usize) -> usize {
 
 /// Builds the design a configuration asks for.
 pub fn build_design(config: &SweepConfig) -> Result<(Design, String), SweepError> {
-    let factors = config
-        .factors
-        .iter()
-        .map(|f| Factor::new(f.name(), f.low, f.high))
-        .collect::<Result<Vec<_>, _>>()?;
+    let factors = config.factors.iter().map(|f| Factor::new(f.name(), f.low, f.high)).collect::<Result<Vec<_>, _>>()?;
     if factors.is_empty() {
         return Err(SweepError::Arguments("a sweep needs at least one --factor".into()));
     }
@@ -330,9 +325,14 @@ pub fn build_design(config: &SweepConfig) -> Result<(Design, String), SweepError
     only("alpha", config.alpha.is_some() && config.design != Ccd, "ccd")?;
     only("centre-points", config.centre_points.is_some() && matches!(config.design, Single | Lhs), "ccd, bbd or full")?;
     let design = match config.design {
-        Ccd => Design::central_composite(factors, config.alpha.unwrap_or(Alpha::Rotatable), config.centre_points.unwrap_or(1))?,
+        Ccd => Design::central_composite(
+            factors,
+            config.alpha.unwrap_or(Alpha::Rotatable),
+            config.centre_points.unwrap_or(1),
+        )?,
         Bbd => Design::box_behnken(factors, config.centre_points.unwrap_or(1))?,
-        Full => Design::full_factorial(factors, &vec![config.levels.unwrap_or(2); k])?.with_centre_points(config.centre_points.unwrap_or(0)),
+        Full => Design::full_factorial(factors, &vec![config.levels.unwrap_or(2); k])?
+            .with_centre_points(config.centre_points.unwrap_or(0)),
         Single => {
             let levels = config.levels.unwrap_or(5);
             let mut coded = Vec::new();
@@ -387,7 +387,10 @@ impl Sweep {
             if names.contains(&r.name) || config.responses[..i].iter().any(|q| q.name == r.name) {
                 return Err(ResponseError {
                     text: r.text.clone(),
-                    problem: format!("the name '{}' is already used by a factor, another response or the run column", r.name),
+                    problem: format!(
+                        "the name '{}' is already used by a factor, another response or the run column",
+                        r.name
+                    ),
                 }
                 .into());
             }
@@ -402,10 +405,8 @@ impl Sweep {
             let mut mds = BTreeMap::new();
             for c in &original.components {
                 let path = original.fmu_path(c).expect("a component without a unit names an FMU");
-                let md = crate::fmu::Fmu::read_model_description(&path).map_err(|source| SweepError::Fmu {
-                    component: c.name.clone(),
-                    source,
-                })?;
+                let md = crate::fmu::Fmu::read_model_description(&path)
+                    .map_err(|source| SweepError::Fmu { component: c.name.clone(), source })?;
                 mds.insert(c.name.clone(), md);
             }
             (original.clone(), mds)
@@ -422,16 +423,19 @@ impl Sweep {
                     original.components.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")
                 ),
             })?;
-            settable(md, &f.component, &f.parameter).map_err(|problem| SweepError::Factor { text: spec.clone(), problem })?;
+            settable(md, &f.component, &f.parameter)
+                .map_err(|problem| SweepError::Factor { text: spec.clone(), problem })?;
         }
         let seed_target = match &config.seed_parameter {
             Some(p) => {
                 let o: Override = format!("{p}=0")
                     .parse()
                     .map_err(|_| SweepError::Arguments(format!("--seed-param '{p}': expected component.parameter")))?;
-                let md = md_of(&o.component)
-                    .ok_or_else(|| SweepError::Arguments(format!("--seed-param '{p}': no component named '{}'", o.component)))?;
-                settable(md, &o.component, &o.parameter).map_err(|e| SweepError::Arguments(format!("--seed-param '{p}': {e}")))?;
+                let md = md_of(&o.component).ok_or_else(|| {
+                    SweepError::Arguments(format!("--seed-param '{p}': no component named '{}'", o.component))
+                })?;
+                settable(md, &o.component, &o.parameter)
+                    .map_err(|e| SweepError::Arguments(format!("--seed-param '{p}': {e}")))?;
                 Some(p.clone())
             }
             None => None,
@@ -446,8 +450,13 @@ impl Sweep {
             })?;
             match md.variable(&v.variable) {
                 None => {
-                    let close = crate::suggest::close_names(&v.variable, md.model_variables.variables.iter().map(|x| x.name.as_str()), 5);
-                    let hint = if close.is_empty() { String::new() } else { format!("; close names: {}", close.join(", ")) };
+                    let close = crate::suggest::close_names(
+                        &v.variable,
+                        md.model_variables.variables.iter().map(|x| x.name.as_str()),
+                        5,
+                    );
+                    let hint =
+                        if close.is_empty() { String::new() } else { format!("; close names: {}", close.join(", ")) };
                     return Err(ResponseError {
                         text: r.text.clone(),
                         problem: format!("{} has no variable '{}'{hint}", v.component, v.variable),
@@ -475,7 +484,8 @@ impl Sweep {
         let mut specs = Vec::with_capacity(n);
         for (i, point) in design.runs().iter().enumerate() {
             let run = i + 1;
-            let mut parameters: BTreeMap<String, f64> = config.set.iter().map(|o| (format!("{}.{}", o.component, o.parameter), o.value)).collect();
+            let mut parameters: BTreeMap<String, f64> =
+                config.set.iter().map(|o| (format!("{}.{}", o.component, o.parameter), o.value)).collect();
             for (f, &x) in config.factors.iter().zip(point) {
                 parameters.insert(f.name(), x);
             }
@@ -561,15 +571,7 @@ impl Sweep {
             host_version: crate::VERSION,
             system: &self.system.path,
             design: &self.design_name,
-            factors: self
-                .factors
-                .iter()
-                .map(|f| FactorRecord {
-                    name: f.name(),
-                    low: f.low,
-                    high: f.high,
-                })
-                .collect(),
+            factors: self.factors.iter().map(|f| FactorRecord { name: f.name(), low: f.low, high: f.high }).collect(),
             centre_points: self.design.centre_points(),
             coded_runs: self.design.coded_runs(),
             responses: self.responses.iter().map(ToString::to_string).collect(),
@@ -659,7 +661,10 @@ mod tests {
     #[test]
     fn factors_parse_and_name_their_problems() {
         let f: FactorSpec = "mbd.roller_spring.stiffness=12000:2e4".parse().unwrap();
-        assert_eq!((f.component.as_str(), f.parameter.as_str(), f.low, f.high), ("mbd", "roller_spring.stiffness", 12000.0, 20000.0));
+        assert_eq!(
+            (f.component.as_str(), f.parameter.as_str(), f.low, f.high),
+            ("mbd", "roller_spring.stiffness", 12000.0, 20000.0)
+        );
         assert_eq!(f.name(), "mbd.roller_spring.stiffness");
         let f: FactorSpec = "g.p=-1e-3:-1e-4".parse().unwrap();
         assert_eq!((f.low, f.high), (-1e-3, -1e-4));
@@ -707,7 +712,10 @@ mod tests {
         c.levels = Some(3);
         assert!(build_design(&c).unwrap_err().to_string().contains("--levels applies only to --design full or single"));
         assert!(build_design(&config(DesignChoice::Bbd, &two)).unwrap_err().to_string().contains("Box–Behnken"));
-        assert!(build_design(&config(DesignChoice::Ccd, &[])).unwrap_err().to_string().contains("at least one --factor"));
+        assert!(build_design(&config(DesignChoice::Ccd, &[]))
+            .unwrap_err()
+            .to_string()
+            .contains("at least one --factor"));
         assert_eq!(parse_alpha("face").unwrap(), Alpha::FaceCentred);
         assert!(parse_alpha("-1").is_err());
     }

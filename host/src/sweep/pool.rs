@@ -107,9 +107,9 @@ fn failure_reason(dir: &Path, status: ExitStatus) -> String {
     if let Some(message) = recorded {
         return format!("{message} ({exit})");
     }
-    let last = std::fs::read_to_string(dir.join(LOG_FILE))
-        .ok()
-        .and_then(|t| t.lines().rev().find(|l| !l.trim().is_empty()).map(|l| l.trim().trim_start_matches("error: ").to_owned()));
+    let last = std::fs::read_to_string(dir.join(LOG_FILE)).ok().and_then(|t| {
+        t.lines().rev().find(|l| !l.trim().is_empty()).map(|l| l.trim().trim_start_matches("error: ").to_owned())
+    });
     match last {
         Some(line) => format!("{line} ({exit})"),
         None => format!("no completion marker and no output ({exit})"),

@@ -33,22 +33,18 @@ impl Progress {
         let bar = if visible {
             let bar = ProgressBar::with_draw_target(Some(total as u64), ProgressDrawTarget::stderr());
             bar.set_style(
-                ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:30.cyan/blue} {pos}/{len} runs, ETA {eta}  {msg}")
-                    .expect("a valid template")
-                    .progress_chars("=> "),
+                ProgressStyle::with_template(
+                    "{spinner} [{elapsed_precise}] {bar:30.cyan/blue} {pos}/{len} runs, ETA {eta}  {msg}",
+                )
+                .expect("a valid template")
+                .progress_chars("=> "),
             );
             bar.enable_steady_tick(Duration::from_millis(200));
             bar
         } else {
             ProgressBar::hidden()
         };
-        Self {
-            bar,
-            running: AtomicUsize::new(0),
-            failed: AtomicUsize::new(0),
-            last: Mutex::new(None),
-            width,
-        }
+        Self { bar, running: AtomicUsize::new(0), failed: AtomicUsize::new(0), last: Mutex::new(None), width }
     }
 
     /// A display that shows nothing.

@@ -144,16 +144,12 @@ impl FromStr for Response {
         let (func, rest) = expr.split_once('(').ok_or_else(|| bad(format!("no '(' found; {FORM}")))?;
         let args = rest.strip_suffix(')').ok_or_else(|| bad(format!("the expression must end with ')'; {FORM}")))?;
         let func = func.trim();
-        let function = Reduction::ALL
-            .iter()
-            .find(|(n, _)| *n == func)
-            .map(|(_, r)| *r)
-            .ok_or_else(|| {
-                let names: Vec<&str> = Reduction::ALL.iter().map(|(n, _)| *n).collect();
-                let close = crate::suggest::close_names(func, names.iter().copied(), 3);
-                let hint = if close.is_empty() { String::new() } else { format!("did you mean {}? ", close.join(", ")) };
-                bad(format!("unknown function '{func}'; {hint}known: {}", names.join(", ")))
-            })?;
+        let function = Reduction::ALL.iter().find(|(n, _)| *n == func).map(|(_, r)| *r).ok_or_else(|| {
+            let names: Vec<&str> = Reduction::ALL.iter().map(|(n, _)| *n).collect();
+            let close = crate::suggest::close_names(func, names.iter().copied(), 3);
+            let hint = if close.is_empty() { String::new() } else { format!("did you mean {}? ", close.join(", ")) };
+            bad(format!("unknown function '{func}'; {hint}known: {}", names.join(", ")))
+        })?;
         let parts: Vec<&str> = args.split(',').map(str::trim).collect();
         let signal = parts[0];
         if VarRef::parse(signal).is_none() || signal.contains(char::is_whitespace) {
@@ -180,13 +176,7 @@ impl FromStr for Response {
                 )))
             }
         };
-        Ok(Self {
-            name: name.to_owned(),
-            function,
-            signal: signal.to_owned(),
-            window,
-            text: s.to_owned(),
-        })
+        Ok(Self { name: name.to_owned(), function, signal: signal.to_owned(), window, text: s.to_owned() })
     }
 }
 
@@ -208,9 +198,9 @@ impl Response {
     /// Checks that the window lies inside the experiment's `[start, stop]` \[s\].
     pub fn check_window(&self, start: f64, stop: f64) -> Result<(), ResponseError> {
         match self.window {
-            Some((t0, t1)) if t0 < start - 1e-12 * start.abs().max(1.0) || t1 > stop + 1e-12 * stop.abs().max(1.0) => Err(
-                self.error(format!("the window [{t0}, {t1}] s is not inside the experiment's [{start}, {stop}] s")),
-            ),
+            Some((t0, t1)) if t0 < start - 1e-12 * start.abs().max(1.0) || t1 > stop + 1e-12 * stop.abs().max(1.0) => {
+                Err(self.error(format!("the window [{t0}, {t1}] s is not inside the experiment's [{start}, {stop}] s")))
+            }
             _ => Ok(()),
         }
     }
@@ -261,7 +251,10 @@ mod tests {
     #[test]
     fn parses_the_forms_of_the_issue() {
         let b = r("B=mean(mbd.roller.pos.z, 0.3, 0.4)");
-        assert_eq!((b.name.as_str(), b.function, b.signal.as_str(), b.window), ("B", Reduction::Mean, "mbd.roller.pos.z", Some((0.3, 0.4))));
+        assert_eq!(
+            (b.name.as_str(), b.function, b.signal.as_str(), b.window),
+            ("B", Reduction::Mean, "mbd.roller.pos.z", Some((0.3, 0.4)))
+        );
         let p = r("peak=max(dem.roller.force.z)");
         assert_eq!((p.function, p.window), (Reduction::Max, None));
         assert_eq!(r("final = last( x.y )").to_string(), "final=last(x.y)");

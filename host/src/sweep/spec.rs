@@ -94,10 +94,9 @@ impl RunSpec {
         self.parameters
             .iter()
             .map(|(k, v)| {
-                format!("{k}={v}").parse::<Override>().map_err(|e| SweepError::Spec {
-                    path: self.out.join(SPEC_JSON),
-                    message: e.to_string(),
-                })
+                format!("{k}={v}")
+                    .parse::<Override>()
+                    .map_err(|e| SweepError::Spec { path: self.out.join(SPEC_JSON), message: e.to_string() })
             })
             .collect()
     }
@@ -105,10 +104,8 @@ impl RunSpec {
     /// Reads a run spec.
     pub fn read(path: &Path) -> Result<Self, SweepError> {
         let text = std::fs::read_to_string(path).map_err(io(path))?;
-        let spec: Self = serde_json::from_str(&text).map_err(|e| SweepError::Spec {
-            path: path.to_owned(),
-            message: e.to_string(),
-        })?;
+        let spec: Self = serde_json::from_str(&text)
+            .map_err(|e| SweepError::Spec { path: path.to_owned(), message: e.to_string() })?;
         if spec.format != SPEC_FORMAT {
             return Err(SweepError::Spec {
                 path: path.to_owned(),
@@ -213,10 +210,7 @@ pub fn run_spec(path: &Path, options: &RunOptions) -> Result<Run, SweepError> {
     let sys = spec.system()?;
     std::fs::create_dir_all(&spec.out).map_err(io(&spec.out))?;
     clear_outputs(&spec.out)?;
-    let pack = PackOptions {
-        quiet: true,
-        ..PackOptions::default()
-    };
+    let pack = PackOptions { quiet: true, ..PackOptions::default() };
     let run = run_to_dir(&sys, &spec.out, &pack, options)?;
     if run.complete {
         let record = CompletionRecord {
@@ -261,10 +255,14 @@ mod tests {
         assert_eq!(back, spec);
         assert_eq!(back.parameters["g.k"].to_bits(), (0.1f64 + 0.2).to_bits());
         let o = back.overrides().unwrap();
-        assert_eq!((o[1].component.as_str(), o[1].parameter.as_str(), o[1].value), ("mbd", "roller_spring.stiffness", 16700.0));
+        assert_eq!(
+            (o[1].component.as_str(), o[1].parameter.as_str(), o[1].value),
+            ("mbd", "roller_spring.stiffness", 16700.0)
+        );
         // Every value comes back with the same bits (serde_json's float_roundtrip).
         let mut many = spec.clone();
-        many.parameters = (0..2000).map(|k| (format!("a.p{k}"), 0.5 + 0.5 * (k as f64).sqrt() / 3.0 - 1e-7 * k as f64)).collect();
+        many.parameters =
+            (0..2000).map(|k| (format!("a.p{k}"), 0.5 + 0.5 * (k as f64).sqrt() / 3.0 - 1e-7 * k as f64)).collect();
         write_atomically(&p, &many.to_json()).unwrap();
         let back = RunSpec::read(&p).unwrap();
         for (k, v) in &many.parameters {

@@ -40,28 +40,19 @@ impl FromStr for Override {
 
     fn from_str(s: &str) -> Result<Self, OverrideError> {
         let (name, value) = s.split_once('=').ok_or_else(|| OverrideError::NoEquals(s.to_owned()))?;
-        let (component, parameter) = name
-            .trim()
-            .split_once('.')
-            .ok_or_else(|| OverrideError::NoComponent(s.to_owned()))?;
+        let (component, parameter) =
+            name.trim().split_once('.').ok_or_else(|| OverrideError::NoComponent(s.to_owned()))?;
         if component.is_empty() || parameter.is_empty() {
             return Err(OverrideError::NoComponent(s.to_owned()));
         }
-        let v: f64 = value.trim().parse().map_err(|_| OverrideError::BadValue {
-            text: s.to_owned(),
-            value: value.to_owned(),
-        })?;
+        let v: f64 = value
+            .trim()
+            .parse()
+            .map_err(|_| OverrideError::BadValue { text: s.to_owned(), value: value.to_owned() })?;
         if !v.is_finite() {
-            return Err(OverrideError::BadValue {
-                text: s.to_owned(),
-                value: value.to_owned(),
-            });
+            return Err(OverrideError::BadValue { text: s.to_owned(), value: value.to_owned() });
         }
-        Ok(Self {
-            component: component.to_owned(),
-            parameter: parameter.to_owned(),
-            value: v,
-        })
+        Ok(Self { component: component.to_owned(), parameter: parameter.to_owned(), value: v })
     }
 }
 

@@ -17,10 +17,7 @@ use std::sync::{Mutex, MutexGuard, OnceLock};
 
 /// The workspace root.
 pub fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("host is inside the workspace")
-        .to_owned()
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("host is inside the workspace").to_owned()
 }
 
 /// The pinned Python requirements of the tests.
@@ -122,9 +119,7 @@ pub fn python_lock() -> MutexGuard<'static, ()> {
 /// path (`out/<class>.fmu`).
 pub fn build_pythonfmu(class: &str, out: &Path, flags: &[&str]) -> PathBuf {
     let env = pyenv();
-    let script = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/python")
-        .join(format!("{class}.py"));
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/python").join(format!("{class}.py"));
     std::fs::create_dir_all(out).unwrap();
     run(
         Command::new(&env.python)

@@ -124,17 +124,7 @@ impl Default for Oscillator {
     /// Two equal masses: a slow in-phase mode (ω = √10 ≈ 3.2 rad/s, undamped) and a fast
     /// out-of-phase mode (ω = √210 ≈ 14.5 rad/s, decaying as e^(−2t)), both excited by x1(0) = 1.
     fn default() -> Self {
-        Self {
-            m1: 1.0,
-            m2: 1.0,
-            k1: 10.0,
-            k2: 10.0,
-            c1: 0.0,
-            c2: 0.0,
-            kc: 100.0,
-            cc: 2.0,
-            z0: [1.0, 0.0, 0.0, 0.0],
-        }
+        Self { m1: 1.0, m2: 1.0, k1: 10.0, k2: 10.0, c1: 0.0, c2: 0.0, kc: 100.0, cc: 2.0, z0: [1.0, 0.0, 0.0, 0.0] }
     }
 }
 
@@ -144,10 +134,22 @@ impl Oscillator {
         let (m1, m2, k1, k2, kc, cc) = (self.m1, self.m2, self.k1, self.k2, self.kc, self.cc);
         let (c1, c2) = (self.c1, self.c2);
         Matrix4::new(
-            0.0, 1.0, 0.0, 0.0, //
-            -(k1 + kc) / m1, -(c1 + cc) / m1, kc / m1, cc / m1, //
-            0.0, 0.0, 0.0, 1.0, //
-            kc / m2, cc / m2, -(k2 + kc) / m2, -(c2 + cc) / m2,
+            0.0,
+            1.0,
+            0.0,
+            0.0, //
+            -(k1 + kc) / m1,
+            -(c1 + cc) / m1,
+            kc / m1,
+            cc / m1, //
+            0.0,
+            0.0,
+            0.0,
+            1.0, //
+            kc / m2,
+            cc / m2,
+            -(k2 + kc) / m2,
+            -(c2 + cc) / m2,
         )
     }
 
