@@ -30,24 +30,10 @@ pub struct SlaveOptions {
     pub visible: bool,
 }
 
-/// Where a slave is in the calling sequence, as the host sees it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Phase {
-    /// After fmi2Instantiate or fmi2Reset.
-    Instantiated,
-    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
-    InitializationMode,
-    /// Initialized; ready for fmi2DoStep.
-    StepComplete,
-    /// The last fmi2DoStep returned Discard.
-    StepFailed,
-    /// After fmi2Terminate.
-    Terminated,
-    /// A call returned fmi2Error.
-    Error,
-    /// A call returned fmi2Fatal: no further call is made, not even fmi2FreeInstance.
-    Fatal,
-}
+/// Where a slave is in the calling sequence, as the host sees it: the standard's instance
+/// states, the same enum the units use (fmu-core). After `Fatal` the host makes no further
+/// call, not even fmi2FreeInstance.
+pub use fmu_core::state::State as Phase;
 
 /// A saved FMU state (fmi2GetFMUstate). Free it with [`Slave::free_state`]; states still held
 /// when the slave is dropped are freed before its instance.
