@@ -110,6 +110,9 @@ enum Command {
         #[arg(long, short)]
         verbose: bool,
     },
+    /// Benchmarks: `bench dem` runs the standard packed-bed DEM case and prints one JSON line.
+    #[command(subcommand)]
+    Bench(BenchCommand),
     /// Fit a quadratic response surface to any CSV and print its ANOVA (Design-Expert form).
     Rsm {
         /// The CSV file (header row).
@@ -124,6 +127,32 @@ enum Command {
         /// Print JSON instead of the text report.
         #[arg(long)]
         json: bool,
+    },
+}
+
+/// The benchmarks of `seedsim bench`.
+#[derive(Subcommand)]
+enum BenchCommand {
+    /// The standard packed-bed DEM case (r = 5 mm spheres, Hertz–Mindlin, dt = 1e-5 s); last line: one JSON object.
+    Dem {
+        /// Particles in the bed.
+        #[arg(long, default_value_t = 20_000)]
+        particles: usize,
+        /// Timed steps (after a warm-up of max(100, S/10)).
+        #[arg(long, default_value_t = 1000)]
+        steps: usize,
+        /// Add a disc tool moved through the bed at 1 m/s.
+        #[arg(long)]
+        mesh: bool,
+        /// Run a peer code on the same case and bed right after, and give the ratio (liggghts: 2 MPI ranks).
+        #[arg(long, value_name = "liggghts")]
+        peer: Option<String>,
+        /// Folder for the cached settled beds and the peer's files.
+        #[arg(long, default_value = "target/bench-dem")]
+        cache: PathBuf,
+        /// Do not show cargo's progress.
+        #[arg(long)]
+        quiet: bool,
     },
 }
 
@@ -217,6 +246,11 @@ fn dispatch(command: Command) -> Result<ExitCode> {
         Command::Plot { run_dir, signals } => plot(&run_dir, &signals),
         Command::RunSpec { spec, quiet: _, verbose } => run_spec(&spec, verbose),
         Command::Validate { path } => validate(&path),
+        Command::Bench(BenchCommand::Dem { particles, steps, mesh, peer, cache, quiet }) => {
+            let b = host::bench::DemBench { particles, steps, mesh, peer, cache };
+            host::bench::run_dem(&b, &PackOptions { quiet, ..PackOptions::default() })?;
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Rsm { data, factors, response, json } => {
             print!("{}", host::doe::rsm_cli(&data, &factors, &response, json)?);
             Ok(ExitCode::SUCCESS)
