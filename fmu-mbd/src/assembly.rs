@@ -5,7 +5,9 @@
 //! (minimum kinetic-energy-norm change with B v = −Φ_t), and consistent initial accelerations
 //! and multipliers from the index-1 system [M Gᵀ; B 0] [v̇; λ] = [Q; −c] (G the force Jacobian,
 //! B except on lossy couplers), with c = d²Φ/dt² at v̇ = 0 taken by central differences of Φ
-//! along q ∘ exp(τ v), t + τ. (One-off dense solves: these run once per assembly.)
+//! along q ∘ exp(τ v), t + τ (for velocity-level rows g = G v + g_t: c = dg/dτ at fixed v).
+//! Velocity rows have Φ = 0, so the position projection keeps G δ = 0 along them. (One-off
+//! dense solves: these run once per assembly.)
 
 use nalgebra::{DMatrix, DVector};
 
@@ -149,9 +151,16 @@ pub(crate) fn initial_accelerations(
         r
     };
     let (hi, lo) = (path(eps), path(-eps));
+    // Velocity rows (g = G v + g_t): ġ = G v̇ + d/dτ g(q ∘ exp(τ v), v, t + τ).
     let g = DVector::from_iterator(
         active.len(),
-        active.iter().map(|&k| -(hi[k].phi - 2.0 * rows[k].phi + lo[k].phi) / (eps * eps)),
+        active.iter().map(|&k| {
+            if cons.info[k].velocity {
+                -(cons.rate(k, &hi[k], vel) - cons.rate(k, &lo[k], vel)) / (2.0 * eps)
+            } else {
+                -(hi[k].phi - 2.0 * rows[k].phi + lo[k].phi) / (eps * eps)
+            }
+        }),
     );
     let x = saddle_solve(&m, &g_force, Some(&b), &qv, &g, "initial acceleration system", t)?;
     for (a, &k) in active.iter().enumerate() {

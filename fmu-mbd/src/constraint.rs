@@ -2,7 +2,9 @@
 //! then one row per coupler; the driver targets s(t); the Jacobian B = ∂Φ/∂q in tangent
 //! coordinates (per body: 3 translations world, 3 rotations body axes); and the constraint
 //! forces Gᵀλ, where the force Jacobian G equals B except on the rows of couplers with an
-//! efficiency below one (see `coupler`), whose slots are scaled per power-flow direction.
+//! efficiency below one (see `coupler`), whose slots are scaled per power-flow direction. Rows of
+//! velocity-form couplers are velocity-level (g = d·v + dt = 0, Φ = 0): the integrator imposes
+//! them on the velocities, assembly and drift reports see Φ = 0.
 
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
@@ -35,6 +37,8 @@ pub(crate) struct RowInfo {
     /// The body of each slot of the row's Jacobian (see [`Row`]).
     pub bodies: [Option<usize>; 4],
     pub label: String,
+    /// A velocity-level row g = d·v + dt = 0 (velocity-form coupler; its Φ is 0).
+    pub velocity: bool,
 }
 
 /// Row layout of a model's constraints.
@@ -61,10 +65,20 @@ impl Constraints {
             offsets.push(info.len());
             let bodies = [body(j.i), body(j.j), None, None];
             for l in j.kind.row_labels() {
-                info.push(RowInfo { owner: Owner::Joint(k), bodies, label: format!("joint '{}': {l}", j.name) });
+                info.push(RowInfo {
+                    owner: Owner::Joint(k),
+                    bodies,
+                    label: format!("joint '{}': {l}", j.name),
+                    velocity: false,
+                });
             }
             if j.driver.is_some() {
-                info.push(RowInfo { owner: Owner::Joint(k), bodies, label: format!("joint '{}': driver", j.name) });
+                info.push(RowInfo {
+                    owner: Owner::Joint(k),
+                    bodies,
+                    label: format!("joint '{}': driver", j.name),
+                    velocity: false,
+                });
             }
         }
         let mut coupler_rows = Vec::new();
@@ -75,6 +89,7 @@ impl Constraints {
                 owner: Owner::Coupler(k),
                 bodies: [body(a.i), body(a.j), body(b.i), body(b.j)],
                 label: format!("coupler '{}'", c.name),
+                velocity: c.cv.is_some(),
             });
         }
         Self { info, offsets, coupler_rows }
@@ -116,7 +131,23 @@ impl Constraints {
             Frame::of(&m[b.i], poses),
             Frame::of(&m[b.j], poses),
         ];
-        c.eval(&model.joints, [&f[0], &f[1], &f[2], &f[3]], (angles[c.input], angles[c.output]))
+        match c.cv {
+            Some(cv) => c.eval_velocity([&f[0], &f[1], &f[2], &f[3]], &Frame::of(&m[cv], poses)),
+            None => c.eval(&model.joints, [&f[0], &f[1], &f[2], &f[3]], (angles[c.input], angles[c.output])),
+        }
+    }
+
+    /// The rate d·v + dt of row `k` at velocities `vel` (the residual of a velocity row).
+    pub fn rate(&self, k: usize, row: &Row, vel: &[f64]) -> f64 {
+        let mut g = row.dt;
+        for s in 0..4 {
+            if let Some(b) = self.info[k].bodies[s] {
+                for c in 0..6 {
+                    g += row.d[s][c] * vel[6 * b + c];
+                }
+            }
+        }
+        g
     }
 
     /// Evaluates every row at `poses` and time `t` into `rows` (resized).

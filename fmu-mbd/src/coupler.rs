@@ -21,10 +21,32 @@
 //! unchanged); only the force Jacobian Gᵀ differs from Bᵀ. The flow direction is decided from λ
 //! and the velocities at the end of each step and held over the next (a lagged switch keeps the
 //! Newton iteration smooth); it starts forward.
+//!
+//! Velocity form (Adams GEAR): instead of the displacement law, the velocities of the
+//! common-velocity (CV) point P (origin of the `cv` marker, fixed on the carrier, the body that
+//! holds marker i of both joints) taken as a point of each gear are equal along the CV marker's
+//! z axis u:
+//!
+//! ```text
+//!   g = (v_P|j_out − v_P|i_out)·u − (v_P|j_in − v_P|i_in)·u = a_out ċ_out − a_in ċ_in = 0
+//! ```
+//!
+//! with v_P|b = v_b + ω_b × (P − r_b) the velocity of P moving with body b, and the levers
+//! a = (z_i × (P − p_i))·u for a revolute (axis z_i through p_i), a = z_i·u for a prismatic.
+//! The ratio ċ_out/ċ_in = a_in/a_out follows from where the CV marker is (at the pitch point of
+//! gears of pitch radii r_in, r_out with u along the common tangent it is ∓r_in/r_out), as in
+//! Adams. The row is linear in the velocities, its Jacobian ∂g/∂v is the row's `d` (with Φ = 0:
+//! it has no position form), and the integrator imposes it on v_{n+1} (see `integrator`), so
+//! the velocity ratio holds to the Newton tolerance at every step; the angles follow it to
+//! the integration error without a position constraint to hold them (no drift builds up:
+//! the algorithmic accelerations' constraint residual decays geometrically). Generalized
+//! forces: +λ a_in on the input coordinate, −λ a_out on the output one; efficiency as above.
+
+use nalgebra::Vector3;
 
 use crate::body::Frame;
 use crate::curve::Curve;
-use crate::joint::{Joint, Row};
+use crate::joint::{Joint, JointType, Row};
 
 /// The kind of a coupler.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -129,6 +151,36 @@ pub struct Coupler {
     pub offset_out: f64,
     /// Efficiency η ∈ (0, 1].
     pub efficiency: f64,
+    /// Velocity form (Adams GEAR): index of the common-velocity marker in
+    /// [`crate::Model::markers`] (on the carrier); `None` for the displacement form. In the
+    /// velocity form `law` holds the ratio at the assembled pose (for reports only) and the
+    /// offsets are unused.
+    pub cv: Option<usize>,
+}
+
+/// Adds sign · (velocity of the point P moving with the body of each frame)·u to the row's
+/// slot given with it: per body [u; Rᵀ((P − r_b) × u)] (ω in body axes).
+fn add_point_velocity(out: &mut Row, slots: [(usize, &Frame, f64); 2], p: &Vector3<f64>, u: &Vector3<f64>) {
+    for (s, f, sign) in slots {
+        if f.body.is_some() {
+            let com = f.p - f.rot * f.s;
+            let w = f.rot.transpose() * (p - com).cross(u);
+            for k in 0..3 {
+                out.d[s][k] += sign * u[k];
+                out.d[s][3 + k] += sign * w[k];
+            }
+        }
+    }
+}
+
+/// Lever a of a joint coordinate at the CV point P along u: the rate of (v_P|j − v_P|i)·u per
+/// unit joint rate [m/rad for a revolute, 1 for a prismatic].
+fn lever(joint: &Joint, fi: &Frame, p: &Vector3<f64>, u: &Vector3<f64>) -> f64 {
+    let z = fi.axes_w.column(2).into_owned();
+    match joint.kind {
+        JointType::Prismatic => z.dot(u),
+        _ => z.cross(&(p - fi.p)).dot(u),
+    }
 }
 
 impl Coupler {
@@ -146,6 +198,24 @@ impl Coupler {
             r.d[3][k] = cout.d[1][k];
         }
         r
+    }
+
+    /// The row g = ∂g/∂v · v of the velocity form (Φ = 0, `d` = ∂g/∂v) at the joints' frames
+    /// (input i, j; output i, j) and the CV marker's frame.
+    pub(crate) fn eval_velocity(&self, f: [&Frame; 4], cv: &Frame) -> Row {
+        let p = cv.p;
+        let u = cv.axes_w.column(2).into_owned();
+        let mut r = Row::default();
+        add_point_velocity(&mut r, [(0, f[0], 1.0), (1, f[1], -1.0)], &p, &u);
+        add_point_velocity(&mut r, [(2, f[2], -1.0), (3, f[3], 1.0)], &p, &u);
+        r
+    }
+
+    /// The levers (a_in, a_out) of the velocity form at the input's and output's marker-i
+    /// frames and the CV frame; ċ_out/ċ_in = a_in/a_out.
+    pub(crate) fn levers(&self, joints: &[Joint], fi_in: &Frame, fi_out: &Frame, cv: &Frame) -> (f64, f64) {
+        let u = cv.axes_w.column(2).into_owned();
+        (lever(&joints[self.input], fi_in, &cv.p, &u), lever(&joints[self.output], fi_out, &cv.p, &u))
     }
 
     /// The ratio f' at input coordinate `c_in`.

@@ -40,6 +40,9 @@
 //! high frequencies only (ρ∞ < 1 also damps the spurious oscillation of the index-3
 //! multipliers; ρ∞ = 1 can let them grow and is not recommended).
 //!
+//! Velocity-level rows (velocity-form couplers, g = G v + g_t = 0) are imposed on v_{n+1}:
+//! their residual is scaled by 1/γ' instead of 1/β' and their matrix row is G (without T).
+//!
 //! Before each communication step, `reconcile` shifts v̇_n, a_n and λ_n to the inputs just
 //! set, so a load held constant over the step gives its full impulse.
 
@@ -539,7 +542,9 @@ fn add_constraint_blocks(ctx: &Ctx, flow: &[bool], rows: &[Row], ts: Option<&[Ma
                     values[ou + k * ng + a] += d[k] * sc[s];
                 }
                 let mut bt = *d;
-                if let Some(ts) = ts {
+                // Velocity rows: ∂(g/hg)/∂v̇ = ∂g/∂v (their small position dependence, of
+                // relative size h β/γ, is left to the Newton iteration).
+                if let (Some(ts), false) = (ts, ctx.cons.info[r].velocity) {
                     let t = &ts[b];
                     for k in 0..3 {
                         bt[3 + k] = d[3] * t[(0, k)] + d[4] * t[(1, k)] + d[5] * t[(2, k)];
@@ -696,8 +701,15 @@ pub(crate) fn step(
         }
         let mut phimax: f64 = 0.0;
         for (a, &k) in ctx.active.iter().enumerate() {
-            sc.r[nv + a] = -sc.rows[k].phi / hb;
-            phimax = phimax.max(sc.rows[k].phi.abs());
+            if ctx.cons.info[k].velocity {
+                // Velocity row: g(q, v) = 0 at t_{n+1}, ∂g/∂v̇ = hg ∂g/∂v.
+                let g = ctx.cons.rate(k, &sc.rows[k], &vel);
+                sc.r[nv + a] = -g / hg;
+                phimax = phimax.max((g * h).abs());
+            } else {
+                sc.r[nv + a] = -sc.rows[k].phi / hb;
+                phimax = phimax.max(sc.rows[k].phi.abs());
+            }
         }
         let rmax = sc.r[..nv].iter().fold(0.0f64, |m, x| m.max(x.abs()));
         residual = rmax.max(phimax);

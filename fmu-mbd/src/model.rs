@@ -84,6 +84,10 @@
 //! #   angle is a periodic cubic spline law of the input (see `coupler`)
 //! efficiency = 1.0                   # (0, 1], applied on the driven side
 //! # offsets: the joint coordinates at the given initial poses (override: offset_in, offset_out)
+//! # velocity form (Adams GEAR), gear and rack_pinion only: form = "velocity" and
+//! #   cv = "ground.pitch": the common-velocity marker on the carrier (the body of marker i of
+//! #   both joints) at the pitch point, z along the common velocity; the ratio follows from its
+//! #   position (no ratio, pitch_diameters, mesh, pitch_radius, offsets); see `coupler`
 //! [[force]]
 //! name = "push"
 //! at = "arm"                         # marker where the force acts (on a moving body)
@@ -321,6 +325,8 @@ struct RawCoupler {
     efficiency: Option<f64>,
     offset_in: Option<f64>,
     offset_out: Option<f64>,
+    form: Option<String>,
+    cv: Option<String>,
 }
 
 #[derive(Deserialize)]
@@ -588,12 +594,16 @@ fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
     })
 }
 
+#[allow(clippy::too_many_arguments)]
 fn parse_coupler(
     entry: &str,
     rc: RawCoupler,
     joints: &[Joint],
     find_joint: &dyn Fn(&str, &str, &str) -> Result<usize, MbdError>,
     coordinate_at_start: &dyn Fn(usize) -> f64,
+    cv_marker: &dyn Fn(&str) -> Result<(usize, Frame), MbdError>,
+    frame_at_start: &dyn Fn(usize) -> Frame,
+    markers: &[Marker],
 ) -> Result<Coupler, MbdError> {
     let kind = CouplerType::parse(&rc.kind).ok_or_else(|| {
         let names: Vec<_> = CouplerType::ALL.iter().map(|(_, n)| *n).collect();
@@ -640,6 +650,17 @@ fn parse_coupler(
             need("input", &rc.input, ki, JointType::Revolute)?;
             need("output", &rc.output, ko, JointType::Revolute)?;
         }
+    }
+    let velocity_form = match rc.form.as_deref().unwrap_or("position") {
+        "position" => false,
+        "velocity" => true,
+        o => return Err(MbdError::entry(entry, "form", format!("'{o}': expected position or velocity"))),
+    };
+    if velocity_form {
+        return velocity_coupler(entry, rc, kind, joints, input, output, cv_marker, frame_at_start, markers);
+    }
+    if rc.cv.is_some() {
+        return Err(MbdError::entry(entry, "cv", "applies to the velocity form (form = \"velocity\") only"));
     }
     let pos = |field: &str, v: f64| -> Result<f64, MbdError> {
         if v.is_finite() && v > 0.0 {
@@ -730,7 +751,95 @@ fn parse_coupler(
         Some(v) => finite(entry, "offset_out", v)?,
         None => coordinate_at_start(output) - law.eval(phase).0,
     };
-    Ok(Coupler { name: rc.name, kind, input, output, law, offset_in, offset_out, efficiency })
+    Ok(Coupler { name: rc.name, kind, input, output, law, offset_in, offset_out, efficiency, cv: None })
+}
+
+/// A velocity-form coupler (Adams GEAR): the ratio comes from the CV marker's position.
+#[allow(clippy::too_many_arguments)]
+fn velocity_coupler(
+    entry: &str,
+    rc: RawCoupler,
+    kind: CouplerType,
+    joints: &[Joint],
+    input: usize,
+    output: usize,
+    cv_marker: &dyn Fn(&str) -> Result<(usize, Frame), MbdError>,
+    frame_at_start: &dyn Fn(usize) -> Frame,
+    markers: &[Marker],
+) -> Result<Coupler, MbdError> {
+    if !matches!(kind, CouplerType::Gear | CouplerType::RackPinion) {
+        return Err(MbdError::entry(
+            entry,
+            "form",
+            format!("the velocity form applies to gear and rack_pinion couplers, not {}", kind.as_str()),
+        ));
+    }
+    for (field, given) in [
+        ("ratio", rc.ratio.is_some()),
+        ("pitch_diameters", rc.pitch_diameters.is_some()),
+        ("mesh", rc.mesh.is_some()),
+        ("pitch_radius", rc.pitch_radius.is_some()),
+        ("offset_in", rc.offset_in.is_some()),
+        ("offset_out", rc.offset_out.is_some()),
+    ] {
+        if given {
+            return Err(MbdError::entry(
+                entry,
+                field,
+                "the velocity form takes its ratio from the position of the cv marker; leave this out",
+            ));
+        }
+    }
+    let name = rc.cv.as_deref().ok_or_else(|| {
+        MbdError::entry(
+            entry,
+            "cv",
+            "missing: the common-velocity marker (on the carrier, z along the common velocity)",
+        )
+    })?;
+    let (cv, fcv) = cv_marker(name)?;
+    let (ji, jo) = (&joints[input], &joints[output]);
+    let carrier = markers[cv].body;
+    if markers[ji.i].body != carrier || markers[jo.i].body != carrier {
+        return Err(MbdError::entry(
+            entry,
+            "cv",
+            format!(
+                "'{name}' must be on the carrier: the body of marker i of both joints ('{}', '{}')",
+                markers[ji.i].name, markers[jo.i].name
+            ),
+        ));
+    }
+    let efficiency = rc.efficiency.unwrap_or(1.0);
+    if !(efficiency > 0.0 && efficiency <= 1.0) {
+        return Err(MbdError::entry(entry, "efficiency", format!("{efficiency} must lie in (0, 1]")));
+    }
+    let mut c = Coupler {
+        name: rc.name,
+        kind,
+        input,
+        output,
+        law: CouplerLaw::Linear(1.0),
+        offset_in: 0.0,
+        offset_out: 0.0,
+        efficiency,
+        cv: Some(cv),
+    };
+    let (a_in, a_out) = c.levers(joints, &frame_at_start(ji.i), &frame_at_start(jo.i), &fcv);
+    let scale = (fcv.p - frame_at_start(ji.i).p).norm().max((fcv.p - frame_at_start(jo.i).p).norm()).max(1e-3);
+    for (field, a, joint) in [("input", a_in, &rc.input), ("output", a_out, &rc.output)] {
+        if !(a.abs() > 1e-9 * scale) {
+            return Err(MbdError::entry(
+                entry,
+                "cv",
+                format!(
+                    "'{name}': its z axis sees no velocity from the {field} joint '{joint}' (the marker must be off the axis, z along the common tangent)"
+                ),
+            ));
+        }
+    }
+    c.law = CouplerLaw::Linear(a_in / a_out);
+    Ok(c)
 }
 
 impl Model {
@@ -1105,7 +1214,21 @@ impl Model {
             let entry = label("coupler", t, k);
             let rc: RawCoupler = parse_entry(&entry, t)?;
             claim(&entry, &rc.name)?;
-            couplers.push(parse_coupler(&entry, rc, &joints, &find_joint, &coordinate_at_start)?);
+            let cv_marker = |name: &str| -> Result<(usize, Frame), MbdError> {
+                let k = find_marker(&entry, "cv", name)?;
+                Ok((k, Frame::of(&markers[k], &poses)))
+            };
+            let frame_at_start = |k: usize| Frame::of(&markers[k], &poses);
+            couplers.push(parse_coupler(
+                &entry,
+                rc,
+                &joints,
+                &find_joint,
+                &coordinate_at_start,
+                &cv_marker,
+                &frame_at_start,
+                &markers,
+            )?);
         }
 
         let mut coupled = Vec::new();

@@ -432,13 +432,27 @@ impl System {
         let c = &self.model.couplers[i];
         let l = self.state.lambda[self.cons.coupler_rows[i]];
         let sc = c.scales(self.state.flow[i]);
+        if let Some((a_in, a_out)) = self.coupler_levers(i) {
+            return (l * a_in * sc[0], -l * a_out * sc[2]);
+        }
         let j = &self.model.joints[c.input];
         let cin = j.coordinate_row(&self.frame(j.i), &self.frame(j.j), self.state.angles[c.input]).phi;
         (l * c.ratio_at(cin) * sc[0], -l * sc[2])
     }
 
-    /// The current ratio f' = d c_out / d c_in of coupler `i`.
+    /// The levers (a_in, a_out) of a velocity-form coupler at the current pose (see `coupler`).
+    fn coupler_levers(&self, i: usize) -> Option<(f64, f64)> {
+        let c = &self.model.couplers[i];
+        let cv = c.cv?;
+        let (a, b) = (&self.model.joints[c.input], &self.model.joints[c.output]);
+        Some(c.levers(&self.model.joints, &self.frame(a.i), &self.frame(b.i), &self.frame(cv)))
+    }
+
+    /// The current ratio f' = d c_out / d c_in of coupler `i` (velocity form: a_in/a_out).
     pub fn coupler_ratio(&self, i: usize) -> f64 {
+        if let Some((a_in, a_out)) = self.coupler_levers(i) {
+            return a_in / a_out;
+        }
         let c = &self.model.couplers[i];
         let j = &self.model.joints[c.input];
         c.ratio_at(j.coordinate_row(&self.frame(j.i), &self.frame(j.j), self.state.angles[c.input]).phi)

@@ -9,6 +9,7 @@ mod drivers;
 mod energy;
 mod fmu_unit;
 mod force_elements;
+mod gear_velocity;
 mod joints;
 mod model_errors;
 mod press_roller;
