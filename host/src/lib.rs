@@ -12,8 +12,10 @@ pub mod fmu;
 pub mod info;
 pub mod master;
 pub mod pack;
+pub mod progress;
 pub mod results;
 pub mod runner;
+pub mod ssp;
 pub mod suggest;
 pub mod system;
 

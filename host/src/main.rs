@@ -1,8 +1,8 @@
 //! `seedsim`, the command line of the co-simulation host:
 //!
 //! ```text
-//! seedsim pack <EXAMPLE_DIR | system.toml> --out DIR
-//! seedsim run <EXAMPLE_DIR | system.toml> --out DIR [--set comp.param=value]... [--algorithm jacobi|gauss-seidel|iterative] [--extrapolation constant|linear] [--step H] [--stop T] [--isolate] [--quiet]
+//! seedsim pack <EXAMPLE_DIR | system.toml | .ssd | .ssp> --out DIR [--ssp]
+//! seedsim run <EXAMPLE_DIR | system.toml | .ssd | .ssp> --out DIR [--set comp.param=value]... [--algorithm jacobi|gauss-seidel|iterative] [--extrapolation constant|linear] [--step H] [--stop T] [--isolate] [--quiet]
 //! seedsim info <FMU>
 //! seedsim validate <FMU | EXAMPLE_DIR | system.toml>
 //! seedsim sweep <EXAMPLE_DIR | system.toml> --design ccd|bbd|full|single|lhs --factor comp.param=low:high... [--response NAME=FUNC(SIGNAL[, T0, T1])]... --out DIR [--jobs J] [--quiet] [--plan-only]
@@ -10,7 +10,9 @@
 //! seedsim run-spec <SPEC.json> [--quiet]      (hidden: one run of a sweep, as a scheduler runs it)
 //! ```
 //!
-//! An EXAMPLE_DIR argument means `<dir>/system.toml`. Other tools depend on these forms.
+//! An EXAMPLE_DIR argument means `<dir>/system.toml` (or `<dir>/SystemStructure.ssd`). A system
+//! can be given as an SSP System Structure Description (`.ssd`) or archive (`.ssp`) wherever a
+//! system file is asked for. Other tools depend on these forms.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -45,6 +47,9 @@ enum Command {
         /// Do not show cargo's progress.
         #[arg(long)]
         quiet: bool,
+        /// Also write the SSP form: DIR/system.ssp (SystemStructure.ssd + resources/*.fmu) and DIR/SystemStructure.ssd beside the FMUs.
+        #[arg(long)]
+        ssp: bool,
     },
     /// Run a system (packing its units into DIR/fmus first); writes DIR/signals.csv and DIR/run.json.
     Run {
@@ -68,7 +73,7 @@ enum Command {
         /// Stop time \[s\] (overrides the system file).
         #[arg(long, value_name = "T")]
         stop: Option<f64>,
-        /// Only the summary line: no build progress.
+        /// Only the summary line: no build progress, no progress bar (the bar is also hidden when stderr is not a terminal).
         #[arg(long)]
         quiet: bool,
         /// Print every message the FMUs log (asks them for debug messages too).
@@ -205,7 +210,7 @@ fn message(e: &anyhow::Error) -> String {
 
 fn dispatch(command: Command) -> Result<ExitCode> {
     match command {
-        Command::Pack { system, out, quiet } => pack(&system, &out, quiet),
+        Command::Pack { system, out, quiet, ssp } => pack(&system, &out, quiet, ssp),
         Command::Run { system, out, set, algorithm, extrapolation, step, stop, quiet, verbose, isolate } => {
             if isolate {
                 return isolated(&out);
@@ -224,13 +229,21 @@ fn dispatch(command: Command) -> Result<ExitCode> {
     }
 }
 
-fn pack(system: &Path, out: &Path, quiet: bool) -> Result<ExitCode> {
+fn pack(system: &Path, out: &Path, quiet: bool, ssp: bool) -> Result<ExitCode> {
     let sys = System::load(system)?;
     let packed = host::pack::pack(&sys, out, &PackOptions { quiet, ..PackOptions::default() })?;
     for f in &packed.fmus {
         println!("{}", f.display());
     }
     println!("{}", packed.system.path.display());
+    if ssp {
+        let ssd = out.join(host::ssp::SSD_FILE);
+        std::fs::write(&ssd, host::ssp::to_ssd(&packed.system)).with_context(|| ssd.display().to_string())?;
+        println!("{}", ssd.display());
+        let archive = out.join(host::ssp::SSP_FILE);
+        host::ssp::write_ssp(&packed.system, &archive)?;
+        println!("{}", archive.display());
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -265,7 +278,7 @@ fn run(
         &sys,
         out,
         &PackOptions { quiet, ..PackOptions::default() },
-        &RunOptions { verbose, logging_on: verbose },
+        &RunOptions { verbose, logging_on: verbose, progress: !quiet && !verbose },
     )?;
     println!("{}", run.summary());
     Ok(if run.complete { ExitCode::SUCCESS } else { ExitCode::FAILURE })
@@ -350,7 +363,7 @@ fn plot(run_dir: &Path, signals: &[String]) -> Result<ExitCode> {
 }
 
 fn run_spec(spec: &Path, verbose: bool) -> Result<ExitCode> {
-    let run = host::sweep::run_spec(spec, &RunOptions { verbose, logging_on: verbose })?;
+    let run = host::sweep::run_spec(spec, &RunOptions { verbose, logging_on: verbose, progress: false })?;
     println!("{}", run.summary());
     Ok(if run.complete { ExitCode::SUCCESS } else { ExitCode::FAILURE })
 }

@@ -56,6 +56,9 @@ pub struct ComponentRecord {
     pub do_steps: usize,
     /// Wall time spent in fmi2DoStep \[s\].
     pub do_step_wall_s: f64,
+    /// Simulated time stepped over by fmi2DoStep \[s\], rejected and repeated steps included.
+    #[serde(default)]
+    pub do_step_time_s: f64,
     /// Calls that returned fmi2Warning, with what was logged.
     pub warnings: Vec<String>,
 }

@@ -19,6 +19,7 @@
 //! # max_step = 1e-2            # [s] (default 1000·step, at most stop − start)
 //! # safety = 0.9               # controller safety factor (default 0.9)
 //! # rollback = true            # reject and retry through FMU state (default true)
+//! # estimate_from = ["mbd"]     # outputs the error estimate judges (default: every connected one)
 //! # [experiment.iterative]     # settings of algorithm = "iterative"
 //! # tolerance = 1e-6           # convergence tolerance, relative (default 1e-6)
 //! # absolute_tolerance = 1e-6  # absolute (default: tolerance)
@@ -164,6 +165,10 @@ pub struct AdaptiveConfig {
     /// adapts the next step.
     #[serde(default = "yes")]
     pub rollback: bool,
+    /// The outputs the error estimate judges: `component` (all its connected outputs) or
+    /// `component.variable`; empty: every connected output.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub estimate_from: Vec<String>,
 }
 
 /// `[experiment.iterative]`: the settings of `algorithm = "iterative"`.
@@ -360,9 +365,15 @@ pub struct Link {
 }
 
 impl System {
-    /// Reads and checks a system file; a folder means its `system.toml`.
+    /// Reads and checks a system file — TOML, or an SSP `.ssd` / `.ssp` ([`crate::ssp`]); a
+    /// folder means its `system.toml` (or `SystemStructure.ssd`).
     pub fn load(path: impl AsRef<Path>) -> Result<Self, SystemError> {
         let path = resolve_path(path.as_ref());
+        if crate::ssp::is_ssp_path(&path) {
+            let sys = crate::ssp::load(&path)?;
+            sys.validate()?;
+            return Ok(sys);
+        }
         let text = std::fs::read_to_string(&path).map_err(|source| SystemError::Io { path: path.clone(), source })?;
         Self::from_toml(&text, &path)
     }
@@ -643,6 +654,12 @@ impl System {
             if a.safety.is_nan() || a.safety <= 0.0 || a.safety > 1.0 {
                 add(entry, format!("safety = {} must be in (0, 1]", a.safety));
             }
+            for x in &a.estimate_from {
+                let component = x.split_once('.').map_or(x.as_str(), |(c, _)| c);
+                if !known(component) {
+                    add(&format!("{entry} estimate_from \"{x}\""), unknown(component));
+                }
+            }
             let min = a.min_step.unwrap_or(e.step / 1000.0);
             let max = a.max_step.unwrap_or(f64::INFINITY);
             if min.is_nan() || min <= 0.0 {
@@ -803,10 +820,17 @@ impl System {
     }
 }
 
-/// The system file a command-line argument means: a folder means its `system.toml`.
+/// The system file a command-line argument means: a folder means its `system.toml`, or its
+/// `SystemStructure.ssd` when it has no `system.toml` (an unpacked `.ssp`).
 pub fn resolve_path(p: &Path) -> PathBuf {
     if p.is_dir() {
-        p.join(SYSTEM_FILE)
+        let toml = p.join(SYSTEM_FILE);
+        let ssd = p.join(crate::ssp::SSD_FILE);
+        if !toml.exists() && ssd.exists() {
+            ssd
+        } else {
+            toml
+        }
     } else {
         p.to_owned()
     }

@@ -24,6 +24,12 @@
 //! state err settles at `safety`. err is floored at 1e-10 so a step with no interface change
 //! grows by the full factor 5.
 //!
+//! `estimate_from` restricts step 3 to the outputs it names: on a DEM–MBD interface the
+//! DEM's step-averaged contact force jumps from step to step with the particle contacts
+//! whatever the step, so an estimate on it rejects steps that no smaller step would make
+//! smoother; the MBD's pose and velocity, which integrate that force, carry the coupling error
+//! without the noise.
+//!
 //! An fmi2Discard from a member's DoStep (the FMU could not complete the step) is answered the
 //! same way: roll back and halve the step.
 
@@ -85,6 +91,11 @@ impl AdaptiveSettings {
     }
 }
 
+/// Which connected outputs the error estimate judges: every one (empty), or those named
+/// (`[experiment.adaptive] estimate_from`: `component` for all of its connected outputs,
+/// `component.variable` for one).
+pub type EstimateFrom = Vec<String>;
+
 /// An algorithm with adaptive communication steps.
 pub struct Adaptive {
     inner: Box<dyn Algorithm>,
@@ -92,6 +103,9 @@ pub struct Adaptive {
     pub settings: AdaptiveSettings,
     /// The extrapolation the error estimate predicts with (that of the inner algorithm).
     pub extrapolation: Extrapolation,
+    /// The outputs the error estimate judges (empty: every connected output).
+    pub estimate_from: EstimateFrom,
+    outputs: Option<Vec<(usize, usize)>>,
     err_prev: Option<f64>,
 }
 
@@ -102,7 +116,14 @@ fn is_discard(e: &MasterError) -> bool {
 impl Adaptive {
     /// `inner` with step-size control.
     pub fn new(inner: Box<dyn Algorithm>, settings: AdaptiveSettings, extrapolation: Extrapolation) -> Self {
-        Self { inner, settings, extrapolation, err_prev: None }
+        Self { inner, settings, extrapolation, estimate_from: Vec::new(), outputs: None, err_prev: None }
+    }
+
+    /// The same, judging only the outputs `entries` name (see [`EstimateFrom`]).
+    #[must_use]
+    pub fn estimating_from(mut self, entries: EstimateFrom) -> Self {
+        self.estimate_from = entries;
+        self
     }
 
     fn shrink(&self, h: f64, err: f64, q: u32) -> f64 {
@@ -154,6 +175,11 @@ impl Algorithm for Adaptive {
 
     fn init(&mut self, world: &mut World) -> Result<(), MasterError> {
         self.settings.check().map_err(MasterError::Plan)?;
+        self.outputs = if self.estimate_from.is_empty() {
+            None
+        } else {
+            Some(world.estimate_outputs(&self.estimate_from).map_err(MasterError::Plan)?)
+        };
         self.inner.init(world)
     }
 
@@ -199,8 +225,12 @@ impl Algorithm for Adaptive {
                 Ok(s) => s,
             };
             iterations += s.iterations;
-            let (err, q) =
-                world.interface_error(self.extrapolation, self.settings.tolerance, self.settings.absolute_tolerance);
+            let (err, q) = world.interface_error(
+                self.extrapolation,
+                self.settings.tolerance,
+                self.settings.absolute_tolerance,
+                self.outputs.as_deref(),
+            );
             let progress = err < AdaptiveSettings::NO_PROGRESS * last_err;
             last_err = err;
             if (err > 1.0 && progress) || !s.converged {

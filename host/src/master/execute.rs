@@ -17,6 +17,7 @@ use crate::results::Run;
 use crate::system::System;
 
 use super::algorithm::{Algorithm, Needs};
+use super::observer::StepEvent;
 use super::stats::CouplingStats;
 use super::world::World;
 use super::MasterError;
@@ -218,6 +219,9 @@ pub fn execute(
     };
     stats.energies(world);
     run.coupling = Some(stats);
+    if let Some(o) = world.observer.as_mut() {
+        o.finished();
+    }
     if let Err(e) = result {
         let _ = algorithm.finish(world);
         return Err(e);
@@ -252,6 +256,7 @@ fn fixed_steps(
         world.commit(plan.time(k + 1));
         stats.record(&s);
         run.steps = k + 1;
+        observe(world, plan, k + 1, plan.time(k + 1), h);
         if (k + 1) % plan.record_every == 0 || k + 1 == plan.steps {
             record(world, run, plan.time(k + 1));
         }
@@ -289,6 +294,7 @@ fn variable_steps(
         world.commit(t);
         stats.record(&s);
         run.steps += 1;
+        observe(world, plan, run.steps, t, s.h);
         let clipped = h_try < h && s.rejected == 0 && !s.forced;
         if let Some(next) = s.next {
             h = if clipped { h.max(next) } else { next };
@@ -304,6 +310,13 @@ fn variable_steps(
         }
     }
     Ok(())
+}
+
+/// Tells the world's observer, if it has one, about an accepted step.
+fn observe(world: &mut World, plan: &Plan, steps: usize, time: f64, h: f64) {
+    if let Some(o) = world.observer.as_mut() {
+        o.stepped(&StepEvent { time, start: plan.start, stop: plan.stop, steps, h });
+    }
 }
 
 /// Records a row at `t` \[s\] (and journals it).

@@ -26,6 +26,7 @@ mod gauss_seidel;
 pub mod isolate;
 mod iterative;
 mod jacobi;
+mod observer;
 mod stats;
 mod world;
 
@@ -33,13 +34,14 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
 
-pub use adaptive::{Adaptive, AdaptiveSettings};
+pub use adaptive::{Adaptive, AdaptiveSettings, EstimateFrom};
 pub use algorithm::{Algorithm, Needs, Step};
 pub use execute::{execute, require, Plan};
 pub use extrapolation::{Extrapolation, InputValue, SourceView};
 pub use gauss_seidel::GaussSeidel;
 pub use iterative::{Iterative, Sweep};
 pub use jacobi::Jacobi;
+pub use observer::{StepEvent, StepObserver};
 pub use stats::{CouplingStats, EnergyResidual};
 pub use world::{Member, Wire, World};
 
@@ -113,6 +115,8 @@ pub struct RunOptions {
     pub verbose: bool,
     /// Ask the FMUs for their debug messages too (`loggingOn`).
     pub logging_on: bool,
+    /// Draw a progress bar on stderr (simulated time, ETA) when stderr is a terminal.
+    pub progress: bool,
 }
 
 /// The algorithm a system asks for: `[experiment] algorithm` with its `extrapolation` and
@@ -147,7 +151,7 @@ pub fn algorithm_for(system: &System) -> Box<dyn Algorithm> {
                 safety: a.safety,
                 rollback: a.rollback,
             };
-            Box::new(Adaptive::new(base, settings, e.extrapolation))
+            Box::new(Adaptive::new(base, settings, e.extrapolation).estimating_from(a.estimate_from.clone()))
         }
     }
 }
@@ -223,6 +227,7 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
                 parameters: c.parameters.clone(),
                 do_steps: 0,
                 do_step_wall_s: 0.0,
+                do_step_time_s: 0.0,
                 warnings: Vec::new(),
             })
             .collect(),
@@ -247,6 +252,10 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
     let (wires, recorded) = wiring(system, &fmus);
     let mut world = World::new(members, &wires, &recorded);
     world.journal = isolate::Journal::from_env();
+    if options.progress {
+        world.observer = crate::progress::RunProgress::on_terminal(&system.name, plan.start, plan.stop)
+            .map(|p| Box::new(p) as Box<dyn StepObserver>);
+    }
     let linear = system.experiment.extrapolation == Extrapolation::Linear
         || system.experiment.algorithm == AlgorithmKind::Iterative;
     if let Some(stats) = run.coupling.as_mut().filter(|_| linear) {
@@ -278,6 +287,7 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
     for (rec, m) in run.components.iter_mut().zip(&world.members) {
         rec.do_steps = m.do_steps;
         rec.do_step_wall_s = m.do_step_wall.as_secs_f64();
+        rec.do_step_time_s = m.do_step_time;
         rec.warnings = m.slave.warnings().to_vec();
     }
     match result {

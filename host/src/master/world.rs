@@ -21,6 +21,7 @@ use crate::fmu::{FmuState, Slave};
 use super::energy::Bond;
 use super::extrapolation::{Extrapolation, InputValue, SourceView};
 use super::isolate::Journal;
+use super::observer::StepObserver;
 use super::MasterError;
 
 /// One input fed by a connection: the target value reference, where its value comes from, and
@@ -65,6 +66,9 @@ pub struct Member {
     pub do_steps: usize,
     /// Wall time spent in fmi2DoStep.
     pub do_step_wall: Duration,
+    /// Simulated time stepped over by fmi2DoStep \[s\], rejected and repeated steps included
+    /// (the work a fixed-substep FMU did, in its own steps: this over its substep).
+    pub do_step_time: f64,
 }
 
 impl Member {
@@ -88,6 +92,7 @@ impl Member {
             interpolates,
             do_steps: 0,
             do_step_wall: Duration::ZERO,
+            do_step_time: 0.0,
         }
     }
 
@@ -139,6 +144,8 @@ pub struct World {
     pub(crate) bonds: Vec<Bond>,
     /// The journal of a run in a child process (`seedsim run --isolate`).
     pub journal: Option<Journal>,
+    /// Told about every accepted step by the executor (a progress bar).
+    pub observer: Option<Box<dyn StepObserver>>,
 }
 
 /// A connection between two members, by value reference.
@@ -169,6 +176,7 @@ impl World {
             signal_names: recorded.iter().map(|r| r.2.clone()).collect(),
             bonds: Vec::new(),
             journal: None,
+            observer: None,
         }
     }
 
@@ -280,6 +288,7 @@ impl World {
         let member = &mut self.members[m];
         member.do_step_wall += start.elapsed();
         member.do_steps += 1;
+        member.do_step_time += h;
         r.map_err(|e| self.fail(m, e))?;
         self.members[m].time = t + h;
         self.members[m].advanced = Some(h);
@@ -377,6 +386,46 @@ impl World {
         out
     }
 
+    /// The connected outputs that `entries` name, as (member, slot): an entry `component`
+    /// stands for all its connected outputs, `component.variable` for that one. `Err` names an
+    /// entry that is no component or no connected output of one.
+    pub fn estimate_outputs(&self, entries: &[String]) -> Result<Vec<(usize, usize)>, String> {
+        let connected = self.connected_outputs();
+        let mut out = Vec::new();
+        for e in entries {
+            let (component, variable) = match e.split_once('.') {
+                Some((c, v)) => (c, Some(v)),
+                None => (e.as_str(), None),
+            };
+            let m = self
+                .members
+                .iter()
+                .position(|x| x.name == component)
+                .ok_or_else(|| format!("estimate_from entry \"{e}\": no component named '{component}'"))?;
+            match variable {
+                None => out.extend(connected.iter().copied().filter(|(cm, _)| *cm == m)),
+                Some(v) => {
+                    let slot = self.members[m]
+                        .slave
+                        .model_description()
+                        .variable(v)
+                        .and_then(|var| self.members[m].slot_of(var.value_reference))
+                        .filter(|k| connected.contains(&(m, *k)))
+                        .ok_or_else(|| {
+                            format!("estimate_from entry \"{e}\": not a connected output of '{component}'")
+                        })?;
+                    out.push((m, slot));
+                }
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        if out.is_empty() {
+            return Err(format!("estimate_from = {entries:?} names no connected output"));
+        }
+        Ok(out)
+    }
+
     /// The current value of an observed slot.
     pub fn value(&self, member: usize, slot: usize) -> f64 {
         self.members[member].values[slot]
@@ -391,10 +440,19 @@ impl World {
     /// scale; the largest of them (≤ 1 meets the tolerance). Also the order q of the estimate in
     /// h (error ∝ h^q): 1 for constant extrapolation, 2 for linear once a previous point
     /// exists.
-    pub fn interface_error(&self, extrapolation: Extrapolation, rtol: f64, atol: f64) -> (f64, u32) {
+    /// `only`: the (member, slot) outputs to judge (from [`World::estimate_outputs`]); `None`:
+    /// every connected output.
+    pub fn interface_error(
+        &self,
+        extrapolation: Extrapolation,
+        rtol: f64,
+        atol: f64,
+        only: Option<&[(usize, usize)]>,
+    ) -> (f64, u32) {
         let mut worst = 0.0f64;
         let mut order = extrapolation.estimate_order();
-        for (m, k) in self.connected_outputs() {
+        let outputs = only.map_or_else(|| self.connected_outputs(), <[(usize, usize)]>::to_vec);
+        for (m, k) in outputs {
             let s = self.view(m, k);
             let h = s.ahead.unwrap_or(0.0);
             let predicted = match (extrapolation, s.prev) {

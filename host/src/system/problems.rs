@@ -39,6 +39,9 @@ pub enum SystemError {
         /// The parser's message (with line and column).
         message: String,
     },
+    /// A System Structure Description (`.ssd`, `.ssp`) that cannot be read.
+    #[error(transparent)]
+    Ssp(#[from] crate::ssp::SspError),
     /// Entries that break the rules.
     #[error("{path}: {}", list(.problems))]
     Invalid {
