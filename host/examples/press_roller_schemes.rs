@@ -41,12 +41,12 @@ fn gs(h: f64) -> impl Fn(&mut System) {
     }
 }
 
-fn adaptive(s: &mut System, tolerance: f64, estimate_from: &[&str]) {
+fn adaptive(s: &mut System, tolerance: f64, absolute_tolerance: f64, estimate_from: &[&str]) {
     s.experiment.algorithm = AlgorithmKind::GaussSeidel;
     s.experiment.step = 1e-3;
     s.experiment.adaptive = Some(AdaptiveConfig {
         tolerance,
-        absolute_tolerance: Some(0.0),
+        absolute_tolerance: Some(absolute_tolerance),
         min_step: Some(DEM_DT),
         max_step: Some(4e-3),
         safety: 0.9,
@@ -74,9 +74,10 @@ fn variants() -> Vec<Variant> {
         Variant { name: "gs-1e-3", apply: |s| gs(1e-3)(s) },
         Variant { name: "gs-5e-4", apply: |s| gs(5e-4)(s) },
         Variant { name: "gs-2.5e-4", apply: |s| gs(2.5e-4)(s) },
-        Variant { name: "adaptive-all-1e-2", apply: |s| adaptive(s, 1e-2, &[]) },
-        Variant { name: "adaptive-mbd-1e-3", apply: |s| adaptive(s, 1e-3, &["mbd"]) },
-        Variant { name: "adaptive-mbd-1e-4", apply: |s| adaptive(s, 1e-4, &["mbd"]) },
+        Variant { name: "gs-5e-5", apply: |s| gs(5e-5)(s) },
+        Variant { name: "adaptive-all-1e-2", apply: |s| adaptive(s, 1e-2, 1e-2, &[]) },
+        Variant { name: "adaptive-motion-1e-3", apply: |s| adaptive(s, 1e-3, 1e-5, &["mbd"]) },
+        Variant { name: "adaptive-motion-1e-4", apply: |s| adaptive(s, 1e-4, 1e-6, &["mbd"]) },
         Variant { name: "iterative-2e-3", apply: |s| iterative(s, 2e-3, 1e-3, 3) },
         Variant { name: "iterative-1e-3", apply: |s| iterative(s, 1e-3, 1e-3, 3) },
     ]
