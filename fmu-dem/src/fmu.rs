@@ -301,6 +301,7 @@ impl Unit for DemUnit {
             None => w.settle(self.scenario.bed.settle_time),
         }
         .map_err(unit_err)?;
+        w.lay_scenario_straw(&self.scenario).map_err(unit_err)?;
         w.set_time(self.start_time);
         self.world = Some(w);
         self.update_measures();

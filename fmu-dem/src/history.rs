@@ -58,6 +58,15 @@ fn gather<T: Copy>(old: &mut Vec<T>, map: &[u32], zero: T, scratch: &mut Vec<T>)
 }
 
 impl ContactHistory {
+    /// Reset the history of entry `k` (a contact masked by a bond).
+    pub(crate) fn clear_entry(&mut self, k: usize) {
+        self.spring[k] = Vec3::zeros();
+        if self.extended {
+            self.normal[k] = 0.0;
+            self.rolling[k] = Vec3::zeros();
+        }
+    }
+
     /// Number of entries (candidates, touching or not).
     #[must_use]
     pub fn len(&self) -> usize {

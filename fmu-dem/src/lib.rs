@@ -18,6 +18,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod bed;
+pub mod bond;
 pub mod contact;
 pub mod domain;
 pub mod error;
@@ -37,6 +38,7 @@ pub mod particles;
 pub mod rng;
 pub mod scenario;
 mod step;
+pub mod straw;
 pub mod timers;
 pub mod tool;
 pub mod wall;
@@ -46,6 +48,7 @@ pub mod world;
 pub type Vec3 = nalgebra::Vector3<f64>;
 
 pub use bed::{BedReport, SettleReport};
+pub use bond::{Bond, BondEnd, BondParams, BondSet};
 pub use contact::{CohesionLaw, ContactLaws, EepaParams, HystereticParams, NormalLaw, RollingLaw};
 pub use domain::Aabb;
 pub use error::DemError;

@@ -364,6 +364,54 @@ pub struct Scenario {
     /// `[soil]` and the listed pairs.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub soil_moisture: Option<MoistureSpec>,
+    /// Straw layer of bonded sphere chains (`[straw]`, see `straw.rs`); needs `[bonds]`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub straw: Option<crate::straw::StrawSpec>,
+    /// Bonding V2 parameters and listed bonded pairs (`[bonds]`, see `bond.rs`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bonds: Option<BondsSpec>,
+}
+
+/// The `[bonds]` table: Bonding V2 parameters (see `bond.rs`) of the straw bonds between
+/// elements and of the listed pairs, which form at `formation_time`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BondsSpec {
+    /// Normal stiffness per unit area Sn [N/m³] (seed 001: 1.2e7).
+    pub normal_stiffness: f64,
+    /// Tangential stiffness per unit area St [N/m³] (seed 001: 1e7).
+    pub tangential_stiffness: f64,
+    /// Critical normal stress σc [Pa] (seed 001: 4.3e7).
+    pub critical_normal_stress: f64,
+    /// Critical shear stress τc [Pa] (seed 001: 1.26e7).
+    pub critical_shear_stress: f64,
+    /// Bond disc radius / smaller sphere radius [1].
+    #[serde(default = "one")]
+    pub radius_factor: f64,
+    /// Time the listed pairs bond [s] (0: at the start).
+    #[serde(default)]
+    pub formation_time: f64,
+    /// Particle id pairs to bond (ids in creation order: bed particles first).
+    #[serde(default)]
+    pub pairs: Vec<[u32; 2]>,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl BondsSpec {
+    /// The bond parameters.
+    #[must_use]
+    pub fn params(&self) -> crate::bond::BondParams {
+        crate::bond::BondParams {
+            normal_stiffness: self.normal_stiffness,
+            tangential_stiffness: self.tangential_stiffness,
+            critical_normal_stress: self.critical_normal_stress,
+            critical_shear_stress: self.critical_shear_stress,
+            radius_factor: self.radius_factor,
+        }
+    }
 }
 
 /// Description of one settable numeric parameter.
@@ -402,6 +450,10 @@ const RESERVED: &[&str] = &[
     "dem",
     "tools",
     "soil_moisture",
+    "straw",
+    "bonds",
+    "measure",
+    "tracked",
 ];
 
 #[derive(Clone, Copy, Debug)]
@@ -662,6 +714,18 @@ impl Scenario {
             return Err(DemError::param("container.removal_margin", c.removal_margin, "must be finite and >= 0 m"));
         }
         self.bed.validate()?;
+        if let Some(b) = &self.bonds {
+            b.params().validate("bonds")?;
+            if !(b.formation_time.is_finite() && b.formation_time >= 0.0) {
+                return Err(DemError::param("bonds.formation_time", b.formation_time, "must be finite and >= 0 s"));
+            }
+        }
+        if let Some(st) = &self.straw {
+            st.validate()?;
+            if self.bonds.is_none() {
+                return Err(DemError::config("straw", "needs a [bonds] table (the bonds between straw elements)"));
+            }
+        }
         let sim = &self.simulation;
         match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(_), Some(_)) => {
@@ -761,17 +825,22 @@ impl Scenario {
         }
         let cb = self.container_box();
         b.add_container(cb.min, cb.max, wall)?;
+        let mut body_mats = vec![tool];
         for t in &self.tools {
             let mat = if t.material.is_some() || t.interaction.is_some() {
                 let id = b.add_material(&t.name, t.material.unwrap_or(self.tool))?;
                 let p = t.interaction.unwrap_or(self.soil_tool);
                 b.set_interaction(soil, id, p.interaction())?;
                 b.set_contact_laws(soil, id, p.laws())?;
+                body_mats.push(id);
                 id
             } else {
                 tool
             };
             b.add_tool(Tool::new(&t.name, t.shape, mat, t.position, t.quaternion)?);
+        }
+        if let Some(st) = &self.straw {
+            crate::straw::add_materials(&mut b, st, soil, wall, &body_mats)?;
         }
         let domain = self.domain();
         let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;
@@ -791,6 +860,13 @@ impl Scenario {
         .settle_speed(self.bed.settle_speed);
         if let Some(s) = sim.skin {
             b.skin(s);
+        }
+        if let Some(bs) = &self.bonds {
+            for &[a, c] in &bs.pairs {
+                if bs.formation_time == 0.0 {
+                    b.add_bond(a, c, bs.params());
+                }
+            }
         }
         Ok(b)
     }
@@ -1212,6 +1288,12 @@ impl World {
     /// Build the world of a scenario: materials and mixed tables, container, tools, and the bed
     /// placed on its lattice (not settled; call [`World::settle`]).
     pub fn new(s: &Scenario) -> Result<World, DemError> {
-        s.builder()?.build()
+        let mut w = s.builder()?.build()?;
+        if let Some(bs) = s.bonds.as_ref().filter(|b| b.formation_time > 0.0) {
+            for &[a, b] in &bs.pairs {
+                w.bonds.schedule(bs.formation_time, a, b, bs.params())?;
+            }
+        }
+        Ok(w)
     }
 }

@@ -6,7 +6,9 @@
 //! (pairs ascending by (i, j), then particle–body contacts ascending by (particle, body)), a
 //! fixed sequential order that makes the sums independent of the thread count; body loads are
 //! summed the same way; (4) integrate (`integrate.rs`) with blow-up detection; (5) remove
-//! particles outside the domain. Scratch buffers are reused, so no allocation after warm-up
+//! particles outside the domain. Bonds (`bond.rs`): scheduled bonds form before (1); the
+//! contacts of bonded pairs are masked after (2); bond loads are added in (3) after the contacts.
+//! Scratch buffers are reused, so no allocation after warm-up
 //! except when the neighbour list grows.
 
 use std::time::Instant;
@@ -33,6 +35,9 @@ impl World {
     /// One time step of length `dt` [s] at the current tool poses.
     pub(crate) fn step(&mut self, dt: f64) -> Result<(), DemError> {
         let mut clock = Instant::now();
+
+        // (0) Bonds scheduled for this time.
+        self.bonds.form_due(&self.particles, self.time)?;
 
         // (1) Neighbours.
         let plain = self.materials.all_plain();
@@ -66,6 +71,12 @@ impl World {
             pair_forces_composed(&ctx, &nl.pairs, &mut nl.pair_hist, &mut buf.pair_out);
             body_forces_composed(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist, &mut buf.body_out);
         }
+        // Bonded pairs: no contact law while the bond holds (bond.rs).
+        let hist = &mut nl.pair_hist;
+        self.bonds.mask_contacts(&self.particles, &nl.pairs, |k| {
+            buf.pair_out[k].touching = false;
+            hist.clear_entry(k);
+        });
         StageTimers::lap(&mut clock, &mut self.timers.contacts);
 
         // (3) Accumulate in list order.
@@ -82,6 +93,8 @@ impl World {
                 buf.torque[j] += o.torque_j;
             }
         }
+        // Bond loads after the contacts, in bond order.
+        self.bonds.apply(&self.particles, dt, self.time + dt, &mut buf.force, &mut buf.torque);
         for w in &mut self.walls {
             w.loads.zero_step();
         }

@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::bond::{BondParams, BondSet};
 use crate::contact::{ContactLaws, HertzMindlin};
 use crate::domain::Aabb;
 use crate::error::DemError;
@@ -86,6 +87,9 @@ pub struct World {
     pub(crate) rayleigh_time: f64,
     pub(crate) container: Option<Aabb>,
     pub(crate) last_max_speed: f64,
+    /// Bonds (straw chains, listed pairs); see `bond.rs`.
+    #[serde(default)]
+    pub(crate) bonds: BondSet,
     #[serde(skip)]
     pub(crate) buffers: StepBuffers,
     #[serde(skip)]
@@ -107,6 +111,7 @@ pub struct WorldBuilder {
     allow_tension: bool,
     container: Option<Aabb>,
     settle_speed: f64,
+    bonds: Vec<(u32, crate::bond::BondEnd, BondParams)>,
 }
 
 impl Default for WorldBuilder {
@@ -133,6 +138,7 @@ impl WorldBuilder {
             allow_tension: false,
             container: None,
             settle_speed: 0.01,
+            bonds: Vec::new(),
         }
     }
 
@@ -157,6 +163,20 @@ impl WorldBuilder {
     /// Add a particle (validated at build).
     pub fn add_particle(&mut self, p: ParticleSpec) -> &mut Self {
         self.particles.push(p);
+        self
+    }
+
+    /// Bond particles `a` and `b` (indices of `add_particle` calls, which are their ids) at
+    /// creation with Bonding V2 parameters (see `bond.rs`); checked at build.
+    pub fn add_bond(&mut self, a: u32, b: u32, params: BondParams) -> &mut Self {
+        self.bonds.push((a, crate::bond::BondEnd::Particle(b), params));
+        self
+    }
+
+    /// Clamp particle `a` to a fixed virtual sphere of its radius centred at `anchor` [m] with
+    /// a Bonding V2 bond (a built-in support, e.g. for a cantilever).
+    pub fn add_anchor_bond(&mut self, a: u32, anchor: [f64; 3], params: BondParams) -> &mut Self {
+        self.bonds.push((a, crate::bond::BondEnd::Anchor(anchor), params));
         self
     }
 
@@ -357,10 +377,17 @@ impl WorldBuilder {
             rayleigh_time: rayleigh,
             container: self.container,
             last_max_speed: 0.0,
+            bonds: BondSet::default(),
             buffers: StepBuffers::default(),
             timers: StageTimers::default(),
         };
         w.last_max_speed = measure::max_speed(&w.particles);
+        for (a, b, params) in self.bonds {
+            match b {
+                crate::bond::BondEnd::Particle(b) => w.bonds.add(&w.particles, a, b, params)?,
+                crate::bond::BondEnd::Anchor(x) => w.bonds.add_anchor(&w.particles, a, x, params)?,
+            }
+        }
         // Particles starting outside the domain are removed (and counted) right away.
         let gone = w.particles.remove_outside(&w.config.domain);
         w.removed += gone as u64;
@@ -396,6 +423,31 @@ impl World {
     #[must_use]
     pub fn rayleigh_time(&self) -> f64 {
         self.rayleigh_time
+    }
+
+    /// Bonds and their state.
+    #[must_use]
+    pub fn bonds(&self) -> &BondSet {
+        &self.bonds
+    }
+
+    /// Bond set, to add or schedule bonds between existing particles.
+    pub fn bonds_mut(&mut self) -> &mut BondSet {
+        &mut self.bonds
+    }
+
+    /// Bond two existing particles (ids) now.
+    pub fn add_bond(&mut self, a: u32, b: u32, params: BondParams) -> Result<(), DemError> {
+        self.bonds.add(&self.particles, a, b, params)
+    }
+
+    /// Change gravity [m/s²] (e.g. a slow load ramp in a test).
+    pub fn set_gravity(&mut self, g: [f64; 3]) -> Result<(), DemError> {
+        if !g.iter().all(|v| v.is_finite()) {
+            return Err(DemError::config("gravity", "must be finite"));
+        }
+        self.config.gravity = Vec3::from(g);
+        Ok(())
     }
 
     /// Step settings.

@@ -5,6 +5,7 @@
 //! moisture table.
 
 mod bed_and_tools;
+mod bonds;
 mod chung_ooi;
 mod common;
 mod contact_laws;

@@ -1,0 +1,561 @@
+//! Bonded-particle model, EDEM "Bonding V2" (Potyondy & Cundall 2004 parallel bond, as
+//! `/work/shared/FORCE_LAWS.md` documents it): a bond between two spheres (or a sphere and a
+//! fixed anchor) carries a normal force, a tangential force, a twisting and a bending moment,
+//! built up incrementally from zero at formation:
+//!
+//! δFn = −vn Sn A δt, δFt = −vt St A δt, δMn = −ωn St J δt, δMt = −ωt Sn (J/2) δt,
+//!
+//! with A = π R_B², J = ½ π R_B⁴, R_B = `radius_factor` × the smaller sphere radius, Sn, St the
+//! normal and tangential stiffness per unit area [N/m³], v and ω the relative velocity at the
+//! bond point and the relative angular velocity, split along and across the bond axis n. A bond
+//! breaks, for good, in the first step in which
+//!
+//! σ = −Fn/A + 2|Mt| R_B/J > σc   or   τ = |Ft|/A + |Mn| R_B/J > τc
+//!
+//! (Fn < 0 is tension); a broken bond exerts nothing from that step on and is never re-formed.
+//!
+//! Geometry: n points from sphere a to sphere b, the bond point lies halfway between the two
+//! surfaces along n. The stored tangential force and bending moment are turned with the bond
+//! axis each step (projected on the new tangent plane, magnitude kept). A rigid motion of the
+//! pair gives zero increments. No damping (EDEM's Bonding V2 has none).
+//!
+//! Contact between bonded spheres: while a bond is intact the contact law is not evaluated for
+//! its two spheres (their contact output and tangential history are zeroed before accumulation);
+//! the bond carries compression as well as tension. This is what allows the overlapping spheres
+//! of a straw element (centre distance 3 mm, diameter 5 mm) to be bonded at rest. Once a bond
+//! is broken the pair is an ordinary contact: if the spheres then overlap, the normal contact
+//! law acts on the whole overlap.
+//!
+//! Order: bond forces are evaluated in parallel into per-bond slots and added to the particle
+//! sums after the contacts, in bond order (sorted by the two ids), so the sums do not depend on
+//! the thread count.
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::error::DemError;
+use crate::particles::Particles;
+use crate::Vec3;
+
+/// Bonding V2 parameters of one bond.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BondParams {
+    /// Normal stiffness per unit area Sn [N/m³].
+    pub normal_stiffness: f64,
+    /// Tangential stiffness per unit area St [N/m³].
+    pub tangential_stiffness: f64,
+    /// Critical normal (tensile) stress σc [Pa]; infinite = never breaks in tension.
+    pub critical_normal_stress: f64,
+    /// Critical shear stress τc [Pa]; infinite = never breaks in shear.
+    pub critical_shear_stress: f64,
+    /// Bond disc radius as a fraction of the smaller sphere radius [1].
+    #[serde(default = "one")]
+    pub radius_factor: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl BondParams {
+    /// Check ranges; `prefix` names the table in errors.
+    pub fn validate(&self, prefix: &str) -> Result<(), DemError> {
+        let pos = |k: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(DemError::param(format!("{prefix}.{k}"), v, "must be finite and > 0"))
+            }
+        };
+        pos("normal_stiffness", self.normal_stiffness)?;
+        pos("tangential_stiffness", self.tangential_stiffness)?;
+        pos("radius_factor", self.radius_factor)?;
+        for (k, v) in [
+            ("critical_normal_stress", self.critical_normal_stress),
+            ("critical_shear_stress", self.critical_shear_stress),
+        ] {
+            if v.is_nan() || v <= 0.0 {
+                return Err(DemError::param(format!("{prefix}.{k}"), v, "must be > 0 Pa"));
+            }
+        }
+        Ok(())
+    }
+
+    /// Bond disc radius R_B [m] for spheres of radii `ra`, `rb`.
+    #[must_use]
+    pub fn bond_radius(&self, ra: f64, rb: f64) -> f64 {
+        self.radius_factor * ra.min(rb)
+    }
+
+    /// Axial stiffness Sn·A [N/m], shear stiffness St·A [N/m], twisting stiffness St·J
+    /// [N·m/rad] and bending stiffness Sn·J/2 [N·m/rad] of a bond of disc radius `rb` [m].
+    #[must_use]
+    pub fn stiffnesses(&self, rb: f64) -> [f64; 4] {
+        let (a, j) = disc(rb);
+        [
+            self.normal_stiffness * a,
+            self.tangential_stiffness * a,
+            self.tangential_stiffness * j,
+            self.normal_stiffness * 0.5 * j,
+        ]
+    }
+}
+
+/// Area A = π R² [m²] and polar moment J = ½ π R⁴ [m⁴] of a bond disc.
+#[must_use]
+pub fn disc(r: f64) -> (f64, f64) {
+    let a = std::f64::consts::PI * r * r;
+    (a, 0.5 * a * r * r)
+}
+
+/// The second end of a bond.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum BondEnd {
+    /// Another particle, by id.
+    Particle(u32),
+    /// A fixed virtual sphere (same radius as the first) centred at this point [m]: a clamp.
+    Anchor([f64; 3]),
+}
+
+/// One bond and its state.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Bond {
+    /// First particle id (the smaller one for particle–particle bonds).
+    pub a: u32,
+    /// Second end.
+    pub b: BondEnd,
+    /// Parameters.
+    pub params: BondParams,
+    /// Normal force on b along n [N] (negative = tension).
+    pub normal_force: f64,
+    /// Tangential force on b [N].
+    pub tangential_force: [f64; 3],
+    /// Twisting moment on b about n [N·m].
+    pub twisting_moment: f64,
+    /// Bending moment on b [N·m].
+    pub bending_moment: [f64; 3],
+    /// Bond axis of the last step (a → b).
+    axis: [f64; 3],
+    /// Largest normal stress σ and shear stress τ of the last evaluation [Pa].
+    pub stress: [f64; 2],
+    /// Time of breakage [s], if broken.
+    pub broken_at: Option<f64>,
+}
+
+impl Bond {
+    /// An unloaded bond; `axis` is the initial a → b direction.
+    fn new(a: u32, b: BondEnd, params: BondParams, axis: Vec3) -> Self {
+        Self {
+            a,
+            b,
+            params,
+            normal_force: 0.0,
+            tangential_force: [0.0; 3],
+            twisting_moment: 0.0,
+            bending_moment: [0.0; 3],
+            axis: axis.into(),
+            stress: [0.0; 2],
+            broken_at: None,
+        }
+    }
+
+    /// Whether the bond still holds.
+    #[must_use]
+    pub fn intact(&self) -> bool {
+        self.broken_at.is_none()
+    }
+
+    fn key(&self) -> (u32, u32) {
+        match self.b {
+            BondEnd::Particle(b) => (self.a, b),
+            BondEnd::Anchor(_) => (self.a, u32::MAX),
+        }
+    }
+}
+
+/// Kinematic state of one bond end.
+#[derive(Clone, Copy, Debug)]
+pub struct EndState {
+    /// Centre [m].
+    pub pos: Vec3,
+    /// Velocity [m/s].
+    pub vel: Vec3,
+    /// Angular velocity [rad/s].
+    pub omega: Vec3,
+    /// Radius [m].
+    pub radius: f64,
+}
+
+/// Loads of one bond evaluation: force on b (a gets the opposite) and torques about each centre.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BondLoads {
+    /// Force on b [N].
+    pub force_b: Vec3,
+    /// Torque on a about its centre [N·m].
+    pub torque_a: Vec3,
+    /// Torque on b about its centre [N·m].
+    pub torque_b: Vec3,
+    /// The bond broke in this evaluation.
+    pub broke: bool,
+}
+
+fn turn(v: [f64; 3], n: &Vec3) -> Vec3 {
+    let v = Vec3::from(v);
+    let mag = v.norm();
+    let p = v - n * n.dot(&v);
+    let pm = p.norm();
+    if pm > 0.0 {
+        p * (mag / pm)
+    } else {
+        Vec3::zeros()
+    }
+}
+
+/// Advance one intact bond by `dt` [s] at time `time` [s] (the end of the step, recorded on
+/// breakage): update its forces and moments, check breakage, return the loads.
+pub fn update_bond(bond: &mut Bond, a: &EndState, b: &EndState, dt: f64, time: f64) -> BondLoads {
+    if !bond.intact() {
+        return BondLoads::default();
+    }
+    let d = b.pos - a.pos;
+    let dist = d.norm();
+    let n = if dist > 0.0 { d / dist } else { Vec3::from(bond.axis) };
+    let c = a.pos + n * (a.radius + 0.5 * (dist - a.radius - b.radius));
+    let va = a.vel + a.omega.cross(&(c - a.pos));
+    let vb = b.vel + b.omega.cross(&(c - b.pos));
+    let v = vb - va;
+    let vn = v.dot(&n);
+    let vt = v - n * vn;
+    let w = b.omega - a.omega;
+    let wn = w.dot(&n);
+    let wt = w - n * wn;
+    let p = &bond.params;
+    let rb = p.bond_radius(a.radius, b.radius);
+    let (area, j) = disc(rb);
+    let mut fnorm = bond.normal_force;
+    let mut ft = turn(bond.tangential_force, &n);
+    let mut mn = bond.twisting_moment;
+    let mut mt = turn(bond.bending_moment, &n);
+    fnorm -= vn * p.normal_stiffness * area * dt;
+    ft -= vt * (p.tangential_stiffness * area * dt);
+    mn -= wn * p.tangential_stiffness * j * dt;
+    mt -= wt * (p.normal_stiffness * 0.5 * j * dt);
+    let sigma = -fnorm / area + 2.0 * mt.norm() * rb / j;
+    let tau = ft.norm() / area + mn.abs() * rb / j;
+    bond.normal_force = fnorm;
+    bond.tangential_force = ft.into();
+    bond.twisting_moment = mn;
+    bond.bending_moment = mt.into();
+    bond.axis = n.into();
+    bond.stress = [sigma, tau];
+    if sigma > p.critical_normal_stress || tau > p.critical_shear_stress {
+        bond.broken_at = Some(time);
+        return BondLoads { broke: true, ..BondLoads::default() };
+    }
+    let f = n * fnorm + ft;
+    let m = n * mn + mt;
+    BondLoads { force_b: f, torque_a: (c - a.pos).cross(&(-f)) - m, torque_b: (c - b.pos).cross(&f) + m, broke: false }
+}
+
+/// All bonds of a world, sorted by (a, b) id (anchors last for a given a).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BondSet {
+    bonds: Vec<Bond>,
+    /// Bonds broken so far.
+    broken: u64,
+    /// Bonds dropped because a particle left the domain.
+    dropped: u64,
+    /// Listed pairs waiting for their formation time: (time [s], a id, b id, params).
+    pending: Vec<(f64, u32, u32, BondParams)>,
+    #[serde(skip)]
+    scratch: Vec<(usize, usize, BondLoads)>,
+}
+
+impl BondSet {
+    /// The bonds, sorted by id pair.
+    #[must_use]
+    pub fn bonds(&self) -> &[Bond] {
+        &self.bonds
+    }
+
+    /// Number of bonds (intact or broken).
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.bonds.len()
+    }
+
+    /// True without bonds.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.bonds.is_empty() && self.pending.is_empty()
+    }
+
+    /// Number of intact bonds.
+    #[must_use]
+    pub fn intact_count(&self) -> usize {
+        self.bonds.iter().filter(|b| b.intact()).count()
+    }
+
+    /// Bonds broken so far.
+    #[must_use]
+    pub fn broken_count(&self) -> u64 {
+        self.broken
+    }
+
+    /// Bonds dropped because one of their particles was removed from the domain.
+    #[must_use]
+    pub fn dropped_count(&self) -> u64 {
+        self.dropped
+    }
+
+    /// Add a bond between particles `a` ≠ `b` (ids) at the current state `p`; errors name the
+    /// pair. A second bond on the same pair is refused.
+    pub fn add(&mut self, p: &Particles, a: u32, b: u32, params: BondParams) -> Result<(), DemError> {
+        let field = || format!("bonds.pair [{a}, {b}]");
+        params.validate(&field())?;
+        if a == b {
+            return Err(DemError::config(field(), "a particle cannot be bonded to itself"));
+        }
+        let (a, b) = (a.min(b), a.max(b));
+        let ia = p.id.binary_search(&a).map_err(|_| DemError::config(field(), format!("no particle with id {a}")))?;
+        let ib = p.id.binary_search(&b).map_err(|_| DemError::config(field(), format!("no particle with id {b}")))?;
+        let axis = (p.pos[ib] - p.pos[ia]).try_normalize(0.0).unwrap_or(Vec3::x());
+        self.insert(Bond::new(a, BondEnd::Particle(b), params, axis), field)
+    }
+
+    /// Clamp particle `a` (id) to a fixed virtual sphere of its radius centred at `anchor` [m].
+    pub fn add_anchor(&mut self, p: &Particles, a: u32, anchor: [f64; 3], params: BondParams) -> Result<(), DemError> {
+        let field = || format!("bonds.anchor {a}");
+        params.validate(&field())?;
+        if !anchor.iter().all(|v| v.is_finite()) {
+            return Err(DemError::config(field(), "anchor point must be finite"));
+        }
+        let ia = p.id.binary_search(&a).map_err(|_| DemError::config(field(), format!("no particle with id {a}")))?;
+        let axis = (Vec3::from(anchor) - p.pos[ia]).try_normalize(0.0).unwrap_or(Vec3::x());
+        self.insert(Bond::new(a, BondEnd::Anchor(anchor), params, axis), field)
+    }
+
+    fn insert(&mut self, bond: Bond, field: impl Fn() -> String) -> Result<(), DemError> {
+        match self.bonds.binary_search_by_key(&bond.key(), Bond::key) {
+            Ok(_) => Err(DemError::config(field(), "this pair is already bonded")),
+            Err(k) => {
+                self.bonds.insert(k, bond);
+                Ok(())
+            }
+        }
+    }
+
+    /// Schedule a bond between particles `a` and `b` (ids) to form at `time` [s].
+    pub fn schedule(&mut self, time: f64, a: u32, b: u32, params: BondParams) -> Result<(), DemError> {
+        params.validate(&format!("bonds.pair [{a}, {b}]"))?;
+        if !time.is_finite() {
+            return Err(DemError::param("bonds.formation_time", time, "must be finite"));
+        }
+        self.pending.push((time, a, b, params));
+        Ok(())
+    }
+
+    /// Form every scheduled bond due at `time` [s] (called before each step).
+    pub(crate) fn form_due(&mut self, p: &Particles, time: f64) -> Result<(), DemError> {
+        if self.pending.iter().all(|x| x.0 > time) {
+            return Ok(());
+        }
+        let (due, later): (Vec<_>, Vec<_>) = self.pending.drain(..).partition(|x| x.0 <= time);
+        self.pending = later;
+        for (_, a, b, params) in due {
+            self.add(p, a, b, params)?;
+        }
+        Ok(())
+    }
+
+    /// Storage index of each bond's ends; drops bonds whose particle is gone.
+    fn resolve(&mut self, p: &Particles) -> Vec<(usize, Option<usize>)> {
+        let mut out = Vec::with_capacity(self.bonds.len());
+        let before = self.bonds.len();
+        self.bonds.retain(|b| {
+            let ia = p.id.binary_search(&b.a).ok();
+            let ib = match b.b {
+                BondEnd::Particle(id) => p.id.binary_search(&id).ok().map(Some),
+                BondEnd::Anchor(_) => Some(None),
+            };
+            match (ia, ib) {
+                (Some(ia), Some(ib)) => {
+                    out.push((ia, ib));
+                    true
+                }
+                _ => false,
+            }
+        });
+        self.dropped += (before - self.bonds.len()) as u64;
+        out
+    }
+
+    /// Zero the contact output and tangential history of every candidate pair (storage indices,
+    /// ascending) that an intact bond joins; `mask(k)` is called for each such candidate `k`.
+    pub(crate) fn mask_contacts(&mut self, p: &Particles, pairs: &[[u32; 2]], mut mask: impl FnMut(usize)) {
+        if self.bonds.is_empty() {
+            return;
+        }
+        let idx = self.resolve(p);
+        let mut bonded: Vec<[u32; 2]> = self
+            .bonds
+            .iter()
+            .zip(&idx)
+            .filter(|(b, _)| b.intact())
+            .filter_map(|(_, &(ia, ib))| ib.map(|ib| [ia as u32, ib as u32]))
+            .collect();
+        bonded.sort_unstable();
+        let mut k = 0;
+        for pair in bonded {
+            while k < pairs.len() && pairs[k] < pair {
+                k += 1;
+            }
+            if k < pairs.len() && pairs[k] == pair {
+                mask(k);
+            }
+        }
+    }
+
+    /// Evaluate every intact bond (parallel, one slot each) and add the loads to `force`,
+    /// `torque` in bond order. `time` is the end of the step [s].
+    pub(crate) fn apply(&mut self, p: &Particles, dt: f64, time: f64, force: &mut [Vec3], torque: &mut [Vec3]) {
+        if self.bonds.is_empty() {
+            return;
+        }
+        let idx = self.resolve(p);
+        let end = |i: usize| EndState { pos: p.pos[i], vel: p.vel[i], omega: p.omega[i], radius: p.radius[i] };
+        let mut scratch = std::mem::take(&mut self.scratch);
+        scratch.clear();
+        scratch.resize(self.bonds.len(), (0, usize::MAX, BondLoads::default()));
+        self.bonds.par_iter_mut().zip(&idx).zip(scratch.par_iter_mut()).with_min_len(256).for_each(
+            |((bond, &(ia, ib)), slot)| {
+                let a = end(ia);
+                let b = match (ib, bond.b) {
+                    (Some(ib), _) => end(ib),
+                    (None, BondEnd::Anchor(x)) => {
+                        EndState { pos: Vec3::from(x), vel: Vec3::zeros(), omega: Vec3::zeros(), radius: a.radius }
+                    }
+                    (None, BondEnd::Particle(_)) => unreachable!("resolved above"),
+                };
+                *slot = (ia, ib.unwrap_or(usize::MAX), update_bond(bond, &a, &b, dt, time));
+            },
+        );
+        for &(ia, ib, l) in &scratch {
+            if l.broke {
+                self.broken += 1;
+                continue;
+            }
+            force[ia] -= l.force_b;
+            torque[ia] += l.torque_a;
+            if ib != usize::MAX {
+                force[ib] += l.force_b;
+                torque[ib] += l.torque_b;
+            }
+        }
+        self.scratch = scratch;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params() -> BondParams {
+        BondParams {
+            normal_stiffness: 1.2e7,
+            tangential_stiffness: 1.0e7,
+            critical_normal_stress: 4.3e5,
+            critical_shear_stress: 1.26e5,
+            radius_factor: 1.0,
+        }
+    }
+
+    fn end(x: f64, vx: f64) -> EndState {
+        EndState { pos: Vec3::new(x, 0.0, 0.0), vel: Vec3::new(vx, 0.0, 0.0), omega: Vec3::zeros(), radius: 0.0025 }
+    }
+
+    /// Prescribed stretch at constant speed: Fn = −Sn A v t exactly; the bond breaks in the
+    /// first step whose stress Sn v t exceeds σc, and stays broken.
+    #[test]
+    fn tension_breaks_exactly_when_crossing_and_stays_broken() {
+        let p = params();
+        let (v, dt) = (1e-3, 1e-5);
+        let mut bond = Bond::new(0, BondEnd::Particle(1), p, Vec3::x());
+        let area = std::f64::consts::PI * 0.0025f64.powi(2);
+        let mut x = 0.005;
+        let mut last_intact = 0;
+        for k in 1..100_000 {
+            x += v * dt;
+            let l = update_bond(&mut bond, &end(0.0, 0.0), &end(x, v), dt, k as f64 * dt);
+            if l.broke {
+                // σ of this step exceeds σc, σ of the step before did not.
+                let s_now = p.normal_stiffness * v * dt * k as f64;
+                let s_prev = p.normal_stiffness * v * dt * (k - 1) as f64;
+                assert!(s_now > p.critical_normal_stress && s_prev <= p.critical_normal_stress);
+                assert_eq!(l.force_b, Vec3::zeros());
+                break;
+            }
+            last_intact = k;
+            let expect = -p.normal_stiffness * area * v * dt * k as f64;
+            assert!((bond.normal_force - expect).abs() <= 1e-9 * expect.abs());
+            assert!((l.force_b.x - expect).abs() <= 1e-9 * expect.abs());
+        }
+        let k_break = (p.critical_normal_stress / (p.normal_stiffness * v * dt)).floor() as usize;
+        assert!(last_intact.abs_diff(k_break) <= 1, "{last_intact} vs {k_break}");
+        assert!(!bond.intact());
+        // Pushed back together: nothing.
+        let l = update_bond(&mut bond, &end(0.0, 0.0), &end(0.004, -1.0), dt, 1.0);
+        assert_eq!(l.force_b, Vec3::zeros());
+        assert!(!bond.intact());
+    }
+
+    /// Rigid translation and rotation of a bonded pair load nothing.
+    #[test]
+    fn rigid_motion_loads_nothing() {
+        let mut bond = Bond::new(0, BondEnd::Particle(1), params(), Vec3::x());
+        let w = Vec3::new(0.3, -2.0, 5.0);
+        let v0 = Vec3::new(0.1, 0.2, -0.3);
+        let xa = Vec3::new(0.01, 0.02, 0.0);
+        let xb = xa + Vec3::new(0.005, 0.0, 0.0);
+        let a = EndState { pos: xa, vel: v0, omega: w, radius: 0.0025 };
+        let b = EndState { pos: xb, vel: v0 + w.cross(&(xb - xa)), omega: w, radius: 0.0025 };
+        let l = update_bond(&mut bond, &a, &b, 1e-5, 0.0);
+        assert!(l.force_b.norm() < 1e-15 && l.torque_a.norm() < 1e-18 && l.torque_b.norm() < 1e-18);
+    }
+
+    /// Twist at constant relative spin: Mn = −St J ω t; shear stress |Mn| R/J decides breakage.
+    #[test]
+    fn twisting_moment_and_shear_breakage() {
+        let p = params();
+        let mut bond = Bond::new(0, BondEnd::Particle(1), p, Vec3::x());
+        let (w, dt) = (2.0, 1e-5);
+        let rb = 0.0025;
+        let (_, j) = disc(rb);
+        let a = end(0.0, 0.0);
+        let mut b = end(0.005, 0.0);
+        b.omega = Vec3::new(w, 0.0, 0.0);
+        let mut k = 0;
+        loop {
+            k += 1;
+            let l = update_bond(&mut bond, &a, &b, dt, 0.0);
+            if l.broke {
+                break;
+            }
+            let mn = -p.tangential_stiffness * j * w * dt * k as f64;
+            assert!((bond.twisting_moment - mn).abs() <= 1e-9 * mn.abs());
+            assert!((l.torque_b.x - mn).abs() <= 1e-9 * mn.abs());
+        }
+        // τ = St ω t R crosses τc at step ceil(τc / (St ω dt R)).
+        let expect = (p.critical_shear_stress / (p.tangential_stiffness * w * dt * rb)).ceil() as usize;
+        assert!(k.abs_diff(expect) <= 1, "{k} vs {expect}");
+    }
+
+    #[test]
+    fn bad_parameters_are_named() {
+        let e = BondParams { normal_stiffness: f64::NAN, ..params() }.validate("bonds").unwrap_err().to_string();
+        assert!(e.contains("bonds.normal_stiffness"), "{e}");
+        let e = BondParams { critical_shear_stress: -1.0, ..params() }.validate("bonds").unwrap_err().to_string();
+        assert!(e.contains("bonds.critical_shear_stress"), "{e}");
+    }
+}
