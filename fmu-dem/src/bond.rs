@@ -480,12 +480,12 @@ mod tests {
     #[test]
     fn tension_breaks_exactly_when_crossing_and_stays_broken() {
         let p = params();
-        let (v, dt) = (1e-3, 1e-5);
+        let (v, dt) = (1.0, 1e-5);
         let mut bond = Bond::new(0, BondEnd::Particle(1), p, Vec3::x());
         let area = std::f64::consts::PI * 0.0025f64.powi(2);
         let mut x = 0.005;
-        let mut last_intact = 0;
-        for k in 1..100_000 {
+        let mut last_intact = 0usize;
+        for k in 1..100_000usize {
             x += v * dt;
             let l = update_bond(&mut bond, &end(0.0, 0.0), &end(x, v), dt, k as f64 * dt);
             if l.broke {
@@ -535,7 +535,7 @@ mod tests {
         let a = end(0.0, 0.0);
         let mut b = end(0.005, 0.0);
         b.omega = Vec3::new(w, 0.0, 0.0);
-        let mut k = 0;
+        let mut k = 0usize;
         loop {
             k += 1;
             let l = update_bond(&mut bond, &a, &b, dt, 0.0);

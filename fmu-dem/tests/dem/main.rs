@@ -7,6 +7,7 @@
 mod bed_and_tools;
 mod bonds;
 mod chung_ooi;
+mod chung_ooi_oblique;
 mod common;
 mod contact_laws;
 mod determinism;
