@@ -5,7 +5,9 @@
 //! moisture table.
 
 mod bed_and_tools;
+mod bonds;
 mod chung_ooi;
+mod chung_ooi_oblique;
 mod common;
 mod contact_laws;
 mod determinism;
