@@ -18,9 +18,12 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod bed;
+pub mod clump;
+mod clump_world;
 pub mod contact;
 pub mod domain;
 pub mod error;
+pub mod factory;
 #[doc(hidden)]
 #[rustfmt::skip]
 pub mod fmi2_exports;
@@ -36,6 +39,7 @@ pub mod neighbour;
 pub mod particles;
 pub mod rng;
 pub mod scenario;
+pub mod size_dist;
 mod step;
 pub mod timers;
 pub mod tool;
@@ -46,13 +50,16 @@ pub mod world;
 pub type Vec3 = nalgebra::Vector3<f64>;
 
 pub use bed::{BedReport, SettleReport};
+pub use clump::{ClumpPlacement, ClumpSet, ClumpShape, MassProperties, ShapeSphere};
 pub use contact::{CohesionLaw, ContactLaws, EepaParams, HystereticParams, NormalLaw, RollingLaw};
 pub use domain::Aabb;
 pub use error::DemError;
+pub use factory::{FactoryReport, FactorySpec, Region};
 pub use material::{InteractionPair, Material, MaterialId, MaterialTable, PairCoeffs};
 pub use moisture::{MoistureRow, MoistureSpec};
 pub use particles::{ParticleSpec, Particles};
 pub use scenario::{PairSpec, ParamInfo, Scenario};
+pub use size_dist::{SizeClass, SizeDistribution, SizeSpec};
 pub use tool::{BodyLoads, Tool, ToolLoads, ToolShape};
 pub use wall::Wall;
 pub use world::{AdvanceReport, TimeStep, World, WorldBuilder};

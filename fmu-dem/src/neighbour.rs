@@ -6,6 +6,8 @@
 //! candidates only. Because non-touching candidates contribute nothing and accumulation follows
 //! key order, results do not depend on when the list is rebuilt (tested).
 //!
+//! Pairs of spheres of the same clump are dropped from the candidates (rigid body).
+//!
 //! Contact laws that act across a gap (JKR, down to δc < 0) set `gap` [m]: candidates are then
 //! pairs closer than ri + rj + gap + skin and bodies within r + gap + skin, and the cells grow by
 //! the gap; the rebuild rule is unchanged, so no contact within the gap is missed.
@@ -15,7 +17,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::grid::CellGrid;
 use crate::history::{body_key, pair_key, ContactHistory, RemapScratch};
-use crate::particles::Particles;
+use crate::particles::{Particles, NO_CLUMP};
 use crate::tool::Tool;
 use crate::wall::Wall;
 use crate::Vec3;
@@ -130,6 +132,11 @@ impl NeighbourList {
         let rmax = p.radius.iter().copied().fold(0.0, f64::max);
         self.grid.build(&p.pos, 2.0 * rmax + reach);
         self.grid.candidate_pairs(&p.pos, &p.radius, reach, &mut self.pairs);
+        if p.has_clumps() {
+            // Spheres of one rigid clump never contact each other.
+            let c = &p.clump;
+            self.pairs.retain(|&[i, j]| c[i as usize] == NO_CLUMP || c[i as usize] != c[j as usize]);
+        }
         self.keys.clear();
         self.keys.extend(self.pairs.iter().map(|&[i, j]| pair_key(p.id[i as usize], p.id[j as usize])));
         self.pair_hist.remap(&self.keys, &mut self.scratch);

@@ -1,11 +1,15 @@
 //! The particle store as structure-of-arrays: id, position, velocity, angular velocity, radius,
-//! mass, moment of inertia (solid sphere I = 2/5 m r²) and material, plus stable removal.
+//! mass, moment of inertia (solid sphere I = 2/5 m r²), material and the clump a sphere belongs
+//! to ([`NO_CLUMP`] for a free sphere; see `clump.rs`), plus stable removal.
 
 use serde::{Deserialize, Serialize};
 
 use crate::domain::Aabb;
 use crate::material::MaterialId;
 use crate::Vec3;
+
+/// Clump index of a free sphere.
+pub(crate) const NO_CLUMP: u32 = u32::MAX;
 
 /// Description of one particle to add.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -42,6 +46,9 @@ pub struct Particles {
     pub(crate) mass: Vec<f64>,
     pub(crate) inertia: Vec<f64>,
     pub(crate) material: Vec<u16>,
+    /// Clump index of each sphere, [`NO_CLUMP`] for free spheres.
+    #[serde(default)]
+    pub(crate) clump: Vec<u32>,
 }
 
 impl Particles {
@@ -115,14 +122,58 @@ impl Particles {
         self.mass.push(m);
         self.inertia.push(0.4 * m * s.radius * s.radius);
         self.material.push(s.material.0);
+        self.clump.push(NO_CLUMP);
+    }
+
+    /// Clump index of each sphere (`u32::MAX` for free spheres).
+    #[must_use]
+    pub fn clumps(&self) -> &[u32] {
+        &self.clump
+    }
+
+    /// Does any sphere belong to a clump?
+    #[must_use]
+    pub fn has_clumps(&self) -> bool {
+        self.clump.iter().any(|&c| c != NO_CLUMP)
+    }
+
+    /// Append a clump member sphere (state set by the clump).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn push_member(
+        &mut self,
+        id: u32,
+        pos: Vec3,
+        vel: Vec3,
+        omega: Vec3,
+        radius: f64,
+        mass: f64,
+        inertia: f64,
+        material: u16,
+        clump: u32,
+    ) {
+        self.id.push(id);
+        self.pos.push(pos);
+        self.vel.push(vel);
+        self.omega.push(omega);
+        self.radius.push(radius);
+        self.mass.push(mass);
+        self.inertia.push(inertia);
+        self.material.push(material);
+        self.clump.push(clump);
     }
 
     /// Remove, keeping order, every particle whose centre is outside `domain`; returns how many.
     pub(crate) fn remove_outside(&mut self, domain: &Aabb) -> usize {
+        let keep: Vec<bool> = self.pos.iter().map(|x| domain.contains(x)).collect();
+        self.retain(&keep)
+    }
+
+    /// Keep, in order, the particles with `keep[i]`; returns how many were removed.
+    pub(crate) fn retain(&mut self, keep: &[bool]) -> usize {
         let n = self.len();
         let mut w = 0;
         for r in 0..n {
-            if domain.contains(&self.pos[r]) {
+            if keep[r] {
                 if w != r {
                     self.id[w] = self.id[r];
                     self.pos[w] = self.pos[r];
@@ -132,6 +183,7 @@ impl Particles {
                     self.mass[w] = self.mass[r];
                     self.inertia[w] = self.inertia[r];
                     self.material[w] = self.material[r];
+                    self.clump[w] = self.clump[r];
                 }
                 w += 1;
             }
@@ -144,6 +196,7 @@ impl Particles {
         self.mass.truncate(w);
         self.inertia.truncate(w);
         self.material.truncate(w);
+        self.clump.truncate(w);
         n - w
     }
 }

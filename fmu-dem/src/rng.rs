@@ -3,7 +3,7 @@
 //! Same seed, same sequence, on every platform.
 
 /// SplitMix64 generator state.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SplitMix64 {
     state: u64,
 }

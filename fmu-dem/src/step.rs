@@ -5,8 +5,9 @@
 //! (3) accumulate: zero the particle forces, then add every touching contact in list order
 //! (pairs ascending by (i, j), then particle–body contacts ascending by (particle, body)), a
 //! fixed sequential order that makes the sums independent of the thread count; body loads are
-//! summed the same way; (4) integrate (`integrate.rs`) with blow-up detection; (5) remove
-//! particles outside the domain. Scratch buffers are reused, so no allocation after warm-up
+//! summed the same way; (4) integrate (`integrate.rs`; with clumps, free spheres there and
+//! rigid clumps in `clump.rs`) with blow-up detection; (5) remove particles (whole clumps)
+//! outside the domain. Scratch buffers are reused, so no allocation after warm-up
 //! except when the neighbour list grows.
 
 use std::time::Instant;
@@ -15,7 +16,7 @@ use crate::error::DemError;
 use crate::forces::{
     body_forces, body_forces_composed, pair_forces, pair_forces_composed, BodyOut, ContactCtx, PairOut,
 };
-use crate::integrate::{integrate, IntegrateCtx};
+use crate::integrate::{integrate, integrate_free, join, IntegrateCtx};
 use crate::timers::StageTimers;
 use crate::world::World;
 use crate::Vec3;
@@ -115,7 +116,12 @@ impl World {
             max_speed: self.config.max_speed,
             domain: &self.config.domain,
         };
-        let out = integrate(&ictx, &mut self.particles, &buf.force, &buf.torque, &nl.ref_pos);
+        let out = if self.clumps.is_empty() {
+            integrate(&ictx, &mut self.particles, &buf.force, &buf.torque, &nl.ref_pos)
+        } else {
+            let free = integrate_free(&ictx, &mut self.particles, &buf.force, &buf.torque, &nl.ref_pos);
+            join(free, self.clumps.integrate(&ictx, &mut self.particles, &buf.force, &buf.torque, &nl.ref_pos))
+        };
         nl.max_disp = nl.max_disp.max(out.max_disp2.sqrt());
         self.steps += 1;
         self.last_max_speed = out.max_speed2.sqrt();
@@ -127,7 +133,11 @@ impl World {
 
         // (5) Removal.
         if out.outside {
-            let gone = self.particles.remove_outside(&self.config.domain);
+            let gone = if self.clumps.is_empty() {
+                self.particles.remove_outside(&self.config.domain)
+            } else {
+                self.clumps.remove_outside(&mut self.particles, &self.config.domain)
+            };
             self.removed += gone as u64;
             self.neighbours.invalidate();
         }

@@ -8,6 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::clump::{ClumpPlacement, ClumpSet, ClumpShape, ShapeSphere};
 use crate::contact::{ContactLaws, HertzMindlin};
 use crate::domain::Aabb;
 use crate::error::DemError;
@@ -86,6 +87,12 @@ pub struct World {
     pub(crate) rayleigh_time: f64,
     pub(crate) container: Option<Aabb>,
     pub(crate) last_max_speed: f64,
+    /// Rigid multi-sphere clumps (empty: sphere-only fast path).
+    #[serde(default)]
+    pub(crate) clumps: ClumpSet,
+    /// Particle factories inserting during the run.
+    #[serde(default)]
+    pub(crate) factories: Vec<crate::factory::FactoryState>,
     #[serde(skip)]
     pub(crate) buffers: StepBuffers,
     #[serde(skip)]
@@ -107,6 +114,9 @@ pub struct WorldBuilder {
     allow_tension: bool,
     container: Option<Aabb>,
     settle_speed: f64,
+    shapes: Vec<(String, Vec<ShapeSphere>, MaterialId)>,
+    clumps: Vec<ClumpPlacement>,
+    factories: Vec<crate::factory::FactorySpec>,
 }
 
 impl Default for WorldBuilder {
@@ -133,6 +143,9 @@ impl WorldBuilder {
             allow_tension: false,
             container: None,
             settle_speed: 0.01,
+            shapes: Vec::new(),
+            clumps: Vec::new(),
+            factories: Vec::new(),
         }
     }
 
@@ -157,6 +170,34 @@ impl WorldBuilder {
     /// Add a particle (validated at build).
     pub fn add_particle(&mut self, p: ParticleSpec) -> &mut Self {
         self.particles.push(p);
+        self
+    }
+
+    /// Define a clump shape (spheres in the shape frame) of `material`; returns its index.
+    /// Mass properties are computed at build (see `clump.rs`).
+    pub fn add_shape(&mut self, name: &str, spheres: &[ShapeSphere], material: MaterialId) -> Result<u32, DemError> {
+        if self.shapes.iter().any(|(n, _, _)| n == name) {
+            return Err(DemError::config(format!("shapes.{name}"), "duplicate shape name"));
+        }
+        self.shapes.push((name.to_string(), spheres.to_vec(), material));
+        Ok(self.shapes.len() as u32 - 1)
+    }
+
+    /// Index of shape `name`.
+    #[must_use]
+    pub fn shape_index(&self, name: &str) -> Option<u32> {
+        self.shapes.iter().position(|(n, _, _)| n == name).map(|k| k as u32)
+    }
+
+    /// Add a clump (validated at build).
+    pub fn add_clump(&mut self, c: ClumpPlacement) -> &mut Self {
+        self.clumps.push(c);
+        self
+    }
+
+    /// Add a particle factory (inserting during the run; validated at build).
+    pub fn add_factory(&mut self, f: crate::factory::FactorySpec) -> &mut Self {
+        self.factories.push(f);
         self
     }
 
@@ -254,6 +295,33 @@ impl WorldBuilder {
             let density = self.materials.material(s.material).density;
             particles.push(k as u32, s, density);
         }
+        let mut clumps = ClumpSet::default();
+        for (name, spheres, mat) in &self.shapes {
+            if mat.0 as usize >= nmat {
+                return Err(DemError::config(
+                    format!("shapes.{name}.material"),
+                    format!("unknown material id {}", mat.0),
+                ));
+            }
+            used[mat.0 as usize] = true;
+            let density = self.materials.material(*mat).density;
+            clumps.add_shape(ClumpShape::new(name, spheres, density, mat.0)?)?;
+        }
+        let mut next_id = particles.len() as u32;
+        for (k, c) in self.clumps.iter().enumerate() {
+            let n = clumps
+                .push(&mut particles, c, &mut next_id)
+                .map_err(|e| DemError::config(format!("clump {k}"), e.to_string()))?;
+            let sh = &clumps.shapes()[c.shape as usize];
+            rmin = rmin.min(sh.min_radius() * c.scale);
+            rsum += sh.spheres.iter().map(|s| s.radius * c.scale).sum::<f64>();
+            debug_assert!(n > 0);
+        }
+        let mut factories = Vec::with_capacity(self.factories.len());
+        for f in &self.factories {
+            factories.push(crate::factory::FactoryState::new(f.clone(), &clumps, &self.materials)?);
+            used[f.material.0 as usize] = true;
+        }
         // Every pair that can meet needs an interaction.
         let body_mats: Vec<MaterialId> =
             self.walls.iter().map(|w| w.material).chain(self.tools.iter().map(|t| t.material)).collect();
@@ -282,11 +350,15 @@ impl WorldBuilder {
             return Err(DemError::config("tools", "too many bodies"));
         }
         // Rayleigh time of the smallest particle (over the particle materials in use).
-        let rayleigh = self
-            .particles
-            .iter()
-            .map(|s| self.materials.material(s.material).rayleigh_time(s.radius))
-            .fold(f64::INFINITY, f64::min);
+        let rayleigh =
+            self.particles
+                .iter()
+                .map(|s| self.materials.material(s.material).rayleigh_time(s.radius))
+                .chain((0..particles.len()).filter(|&i| particles.clump[i] != crate::particles::NO_CLUMP).map(|i| {
+                    self.materials.material(MaterialId(particles.material[i])).rayleigh_time(particles.radius[i])
+                }))
+                .chain(factories.iter().map(|f| f.rayleigh_time(&self.materials)))
+                .fold(f64::INFINITY, f64::min);
         let dt = match self.time_step {
             TimeStep::Absolute(dt) => dt,
             TimeStep::FractionOfRayleigh(f) => {
@@ -325,12 +397,15 @@ impl WorldBuilder {
         if !self.gravity.iter().all(|g| g.is_finite()) {
             return Err(DemError::config("gravity", "must be finite"));
         }
-        let mean_r = if particles.is_empty() { 0.0 } else { rsum / particles.len() as f64 };
+        let mean_r = if particles.is_empty() {
+            factories.iter().map(|f| f.nominal_radius()).fold(0.0, f64::max)
+        } else {
+            rsum / particles.len() as f64
+        };
         let skin = self.skin.unwrap_or(DEFAULT_SKIN_FRACTION * mean_r);
         if !(skin.is_finite() && skin >= 0.0) {
             return Err(DemError::param("skin", skin, "must be finite and >= 0 m"));
         }
-        let next_id = particles.len() as u32;
         // Gap-acting laws (JKR) widen the contact search by their largest gap, bounded with the
         // largest effective radius (R* = r for a wall; −δc grows with R*).
         let rmax = particles.radius.iter().copied().fold(0.0, f64::max);
@@ -357,12 +432,18 @@ impl WorldBuilder {
             rayleigh_time: rayleigh,
             container: self.container,
             last_max_speed: 0.0,
+            clumps,
+            factories,
             buffers: StepBuffers::default(),
             timers: StageTimers::default(),
         };
         w.last_max_speed = measure::max_speed(&w.particles);
         // Particles starting outside the domain are removed (and counted) right away.
-        let gone = w.particles.remove_outside(&w.config.domain);
+        let gone = if w.clumps.is_empty() {
+            w.particles.remove_outside(&w.config.domain)
+        } else {
+            w.clumps.remove_outside(&mut w.particles, &w.config.domain)
+        };
         w.removed += gone as u64;
         Ok(w)
     }
@@ -491,20 +572,33 @@ impl World {
     /// Kinetic energy, translational + rotational [J].
     #[must_use]
     pub fn kinetic_energy(&self) -> f64 {
-        let (t, r) = measure::kinetic_energy(&self.particles);
+        let (t, r) = self.kinetic_energy_parts();
         t + r
     }
 
-    /// Kinetic energy split (translational, rotational) [J].
+    /// Kinetic energy split (translational, rotational) [J]; clumps count as rigid bodies.
     #[must_use]
     pub fn kinetic_energy_parts(&self) -> (f64, f64) {
-        measure::kinetic_energy(&self.particles)
+        if self.clumps.is_empty() {
+            return measure::kinetic_energy(&self.particles);
+        }
+        crate::clump_world::kinetic_energy(self)
     }
 
-    /// Gravitational potential energy −Σ m g·x (zero at the origin) [J].
+    /// Gravitational potential energy −Σ m g·x (zero at the origin) [J]; clumps at their centre
+    /// of mass.
     #[must_use]
     pub fn potential_energy(&self) -> f64 {
-        measure::potential_energy(&self.particles, &self.config.gravity)
+        if self.clumps.is_empty() {
+            return measure::potential_energy(&self.particles, &self.config.gravity);
+        }
+        crate::clump_world::potential_energy(self)
+    }
+
+    /// Rigid clumps (shapes, states).
+    #[must_use]
+    pub fn clumps(&self) -> &crate::clump::ClumpSet {
+        &self.clumps
     }
 
     /// Largest particle speed [m/s].
@@ -601,6 +695,9 @@ impl World {
             w.loads.begin();
         }
         for k in 0..n {
+            if !self.factories.is_empty() {
+                self.run_factories(t0 + k as f64 * dt)?;
+            }
             let tau = k as f64 * dt;
             for t in &mut self.tools {
                 t.set_tau(tau);

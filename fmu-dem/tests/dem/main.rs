@@ -6,6 +6,7 @@
 
 mod bed_and_tools;
 mod chung_ooi;
+mod clumps;
 mod common;
 mod contact_laws;
 mod determinism;
