@@ -8,6 +8,7 @@ mod bed_and_tools;
 mod bonds;
 mod chung_ooi;
 mod chung_ooi_oblique;
+mod clumps;
 mod common;
 mod contact_laws;
 mod determinism;
