@@ -112,7 +112,9 @@ fn initial_inputs(s: &Scenario) -> Vec<[f64; 13]> {
 
 impl DemUnit {
     /// Build the unit from a scenario (what [`Unit::load`] does after reading the file).
-    pub fn from_scenario(resources: &Path, scenario: Scenario) -> Result<Self, UnitError> {
+    pub fn from_scenario(resources: &Path, mut scenario: Scenario) -> Result<Self, UnitError> {
+        // Mesh files live in resources/.
+        scenario.base_dir.get_or_insert_with(|| resources.to_path_buf());
         let mut vars = Vec::new();
         let mut slots = Vec::new();
         let params = scenario.param_names();

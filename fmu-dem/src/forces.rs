@@ -17,6 +17,7 @@ use crate::contact::rolling_epsd::{rolling_torque_epsd, EpsdInput};
 use crate::contact::{composed_force, contact_sphere_sphere, ContactKinematics, HertzMindlin};
 use crate::history::ContactHistory;
 use crate::material::MaterialTable;
+use crate::neighbour::split_body;
 use crate::particles::Particles;
 use crate::tool::Tool;
 use crate::wall::Wall;
@@ -111,14 +112,14 @@ pub(crate) fn body_forces(
     bodies.par_iter().zip(spring.par_iter_mut()).zip(out.par_iter_mut()).with_min_len(MIN_LEN).for_each(
         |((&(i, b), s), o)| {
             let i = i as usize;
-            let b = b as usize;
+            let (b, slot) = split_body(b);
             let (c, r) = (p.pos[i], p.radius[i]);
             let (geom, body_vel, ref_point, mat) = if b < nw {
                 let w = &walls[b];
                 (w.contact(&c, r), None, w.point, w.material)
             } else {
                 let t = &tools[b - nw];
-                (t.contact(&c, r), Some(t), t.pos_vec(), t.material)
+                (t.contact_slot(&c, r, slot), Some(t), t.pos_vec(), t.material)
             };
             let Some(g) = geom else {
                 *s = Vec3::zeros();
@@ -259,7 +260,7 @@ pub(crate) fn body_forces_composed(
         .with_min_len(MIN_LEN)
         .for_each(|((((&(i, b), s), hn), hr), o)| {
             let i = i as usize;
-            let b = b as usize;
+            let (b, slot) = split_body(b);
             let (c, r) = (p.pos[i], p.radius[i]);
             let (mat, ref_point, tool) = if b < nw {
                 let w = &walls[b];
@@ -272,7 +273,7 @@ pub(crate) fn body_forces_composed(
             let g = if model.has_gap() { ctx.gap } else { 0.0 };
             let geom = match tool {
                 None => walls[b].contact(&c, r + g),
-                Some(t) => t.contact(&c, r + g),
+                Some(t) => t.contact_slot(&c, r + g, slot),
             }
             .map(|mut gc| {
                 gc.overlap -= g;

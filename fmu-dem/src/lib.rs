@@ -18,6 +18,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod bed;
+pub mod bvh;
 pub mod contact;
 pub mod domain;
 pub mod error;
@@ -26,19 +27,23 @@ pub mod error;
 pub mod fmi2_exports;
 pub mod fmu;
 mod forces;
+pub mod geometry;
 pub mod grid;
 pub mod history;
 mod integrate;
 pub mod material;
 pub mod measure;
+pub mod mesh;
 pub mod moisture;
 pub mod neighbour;
 pub mod particles;
 pub mod rng;
 pub mod scenario;
 mod step;
+pub mod stl;
 pub mod timers;
 pub mod tool;
+pub mod vtk;
 pub mod wall;
 pub mod world;
 

@@ -6,6 +6,10 @@
 //! candidates only. Because non-touching candidates contribute nothing and accumulation follows
 //! key order, results do not depend on when the list is rebuilt (tested).
 //!
+//! A mesh tool may touch one particle in several places (a concave corner); each of those
+//! contacts is its own candidate with its own history, told apart by a slot number in the top
+//! [`SLOT_BITS`] bits of the body index ([`split_body`]), so keys stay (particle, body·slot).
+//!
 //! Contact laws that act across a gap (JKR, down to δc < 0) set `gap` [m]: candidates are then
 //! pairs closer than ri + rj + gap + skin and bodies within r + gap + skin, and the cells grow by
 //! the gap; the rebuild rule is unchanged, so no contact within the gap is missed.
@@ -19,6 +23,19 @@ use crate::particles::Particles;
 use crate::tool::Tool;
 use crate::wall::Wall;
 use crate::Vec3;
+
+/// Bits of a candidate's body index that hold its contact slot (mesh tools).
+pub const SLOT_BITS: u32 = 2;
+/// Largest number of walls + tools.
+pub const MAX_BODIES: usize = (1 << (16 - SLOT_BITS)) - 1;
+
+/// (body index, contact slot) of a candidate's body field.
+#[inline]
+#[must_use]
+pub fn split_body(raw: u16) -> (usize, usize) {
+    let shift = 16 - SLOT_BITS;
+    ((raw & ((1 << shift) - 1)) as usize, (raw >> shift) as usize)
+}
 
 /// Candidate contacts and their tangential history.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -145,9 +162,12 @@ impl NeighbourList {
                 }
             }
             for (k, t) in tools.iter().enumerate() {
-                let reach = t.shape.bounding_radius() + r;
-                if (c - t.pos_vec()).norm_squared() < reach * reach && t.contact(&c, r).is_some() {
-                    self.bodies.push((i as u32, (nw + k) as u16));
+                let reach = t.bounding_radius() + r;
+                if (c - t.pos_vec()).norm_squared() < reach * reach {
+                    let slots = t.contact_slots(&c, r);
+                    for s in 0..slots {
+                        self.bodies.push((i as u32, ((nw + k) | (s << (16 - SLOT_BITS))) as u16));
+                    }
                 }
             }
         }

@@ -364,6 +364,11 @@ pub struct Scenario {
     /// `[soil]` and the listed pairs.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub soil_moisture: Option<MoistureSpec>,
+    /// Folder that mesh files (`shape = { type = "mesh", file = … }`) are relative to: the
+    /// scenario file's folder when read by [`Scenario::from_file`] (an FMU's `resources/`), else
+    /// the current directory unless set.
+    #[serde(skip)]
+    pub base_dir: Option<std::path::PathBuf>,
 }
 
 /// Description of one settable numeric parameter.
@@ -530,8 +535,10 @@ impl Scenario {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path)
             .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })?;
-        Self::from_toml_str(&text)
-            .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })
+        let mut s = Self::from_toml_str(&text)
+            .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })?;
+        s.base_dir = Some(path.parent().map(Path::to_path_buf).unwrap_or_default());
+        Ok(s)
     }
 
     /// The scenario as TOML text.
@@ -771,7 +778,8 @@ impl Scenario {
             } else {
                 tool
             };
-            b.add_tool(Tool::new(&t.name, t.shape, mat, t.position, t.quaternion)?);
+            let base = self.base_dir.as_deref().unwrap_or(std::path::Path::new(""));
+            b.add_tool(Tool::new_in(base, &t.name, t.shape.clone(), mat, t.position, t.quaternion)?);
         }
         let domain = self.domain();
         let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;

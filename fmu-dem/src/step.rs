@@ -94,7 +94,7 @@ impl World {
                 let i = i as usize;
                 buf.force[i] += o.force;
                 buf.torque[i] += o.torque;
-                let b = b as usize;
+                let (b, _) = crate::neighbour::split_body(b);
                 let acc = if b < nw { &mut self.walls[b].loads } else { &mut self.tools[b - nw].loads };
                 acc.step_f -= o.force;
                 acc.step_t += o.body_torque;

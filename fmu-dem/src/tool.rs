@@ -1,19 +1,25 @@
-//! Kinematic tool bodies (box, cylinder with axis = local y). Within an advance of length h the
+//! Kinematic tool bodies (box, cylinder with axis = local y, triangle meshes from STL files or
+//! from the generators of `geometry/`). Within an advance of length h the
 //! body moves rigidly from its input pose with constant velocities: p(τ) = p0 + v τ and
 //! q(τ) = exp(ω τ / 2) ⊗ q0 (ω in the world frame; exact for constant ω). Contact loads are
 //! accumulated per sub-step as impulses and returned averaged over the advance (impulse / h,
 //! the DEM ↔ MBD coupling contract in DESIGN.md) and as the last sub-step's value.
 
+use std::path::Path;
+
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion};
 use serde::{Deserialize, Serialize};
 
+use crate::contact::sphere_mesh::{contacts_sphere_mesh, MAX_MESH_CONTACTS};
 use crate::contact::{contact_sphere_box, contact_sphere_cylinder, ContactGeometry};
 use crate::error::DemError;
+use crate::geometry::{CompactingWheel, CoveringDisc, PaddleWheel, PressRoller, TillerBlade};
 use crate::material::MaterialId;
+use crate::mesh::{MeshBody, MeshError, TriMesh};
 use crate::Vec3;
 
 /// Shape of a tool body in its local frame (centred on the reference point).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ToolShape {
     /// Solid box.
@@ -28,6 +34,28 @@ pub enum ToolShape {
         /// Half length along the axis [m].
         half_length: f64,
     },
+    /// Triangle mesh from an STL file (binary or ASCII), in the body frame.
+    Mesh {
+        /// File, relative to the scenario's folder (the FMU's `resources/`).
+        file: String,
+        /// Factor from file units to metres [1] (0.001 for a file in mm).
+        #[serde(default = "unit_scale")]
+        scale: f64,
+    },
+    /// Concave covering disc (seed 000), generated.
+    CoveringDisc(CoveringDisc),
+    /// Press grooving roller with ring protrusions (seed 001), generated.
+    PressRoller(PressRoller),
+    /// Rotary tiller L-blade (seed 001), generated.
+    TillerBlade(TillerBlade),
+    /// Paddle wheel (seed 004), generated.
+    PaddleWheel(PaddleWheel),
+    /// Compacting wheel with an inclination angle (seed 002), generated.
+    CompactingWheel(CompactingWheel),
+}
+
+fn unit_scale() -> f64 {
+    1.0
 }
 
 impl ToolShape {
@@ -51,15 +79,34 @@ impl ToolShape {
                 check("radius", radius)?;
                 check("half_length", half_length)
             }
+            ToolShape::Mesh { scale, .. } => check("scale", scale),
+            // Generators check their own parameters when building.
+            _ => Ok(()),
         }
     }
 
-    /// Radius of the smallest sphere about the reference point containing the shape [m].
+    /// The triangle mesh of a mesh shape (STL read relative to `base`, or generated); `None`
+    /// for the analytic primitives.
+    pub fn build_mesh(&self, base: &Path) -> Result<Option<TriMesh>, MeshError> {
+        Ok(Some(match self {
+            ToolShape::Box { .. } | ToolShape::Cylinder { .. } => return Ok(None),
+            ToolShape::Mesh { file, scale } => crate::stl::read_stl(&base.join(file), *scale)?,
+            ToolShape::CoveringDisc(g) => g.mesh()?,
+            ToolShape::PressRoller(g) => g.mesh()?,
+            ToolShape::TillerBlade(g) => g.mesh()?,
+            ToolShape::PaddleWheel(g) => g.mesh()?,
+            ToolShape::CompactingWheel(g) => g.mesh()?,
+        }))
+    }
+
+    /// Radius of the smallest sphere about the reference point containing an analytic shape
+    /// [m] (`None` for meshes: see [`Tool::bounding_radius`]).
     #[must_use]
-    pub fn bounding_radius(&self) -> f64 {
+    pub fn bounding_radius(&self) -> Option<f64> {
         match *self {
-            ToolShape::Box { half_extents: h } => Vec3::from(h).norm(),
-            ToolShape::Cylinder { radius, half_length } => (radius * radius + half_length * half_length).sqrt(),
+            ToolShape::Box { half_extents: h } => Some(Vec3::from(h).norm()),
+            ToolShape::Cylinder { radius, half_length } => Some((radius * radius + half_length * half_length).sqrt()),
+            _ => None,
         }
     }
 }
@@ -133,6 +180,10 @@ pub struct Tool {
     pub shape: ToolShape,
     /// Material.
     pub material: MaterialId,
+    /// Triangles of a mesh shape (body frame) with their contact structures.
+    mesh: Option<MeshBody>,
+    /// Bounding radius about the reference point [m].
+    bound: f64,
     ref_pos: Vec3,
     ref_quat: UnitQuaternion<f64>,
     vel: Vec3,
@@ -144,31 +195,18 @@ pub struct Tool {
     pub(crate) loads: LoadAccumulator,
 }
 
-/// Compact, externally tagged form of [`ToolShape`] for binary state formats: the internally
-/// tagged TOML form needs a self-describing format, which postcard is not.
+/// [`ToolShape`] in binary state formats: its TOML text (the internally tagged form needs a
+/// self-describing format, which postcard is not). A mesh's triangles travel in `Tool::mesh`.
 mod shape_repr {
     use super::ToolShape;
-    use serde::{Deserialize, Deserializer, Serialize, Serializer};
-
-    #[derive(Serialize, Deserialize)]
-    enum Repr {
-        Box([f64; 3]),
-        Cylinder(f64, f64),
-    }
+    use serde::{de::Error as _, ser::Error as _, Deserialize, Deserializer, Serialize, Serializer};
 
     pub fn serialize<S: Serializer>(s: &ToolShape, ser: S) -> Result<S::Ok, S::Error> {
-        match *s {
-            ToolShape::Box { half_extents } => Repr::Box(half_extents),
-            ToolShape::Cylinder { radius, half_length } => Repr::Cylinder(radius, half_length),
-        }
-        .serialize(ser)
+        toml::to_string(s).map_err(S::Error::custom)?.serialize(ser)
     }
 
     pub fn deserialize<'de, D: Deserializer<'de>>(de: D) -> Result<ToolShape, D::Error> {
-        Ok(match Repr::deserialize(de)? {
-            Repr::Box(half_extents) => ToolShape::Box { half_extents },
-            Repr::Cylinder(radius, half_length) => ToolShape::Cylinder { radius, half_length },
-        })
+        toml::from_str(&String::deserialize(de)?).map_err(D::Error::custom)
     }
 }
 
@@ -177,7 +215,8 @@ pub const QUAT_NORM_TOL: f64 = 1e-6;
 
 impl Tool {
     /// A tool at rest at `pos` [m] with orientation `quat` (w, x, y, z; normalized if within
-    /// [`QUAT_NORM_TOL`] of unit length).
+    /// [`QUAT_NORM_TOL`] of unit length); an STL file is looked up relative to the current
+    /// directory (see [`Tool::new_in`]).
     pub fn new(
         name: &str,
         shape: ToolShape,
@@ -185,11 +224,31 @@ impl Tool {
         pos: [f64; 3],
         quat: [f64; 4],
     ) -> Result<Self, DemError> {
-        shape.validate(&format!("tools.{name}.shape"))?;
+        Self::new_in(Path::new(""), name, shape, material, pos, quat)
+    }
+
+    /// As [`Tool::new`], STL files relative to `base` (the scenario's folder).
+    pub fn new_in(
+        base: &Path,
+        name: &str,
+        shape: ToolShape,
+        material: MaterialId,
+        pos: [f64; 3],
+        quat: [f64; 4],
+    ) -> Result<Self, DemError> {
+        let field = format!("tools.{name}.shape");
+        shape.validate(&field)?;
+        let mesh = shape.build_mesh(base).map_err(|e| DemError::config(&field, e.to_string()))?.map(MeshBody::new);
+        let bound = match &mesh {
+            Some(m) => m.shape.bounding_radius(),
+            None => shape.bounding_radius().unwrap_or(0.0),
+        };
         let mut t = Self {
             name: name.to_string(),
             shape,
             material,
+            mesh,
+            bound,
             ref_pos: Vec3::zeros(),
             ref_quat: UnitQuaternion::identity(),
             vel: Vec3::zeros(),
@@ -303,17 +362,58 @@ impl Tool {
         self.vel + self.omega.cross(&(x - self.pos))
     }
 
-    /// Contact with a sphere at the current pose.
+    /// Radius of the smallest sphere about the reference point containing the body [m].
+    #[must_use]
+    pub fn bounding_radius(&self) -> f64 {
+        self.bound
+    }
+
+    /// The triangle mesh of a mesh tool (body frame).
+    #[must_use]
+    pub fn mesh(&self) -> Option<&TriMesh> {
+        self.mesh.as_ref().map(|m| &*m.data)
+    }
+
+    /// Contact with a sphere at the current pose (for a mesh, the first of its contacts; see
+    /// [`Tool::contact_slot`]).
     #[inline]
     #[must_use]
     pub fn contact(&self, c: &Vec3, r: f64) -> Option<ContactGeometry> {
-        match self.shape {
-            ToolShape::Box { half_extents } => {
-                contact_sphere_box(c, r, &self.pos, &self.rot, &Vec3::from(half_extents))
+        self.contact_slot(c, r, 0)
+    }
+
+    /// Contact number `slot` of a sphere with the body: analytic shapes have one (slot 0); a
+    /// mesh has up to [`MAX_MESH_CONTACTS`] after deduplication (`contact/sphere_mesh.rs`),
+    /// each with its own tangential history.
+    #[inline]
+    #[must_use]
+    pub fn contact_slot(&self, c: &Vec3, r: f64, slot: usize) -> Option<ContactGeometry> {
+        match (&self.shape, &self.mesh) {
+            (_, Some(m)) => {
+                let mut out = [crate::contact::sphere_mesh::EMPTY_CONTACT; MAX_MESH_CONTACTS];
+                let n = contacts_sphere_mesh(c, r, &self.pos, &self.rot, &m.shape, &mut out);
+                (slot < n).then(|| out[slot].geom)
             }
-            ToolShape::Cylinder { radius, half_length } => {
-                contact_sphere_cylinder(c, r, &self.pos, &self.rot, radius, half_length)
+            (ToolShape::Box { half_extents }, None) if slot == 0 => {
+                contact_sphere_box(c, r, &self.pos, &self.rot, &Vec3::from(*half_extents))
             }
+            (ToolShape::Cylinder { radius, half_length }, None) if slot == 0 => {
+                contact_sphere_cylinder(c, r, &self.pos, &self.rot, *radius, *half_length)
+            }
+            _ => None,
+        }
+    }
+
+    /// Number of contact slots a sphere (centre `c`, radius `r` [m]) may need with this body:
+    /// 0 if it does not touch.
+    #[must_use]
+    pub fn contact_slots(&self, c: &Vec3, r: f64) -> usize {
+        match &self.mesh {
+            Some(m) => {
+                let mut out = [crate::contact::sphere_mesh::EMPTY_CONTACT; MAX_MESH_CONTACTS];
+                contacts_sphere_mesh(c, r, &self.pos, &self.rot, &m.shape, &mut out)
+            }
+            None => usize::from(self.contact(c, r).is_some()),
         }
     }
 
@@ -323,15 +423,16 @@ impl Tool {
     /// disc or press wheel does not force neighbour-list rebuilds).
     pub(crate) fn displacement_bound(&self, p: &Vec3, q: &UnitQuaternion<f64>) -> f64 {
         let angle = match self.shape {
-            ToolShape::Box { .. } => self.quat.angle_to(q),
             ToolShape::Cylinder { .. } => {
                 let a = self.quat * Vec3::y();
                 let b = q * Vec3::y();
                 // Angle between unit vectors, robust near 0: 2·asin(|a − b|/2).
                 2.0 * (0.5 * (a - b).norm()).min(1.0).asin()
             }
+            // Boxes and meshes (a tessellated wheel is not invariant under its own spin).
+            _ => self.quat.angle_to(q),
         };
-        (self.pos - p).norm() + angle * self.shape.bounding_radius()
+        (self.pos - p).norm() + angle * self.bound
     }
 }
 

@@ -278,7 +278,7 @@ impl WorldBuilder {
                 return Err(DemError::config(format!("tools.{}", t.name), "duplicate tool name"));
             }
         }
-        if self.walls.len() + self.tools.len() > u16::MAX as usize {
+        if self.walls.len() + self.tools.len() > crate::neighbour::MAX_BODIES {
             return Err(DemError::config("tools", "too many bodies"));
         }
         // Rayleigh time of the smallest particle (over the particle materials in use).

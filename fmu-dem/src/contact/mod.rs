@@ -17,6 +17,7 @@ pub mod rolling_cdt;
 pub mod rolling_epsd;
 pub mod sphere_box;
 pub mod sphere_cylinder;
+pub mod sphere_mesh;
 pub mod sphere_plane;
 pub mod sphere_sphere;
 pub mod tangential_mindlin;

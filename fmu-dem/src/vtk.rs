@@ -1,0 +1,1 @@
+//! VTK snapshots (placeholder).
