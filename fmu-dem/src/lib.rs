@@ -19,6 +19,7 @@
 
 pub mod bed;
 pub mod bond;
+pub mod bvh;
 pub mod clump;
 mod clump_world;
 pub mod contact;
@@ -30,11 +31,13 @@ pub mod factory;
 pub mod fmi2_exports;
 pub mod fmu;
 mod forces;
+pub mod geometry;
 pub mod grid;
 pub mod history;
 mod integrate;
 pub mod material;
 pub mod measure;
+pub mod mesh;
 pub mod moisture;
 pub mod neighbour;
 pub mod particles;
@@ -42,9 +45,11 @@ pub mod rng;
 pub mod scenario;
 pub mod size_dist;
 mod step;
+pub mod stl;
 pub mod straw;
 pub mod timers;
 pub mod tool;
+pub mod vtk;
 pub mod wall;
 pub mod world;
 
