@@ -4,7 +4,9 @@
 //!
 //! Variables, in value-reference order:
 //! - parameters: every entry of [`Model::param_names`] (`NAME.stiffness`, `NAME.mass`,
-//!   `NAME.speed`, `mbd.dt_max`, …); all tunable between steps except masses;
+//!   `NAME.speed`, `mbd.dt_max`, road `NAME.class` (1 = A … 8 = H), `NAME.seed`, `NAME.speed`
+//!   [m/s], …); all tunable between steps except masses and a road's class, seed, speed and
+//!   offset (fixed once initialized, see [`Model::is_tunable`]);
 //! - inputs, per coupled body NAME: `NAME.force.x|y|z` [N] at the centre of mass and
 //!   `NAME.torque.x|y|z` [N.m], world frame; held over a step, or extrapolated linearly when
 //!   the master sets first-order input derivatives (valid for the next step only);
@@ -14,7 +16,9 @@
 //!   `NAME.q` [rad or m], and for a driven one `NAME.effort` [N.m or N]; per torsion spring
 //!   `NAME.angle` [rad] and `NAME.torque` [N.m]; per bushing `NAME.force.x|y|z` [N] and
 //!   `NAME.torque.x|y|z` [N.m] on the body of marker j (world); per coupler `NAME.effort`
-//!   [N.m or N], its generalized force on the output joint; `mbd.energy` [J], `mbd.drift` [m].
+//!   [N.m or N], its generalized force on the output joint; per road contact `NAME.height` [m]
+//!   (road under the wheel), `NAME.force` [N] (vertical, on the wheel) and `NAME.distance` [m];
+//!   `mbd.energy` [J], `mbd.drift` [m].
 //!   (Models without torsion springs, bushings and couplers have the variables they had before.)
 //!
 //! A failed step (Newton not converging) leaves the state at t and reports fmi2Discard, so a
@@ -52,6 +56,9 @@ enum Port {
     BushingForce { i: usize, k: usize },
     BushingTorque { i: usize, k: usize },
     CouplerEffort(usize),
+    RoadHeight(usize),
+    RoadForce(usize),
+    RoadDistance(usize),
     Energy,
     Drift,
 }
@@ -93,7 +100,7 @@ impl MbdUnit {
         let mut ports = Vec::new();
         for p in model.param_names() {
             let mut v = Variable::parameter(&p.name, p.value, p.unit, &p.description).range(p.min, p.max);
-            if !p.name.ends_with(".mass") {
+            if model.is_tunable(&p.name) {
                 v = v.tunable();
             }
             vars.push(v);
@@ -230,6 +237,23 @@ impl MbdUnit {
             ));
             ports.push(Port::CouplerEffort(i));
         }
+        for (i, r) in model.roads.iter().enumerate() {
+            let n = &r.name;
+            vars.push(Variable::output(
+                format!("{n}.height"),
+                Some("m"),
+                format!("height of road {n} under the wheel"),
+            ));
+            ports.push(Port::RoadHeight(i));
+            vars.push(Variable::output(
+                format!("{n}.force"),
+                Some("N"),
+                format!("vertical contact force of road {n} on the wheel (up positive)"),
+            ));
+            ports.push(Port::RoadForce(i));
+            vars.push(Variable::output(format!("{n}.distance"), Some("m"), format!("travel distance on road {n}")));
+            ports.push(Port::RoadDistance(i));
+        }
         vars.push(Variable::output("mbd.energy", Some("J"), "mechanical energy: kinetic + gravitational + spring"));
         ports.push(Port::Energy);
         vars.push(Variable::output("mbd.drift", Some("m"), "largest constraint violation |Φ| (m or rad)"));
@@ -291,6 +315,9 @@ impl MbdUnit {
             Port::BushingForce { i, k } => sys.bushing_load(i).0[k],
             Port::BushingTorque { i, k } => sys.bushing_load(i).1[k],
             Port::CouplerEffort(i) => sys.coupler_efforts(i).1,
+            Port::RoadHeight(i) => sys.road_height(i),
+            Port::RoadForce(i) => sys.road_force(i),
+            Port::RoadDistance(i) => sys.road_distance(i),
             Port::Energy => sys.energy(),
             Port::Drift => sys.constraint_drift(),
             Port::Param(_) | Port::Input { .. } => f64::NAN,

@@ -18,6 +18,13 @@
 //!   conservative); the rotational part is conservative for isotropic K_r (small angles
 //!   otherwise, as in Adams).
 //!
+//! - road contacts (ground excitation under a wheel, see `road`): a vertical (world z)
+//!   compliant contact between a marker on a wheel and the road surface h(s) under it, s the
+//!   travel distance (the displacement of a named marker along the travel direction, or
+//!   speed × time, plus an offset): with the penetration δ = h(s) + z_free − z_p and its rate
+//!   δ̇ = h'(s) ṡ − ż_p, F_z = k δ + c δ̇ on the wheel at the marker; with lift-off (default)
+//!   F_z = max(0, k δ + c δ̇) (no tension), F_z = 0 for δ ≤ 0; potential ½ k δ² (δ > 0).
+//!
 //! Q is ordered per body as [force (world) [N]; torque about the centre of mass (body axes) [N m]].
 //! Each element returns its contribution to the generalized forces of its (at most four)
 //! bodies, so the integrator can differentiate element by element.
@@ -88,6 +95,100 @@ pub struct Bushing {
     pub preload: Vector3<f64>,
     /// Preload torque on j, marker-i axes [N m].
     pub torque_preload: Vector3<f64>,
+}
+
+/// Where a road contact's travel distance comes from.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Travel {
+    /// s = offset + (p_m − p_m(0))·direction, p_m the world position of marker `marker`.
+    Marker {
+        /// Index of the marker in [`Model::markers`].
+        marker: usize,
+        /// Its world position at the given initial poses [m].
+        start: Vector3<f64>,
+    },
+    /// s = offset + speed · t.
+    Speed(f64),
+}
+
+/// A vertical road contact under a wheel marker (ground excitation, see the module header).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoadContact {
+    /// Unique name.
+    pub name: String,
+    /// Index of the wheel marker (on a moving body) in [`Model::markers`].
+    pub marker: usize,
+    /// Contact stiffness k [N/m], ≥ 0.
+    pub stiffness: f64,
+    /// Contact damping c [N s/m], ≥ 0.
+    pub damping: f64,
+    /// Height of the marker above the road at which the contact force is zero [m].
+    pub free_height: f64,
+    /// No tension: the force is max(0, k δ + c δ̇).
+    pub lift_off: bool,
+    /// Source of the travel distance.
+    pub travel: Travel,
+    /// Unit horizontal travel direction, world.
+    pub direction: Vector3<f64>,
+    /// Travel distance at the start [m].
+    pub offset: f64,
+    /// The road profile h(s).
+    pub profile: crate::road::Profile,
+}
+
+/// State of a road contact.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct RoadEval {
+    /// Travel distance s [m].
+    pub distance: f64,
+    /// Road height h(s) [m].
+    pub height: f64,
+    /// Penetration δ [m] (positive in contact).
+    pub penetration: f64,
+    /// Vertical force on the wheel [N].
+    pub force: f64,
+}
+
+impl RoadContact {
+    /// The travel-distance marker, if any.
+    pub(crate) fn travel_marker(&self) -> Option<usize> {
+        match self.travel {
+            Travel::Marker { marker, .. } => Some(marker),
+            Travel::Speed(_) => None,
+        }
+    }
+
+    /// Evaluates the contact at the wheel frame `fw`, the travel frame `ft` (when travel is
+    /// by a marker), velocities `vel` and time `t` [s].
+    pub(crate) fn eval(&self, fw: &Frame, ft: &Frame, vel: &[f64], t: f64) -> RoadEval {
+        let (distance, rate) = match &self.travel {
+            Travel::Marker { start, .. } => {
+                (self.offset + (ft.p - start).dot(&self.direction), ft.velocity(vel).dot(&self.direction))
+            }
+            Travel::Speed(v) => (self.offset + v * t, *v),
+        };
+        let (height, slope) = self.profile.eval(distance);
+        let penetration = height + self.free_height - fw.p.z;
+        let rate_pen = slope * rate - fw.velocity(vel).z;
+        let raw = self.stiffness * penetration + self.damping * rate_pen;
+        let force = if !self.lift_off {
+            raw
+        } else if penetration > 0.0 {
+            raw.max(0.0)
+        } else {
+            0.0
+        };
+        RoadEval { distance, height, penetration, force }
+    }
+
+    /// Elastic potential ½ k δ² (δ > 0 with lift-off) [J].
+    pub(crate) fn potential(&self, ev: &RoadEval) -> f64 {
+        if self.lift_off && ev.penetration <= 0.0 {
+            0.0
+        } else {
+            0.5 * self.stiffness * ev.penetration * ev.penetration
+        }
+    }
 }
 
 /// A constant load: a world-frame force [N] at a marker and a world-frame torque [N m] on its body.
@@ -281,6 +382,7 @@ pub(crate) enum Element {
     Spring(usize),
     Torsion(usize),
     Bushing(usize),
+    Road(usize),
 }
 
 impl Element {
@@ -290,6 +392,7 @@ impl Element {
         v.extend((0..model.springs.len()).map(Element::Spring));
         v.extend((0..model.torsion_springs.len()).map(Element::Torsion));
         v.extend((0..model.bushings.len()).map(Element::Bushing));
+        v.extend((0..model.roads.len()).map(Element::Road));
         v
     }
 
@@ -303,6 +406,10 @@ impl Element {
                 (j.i, j.j)
             }
             Element::Bushing(k) => (model.bushings[k].i, model.bushings[k].j),
+            Element::Road(k) => {
+                let r = &model.roads[k];
+                (r.marker, r.travel_marker().unwrap_or(r.marker))
+            }
         }
     }
 
@@ -316,12 +423,20 @@ impl Element {
                 let b = &model.bushings[k];
                 b.damping.iter().chain(b.torsional_damping.iter()).any(|c| *c != 0.0)
             }
+            Element::Road(k) => model.roads[k].damping != 0.0,
         }
     }
 
-    /// The element's generalized forces at `poses`, `vel`; `angles` are the unwrapped joint
-    /// angles near which revolute angles are taken [rad].
-    pub fn eval<P: PoseSource + ?Sized>(self, model: &Model, poses: &P, vel: &[f64], angles: &[f64]) -> Contrib {
+    /// The element's generalized forces at `poses`, `vel` and time `t` [s]; `angles` are the
+    /// unwrapped joint angles near which revolute angles are taken [rad].
+    pub fn eval<P: PoseSource + ?Sized>(
+        self,
+        model: &Model,
+        poses: &P,
+        vel: &[f64],
+        t: f64,
+        angles: &[f64],
+    ) -> Contrib {
         let (mi, mj) = self.markers(model);
         let fi = Frame::of(&model.markers[mi], poses);
         let fj = Frame::of(&model.markers[mj], poses);
@@ -354,6 +469,13 @@ impl Element {
                 let t = fi.axes_w * ev.torque;
                 c.wrench(0, &fi, &fj.p, &(-f), &(-t));
                 c.wrench(1, &fj, &fj.p, &f, &t);
+            }
+            Element::Road(k) => {
+                let ev = model.roads[k].eval(&fi, &fj, vel, t);
+                c.wrench(0, &fi, &fi.p, &Vector3::new(0.0, 0.0, ev.force), &zero);
+                // The travel marker's body (slot 1) carries no force; it is listed so that the
+                // Newton matrix holds the dependence of the force on the travel distance.
+                c.body[1] = fj.body;
             }
         }
         c
@@ -397,6 +519,6 @@ pub(crate) fn applied_forces<P: PoseSource + ?Sized>(
         body_force(model, b, &poses.rot(b), vel, t, ext, out);
     }
     for e in model.elements.iter() {
-        e.eval(model, poses, vel, angles).add_to(out);
+        e.eval(model, poses, vel, t, angles).add_to(out);
     }
 }

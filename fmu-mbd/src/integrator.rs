@@ -601,7 +601,7 @@ fn newton_matrix(ctx: &Ctx, st: &State, at: &Iterate, hb: f64, hg: f64, values: 
     for (e, bodies) in model.elements.iter().zip(&ctx.structure.element_bodies) {
         let damped = e.damped(model).then_some(hg);
         add_local_jacobians(layout, values, at.kin, at.vel, bodies, &ts, hb, damped, &mut |p, v| {
-            e.eval(model, p, v, &st.angles)
+            e.eval(model, p, v, at.t, &st.angles)
         });
     }
     let mut buf = Vec::new();

@@ -41,6 +41,7 @@ pub mod joint;
 mod linalg;
 mod math;
 pub mod model;
+pub mod road;
 mod sparse;
 pub mod system;
 

@@ -106,8 +106,9 @@ use crate::coupler::{Coupler, CouplerLaw, CouplerType};
 use crate::curve::{Curve, Extrapolation, Interpolation};
 use crate::driver::{MotionFn, Prescribed, Shape};
 use crate::error::MbdError;
-use crate::force::{Bushing, ConstantLoad, Element, SpringDamper, TorsionSpring};
+use crate::force::{Bushing, ConstantLoad, Element, RoadContact, SpringDamper, TorsionSpring, Travel};
 use crate::joint::{Driver, Joint, JointType};
+use crate::road::{iso8608_class, IsoSpec, Profile, ProfileKind};
 
 /// Settings of the integrator and of the initial assembly.
 #[derive(Clone, Debug, PartialEq)]
@@ -177,6 +178,8 @@ pub struct Model {
     pub bushings: Vec<Bushing>,
     /// Couplers between joint coordinates.
     pub couplers: Vec<Coupler>,
+    /// Road contacts (ground excitation under wheels).
+    pub roads: Vec<RoadContact>,
     /// The force elements in summation order (derived).
     pub(crate) elements: Vec<Element>,
     /// Indices of the coupled bodies, in the order of `coupled`.
@@ -211,6 +214,8 @@ struct RawTop {
     bushing: Vec<toml::Table>,
     #[serde(default)]
     coupler: Vec<toml::Table>,
+    #[serde(default)]
+    road: Vec<toml::Table>,
 }
 
 #[derive(Deserialize)]
@@ -327,6 +332,92 @@ struct RawCoupler {
     offset_out: Option<f64>,
     form: Option<String>,
     cv: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRoad {
+    name: String,
+    at: String,
+    stiffness: f64,
+    #[serde(default)]
+    damping: f64,
+    free_height: Option<f64>,
+    lift_off: Option<bool>,
+    travel: Option<String>,
+    speed: Option<f64>,
+    direction: Option<[f64; 3]>,
+    #[serde(default)]
+    offset: f64,
+    profile: toml::Table,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawProfile {
+    #[serde(rename = "type")]
+    kind: String,
+    points: Option<Vec<[f64; 2]>>,
+    amplitude: Option<f64>,
+    wavelength: Option<f64>,
+    phase: Option<f64>,
+    class: Option<String>,
+    seed: Option<u64>,
+    band: Option<[f64; 2]>,
+    length: Option<f64>,
+}
+
+/// Default band of ISO 8608 profiles [cycles/m] (the standard's range of spatial frequencies).
+pub(crate) const ISO_BAND: [f64; 2] = [0.011, 2.83];
+/// Default length (period) of ISO 8608 profiles [m].
+pub(crate) const ISO_LENGTH: f64 = 1000.0;
+
+fn parse_profile(entry: &str, t: &toml::Table) -> Result<Profile, MbdError> {
+    let entry = format!("{entry} profile");
+    let rp: RawProfile = parse_entry(&entry, t)?;
+    let only = |field: &str, given: bool, kind: &str| -> Result<(), MbdError> {
+        if given {
+            Err(MbdError::entry(&entry, field, format!("does not apply to a {kind} profile")))
+        } else {
+            Ok(())
+        }
+    };
+    let bad = |field: &str, e: String| MbdError::entry(&entry, field, e);
+    let table_keys = rp.points.is_some();
+    let harmonic_keys = rp.amplitude.is_some() || rp.wavelength.is_some() || rp.phase.is_some();
+    let iso_keys = rp.class.is_some() || rp.seed.is_some() || rp.band.is_some() || rp.length.is_some();
+    match rp.kind.as_str() {
+        "table" => {
+            only("amplitude", harmonic_keys, "table")?;
+            only("class", iso_keys, "table")?;
+            let pts = rp.points.ok_or_else(|| bad("points", "missing: [[distance, height], …] [m]".into()))?;
+            Profile::table(&pts).map_err(|e| bad("points", e))
+        }
+        "harmonic" => {
+            only("points", table_keys, "harmonic")?;
+            only("class", iso_keys, "harmonic")?;
+            let a = rp.amplitude.ok_or_else(|| bad("amplitude", "missing [m]".into()))?;
+            let l = rp.wavelength.ok_or_else(|| bad("wavelength", "missing [m]".into()))?;
+            Profile::harmonic(a, l, rp.phase.unwrap_or(0.0)).map_err(|e| bad("wavelength", e))
+        }
+        "iso8608" => {
+            only("points", table_keys, "iso8608")?;
+            only("amplitude", harmonic_keys, "iso8608")?;
+            let c = rp.class.ok_or_else(|| bad("class", "missing: one of A … H".into()))?;
+            let class =
+                iso8608_class(&c).ok_or_else(|| bad("class", format!("'{c}' is not an ISO 8608 class A … H")))?;
+            let band = rp.band.unwrap_or(ISO_BAND);
+            let spec = IsoSpec {
+                class,
+                seed: rp.seed.unwrap_or(0),
+                band: (band[0], band[1]),
+                length: rp.length.unwrap_or(ISO_LENGTH),
+            };
+            let field = if rp.length.is_some() { "length" } else { "band" };
+            Profile::iso8608(spec).map_err(|e| bad(field, e))
+        }
+        o => Err(bad("type", format!("unknown profile type '{o}'; expected table, harmonic or iso8608"))),
+    }
 }
 
 #[derive(Deserialize)]
@@ -594,6 +685,98 @@ fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
     })
 }
 
+/// The parameters of road contact `r`, handed to `p` (name, unit, description, value, min, max).
+fn road_params(r: &RoadContact, p: &mut dyn FnMut(String, Option<&'static str>, String, f64, f64, f64)) {
+    let (n, inf) = (&r.name, f64::INFINITY);
+    p(format!("{n}.stiffness"), Some("N/m"), format!("vertical contact stiffness of road {n}"), r.stiffness, 0.0, inf);
+    p(format!("{n}.damping"), Some("N.s/m"), format!("vertical contact damping of road {n}"), r.damping, 0.0, inf);
+    p(
+        format!("{n}.free_height"),
+        Some("m"),
+        format!("height of the wheel marker above road {n} at zero contact force"),
+        r.free_height,
+        -inf,
+        inf,
+    );
+    p(format!("{n}.offset"), Some("m"), format!("travel distance on road {n} at the start"), r.offset, -inf, inf);
+    if let Travel::Speed(v) = r.travel {
+        p(
+            format!("{n}.speed"),
+            Some("m/s"),
+            format!("travel speed over road {n} (distance = offset + speed t)"),
+            v,
+            -inf,
+            inf,
+        );
+    }
+    match &r.profile.kind {
+        ProfileKind::Table(_) => {}
+        ProfileKind::Harmonic { amplitude, wavelength, .. } => {
+            p(
+                format!("{n}.amplitude"),
+                Some("m"),
+                format!("amplitude of the harmonic road {n}"),
+                *amplitude,
+                -inf,
+                inf,
+            );
+            p(
+                format!("{n}.wavelength"),
+                Some("m"),
+                format!("wavelength of the harmonic road {n}"),
+                *wavelength,
+                0.0,
+                inf,
+            );
+        }
+        ProfileKind::Iso { spec, .. } => {
+            p(
+                format!("{n}.class"),
+                None,
+                format!("ISO 8608 class of road {n}: 1 = A (G_d(n0) = 16e-6 m3) ... 8 = H, x4 per class"),
+                (spec.class + 1) as f64,
+                1.0,
+                8.0,
+            );
+            p(
+                format!("{n}.seed"),
+                None,
+                format!("seed of the random phases of road {n} (whole number)"),
+                spec.seed as f64,
+                0.0,
+                9007199254740992.0,
+            );
+        }
+    }
+}
+
+/// Sets parameter `field` of road contact `r` (regenerating an ISO 8608 profile).
+fn set_road_param(r: &mut RoadContact, field: &str, value: f64) -> Result<(), String> {
+    match (field, &mut r.profile.kind, &mut r.travel) {
+        ("stiffness", _, _) => r.stiffness = value,
+        ("damping", _, _) => r.damping = value,
+        ("free_height", _, _) => r.free_height = value,
+        ("offset", _, _) => r.offset = value,
+        ("speed", _, Travel::Speed(v)) => *v = value,
+        ("amplitude", ProfileKind::Harmonic { amplitude, .. }, _) => *amplitude = value,
+        ("wavelength", ProfileKind::Harmonic { wavelength, .. }, _) => *wavelength = value,
+        ("class" | "seed", ProfileKind::Iso { spec, .. }, _) => {
+            let mut spec = spec.clone();
+            if field == "class" {
+                spec.class = value as usize - 1;
+            } else {
+                spec.seed = value as u64;
+            }
+            r.profile = Profile::iso8608(spec)?;
+        }
+        _ => unreachable!("road parameters are listed by road_params"),
+    }
+    Ok(())
+}
+
+/// Finds the common-velocity marker of a coupler: its index and frame at the given poses.
+type CvLookup<'a> = dyn Fn(&str) -> Result<(usize, Frame), MbdError> + 'a;
+
 #[allow(clippy::too_many_arguments)]
 fn parse_coupler(
     entry: &str,
@@ -601,7 +784,7 @@ fn parse_coupler(
     joints: &[Joint],
     find_joint: &dyn Fn(&str, &str, &str) -> Result<usize, MbdError>,
     coordinate_at_start: &dyn Fn(usize) -> f64,
-    cv_marker: &dyn Fn(&str) -> Result<(usize, Frame), MbdError>,
+    cv_marker: &CvLookup,
     frame_at_start: &dyn Fn(usize) -> Frame,
     markers: &[Marker],
 ) -> Result<Coupler, MbdError> {
@@ -763,7 +946,7 @@ fn velocity_coupler(
     joints: &[Joint],
     input: usize,
     output: usize,
-    cv_marker: &dyn Fn(&str) -> Result<(usize, Frame), MbdError>,
+    cv_marker: &CvLookup,
     frame_at_start: &dyn Fn(usize) -> Frame,
     markers: &[Marker],
 ) -> Result<Coupler, MbdError> {
@@ -828,7 +1011,7 @@ fn velocity_coupler(
     let (a_in, a_out) = c.levers(joints, &frame_at_start(ji.i), &frame_at_start(jo.i), &fcv);
     let scale = (fcv.p - frame_at_start(ji.i).p).norm().max((fcv.p - frame_at_start(jo.i).p).norm()).max(1e-3);
     for (field, a, joint) in [("input", a_in, &rc.input), ("output", a_out, &rc.output)] {
-        if !(a.abs() > 1e-9 * scale) {
+        if a.is_nan() || a.abs() <= 1e-9 * scale {
             return Err(MbdError::entry(
                 entry,
                 "cv",
@@ -1231,6 +1414,63 @@ impl Model {
             )?);
         }
 
+        let mut roads = Vec::new();
+        for (k, t) in top.road.iter().enumerate() {
+            let entry = label("road", t, k);
+            let rr: RawRoad = parse_entry(&entry, t)?;
+            claim(&entry, &rr.name)?;
+            let marker = find_marker(&entry, "at", &rr.at)?;
+            if markers[marker].body == BodyId::Ground {
+                return Err(MbdError::entry(&entry, "at", format!("'{}' is on ground; the wheel must move", rr.at)));
+            }
+            let travel = match (&rr.travel, rr.speed) {
+                (Some(_), Some(_)) => {
+                    return Err(MbdError::entry(&entry, "speed", "give either travel (a marker) or speed, not both"))
+                }
+                (None, None) => {
+                    return Err(MbdError::entry(
+                        &entry,
+                        "travel",
+                        "missing: the marker whose displacement is the travel distance, or speed = … [m/s]",
+                    ))
+                }
+                (None, Some(v)) => Travel::Speed(finite(&entry, "speed", v)?),
+                (Some(name), None) => {
+                    let m = find_marker(&entry, "travel", name)?;
+                    if markers[m].body == BodyId::Ground {
+                        return Err(MbdError::entry(
+                            &entry,
+                            "travel",
+                            format!("'{name}' is on ground; it never travels"),
+                        ));
+                    }
+                    Travel::Marker { marker: m, start: Frame::of(&markers[m], &poses).p }
+                }
+            };
+            let direction = unit_axis(&entry, "direction", rr.direction.unwrap_or([1.0, 0.0, 0.0]))?;
+            if direction.z.abs() > UNIT_TOL {
+                return Err(MbdError::entry(&entry, "direction", "must be horizontal (z component 0)"));
+            }
+            let profile = parse_profile(&entry, &rr.profile)?;
+            let offset = finite(&entry, "offset", rr.offset)?;
+            let free_height = match rr.free_height {
+                Some(v) => finite(&entry, "free_height", v)?,
+                None => Frame::of(&markers[marker], &poses).p.z - profile.eval(offset).0,
+            };
+            roads.push(RoadContact {
+                name: rr.name,
+                marker,
+                stiffness: nonneg(&entry, "stiffness", rr.stiffness)?,
+                damping: nonneg(&entry, "damping", rr.damping)?,
+                free_height,
+                lift_off: rr.lift_off.unwrap_or(true),
+                travel,
+                direction,
+                offset,
+                profile,
+            });
+        }
+
         let mut coupled = Vec::new();
         let mut seen = BTreeSet::new();
         for c in &top.coupled {
@@ -1253,6 +1493,7 @@ impl Model {
             torsion_springs,
             bushings,
             couplers,
+            roads,
             elements: Vec::new(),
             coupled,
             solver,
@@ -1291,6 +1532,11 @@ impl Model {
     /// Index of the torsion spring named `name`.
     pub fn torsion_index(&self, name: &str) -> Option<usize> {
         self.torsion_springs.iter().position(|s| s.name == name)
+    }
+
+    /// Index of the road contact named `name`.
+    pub fn road_index(&self, name: &str) -> Option<usize> {
+        self.roads.iter().position(|r| r.name == name)
     }
 
     /// Index of the bushing named `name`.
@@ -1443,6 +1689,9 @@ impl Model {
                 inf,
             );
         }
+        for r in &self.roads {
+            road_params(r, &mut p);
+        }
         for c in &self.couplers {
             p(
                 format!("{}.efficiency", c.name),
@@ -1473,7 +1722,16 @@ impl Model {
             .into_iter()
             .find(|p| p.name == name)
             .ok_or_else(|| MbdError::UnknownParam(name.to_owned()))?;
-        let strict = name.ends_with(".mass") || name == "mbd.dt_max" || name.ends_with(".efficiency");
+        let road =
+            self.roads.iter().position(|r| name.strip_prefix(r.name.as_str()).is_some_and(|f| f.starts_with('.')));
+        let strict = name.ends_with(".mass")
+            || name == "mbd.dt_max"
+            || name.ends_with(".efficiency")
+            || (road.is_some() && name.ends_with(".wavelength"));
+        let integer = road.is_some() && (name.ends_with(".class") || name.ends_with(".seed"));
+        if integer && value.fract() != 0.0 {
+            return Err(MbdError::input(format!("parameter `{name}`"), format!("{value} must be a whole number")));
+        }
         if !value.is_finite() || value < info.min || value > info.max || (strict && value <= 0.0) {
             let lo = if strict { "(0" } else { "[" };
             return Err(MbdError::input(
@@ -1521,7 +1779,19 @@ impl Model {
             }
         } else if let Some(c) = self.couplers.iter_mut().find(|c| c.name == entity) {
             c.efficiency = value;
+        } else if let Some(r) = self.roads.iter_mut().find(|r| r.name == entity) {
+            set_road_param(r, field, value).map_err(|e| MbdError::input(format!("parameter `{name}`"), e))?;
         }
         Ok(())
+    }
+
+    /// Whether a parameter may change during a run (masses, and a road's class, seed, speed
+    /// and offset, which would make the profile under the wheel jump, may not).
+    pub fn is_tunable(&self, name: &str) -> bool {
+        if name.ends_with(".mass") {
+            return false;
+        }
+        let road = self.roads.iter().any(|r| name.strip_prefix(r.name.as_str()).is_some_and(|f| f.starts_with('.')));
+        !(road && [".class", ".seed", ".speed", ".offset"].iter().any(|f| name.ends_with(f)))
     }
 }

@@ -25,7 +25,7 @@ pub struct Energy {
     /// Gravitational potential −Σ m g·r [J].
     pub gravity: f64,
     /// Elastic potential of the translational springs (Σ ½ k (L − L0)² + F0 (L − L0), or the
-    /// integral of the force table), torsion springs and bushings [J].
+    /// integral of the force table), torsion springs, bushings and road contacts [J].
     pub spring: f64,
 }
 
@@ -473,6 +473,32 @@ impl System {
         ((fi.axes_w * ev.force).into(), (fi.axes_w * ev.torque).into())
     }
 
+    fn road_eval(&self, i: usize) -> crate::force::RoadEval {
+        let r = &self.model.roads[i];
+        let ft = self.frame(r.travel_marker().unwrap_or(r.marker));
+        r.eval(&self.frame(r.marker), &ft, &self.state.vel, self.state.time)
+    }
+
+    /// Index of the road contact named `name`.
+    pub fn road_index(&self, name: &str) -> Option<usize> {
+        self.model.road_index(name)
+    }
+
+    /// Travel distance s of road contact `i` [m].
+    pub fn road_distance(&self, i: usize) -> f64 {
+        self.road_eval(i).distance
+    }
+
+    /// Road height h(s) under the wheel of road contact `i` [m].
+    pub fn road_height(&self, i: usize) -> f64 {
+        self.road_eval(i).height
+    }
+
+    /// Vertical contact force of road contact `i` on its wheel [N] (positive up).
+    pub fn road_force(&self, i: usize) -> f64 {
+        self.road_eval(i).force
+    }
+
     /// Largest constraint violation |Φ| over all rows, redundant ones included [m or rad].
     pub fn constraint_drift(&self) -> f64 {
         self.rows().iter().fold(0.0, |m, r| m.max(r.phi.abs()))
@@ -509,6 +535,9 @@ impl System {
         }
         for b in &self.model.bushings {
             spring += b.potential(&b.eval(&self.frame(b.i), &self.frame(b.j), &self.state.vel));
+        }
+        for i in 0..self.model.roads.len() {
+            spring += self.model.roads[i].potential(&self.road_eval(i));
         }
         Energy { kinetic, gravity, spring }
     }

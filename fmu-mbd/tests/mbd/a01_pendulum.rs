@@ -55,26 +55,19 @@ fn a01_first_10_s_within_1e_3() {
     assert!(sys.constraint_drift() < 1e-9);
 }
 
-/// The whole 2000 s horizon at the IFToMM low-precision tolerance (1e-1), 1.3e6 steps (~3.5 s):
-/// no drift or blow-up over the long run. Measured max error 5.1e-2.
+/// The whole 2000 s horizon at the IFToMM high-precision tolerance (1e-3): the phase error of
+/// generalized-α is O(h²) and grows linearly in time (6.6e-4 after 200 s at dt = 5e-4, for any
+/// ρ∞ in [0.8, 0.95]), so the full horizon needs dt = 1.8e-4: 1.1e7 steps of the one-body
+/// model, about 17–20 s in release on one core (the suite's longest test). Measured max error
+/// 9.3e-4 at t = 1995.5 s (1.03e-3 at dt = 1.9e-4, 1.13e-3 at 2e-4).
 #[test]
-fn a01_full_2000_s_low_precision() {
-    let (err, at, sys) = run(2000.0, 1.5e-3);
-    eprintln!("A01 2000 s at dt 1.5e-3: max error {err:.3e} at t = {at} s, drift {:.2e}", sys.constraint_drift());
-    assert!(err < 1e-1, "max error {err} at t = {at}");
-}
-
-/// The whole horizon at the high-precision tolerance (1e-3) needs dt = 1.8e-4: 1.1e7 steps,
-/// about 20 s in release on one core; measured max error 9.3e-4 (at t = 1995.5 s).
-#[test]
-#[ignore = "about 20 s: run with --ignored"]
 fn a01_full_2000_s_high_precision() {
-    let start = std::time::Instant::now();
     let (err, at, sys) = run(2000.0, 1.8e-4);
     eprintln!(
-        "A01 2000 s at dt 1.8e-4: max error {err:.3e} at t = {at} s in {:.1} s wall, {} steps",
-        start.elapsed().as_secs_f64(),
-        sys.state().steps
+        "A01 2000 s at dt 1.8e-4: max error {err:.3e} at t = {at} s, {} steps, drift {:.2e}",
+        sys.state().steps,
+        sys.constraint_drift()
     );
     assert!(err < 1e-3, "max error {err} at t = {at}");
+    assert!(sys.constraint_drift() < 1e-9);
 }

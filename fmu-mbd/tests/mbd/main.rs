@@ -15,6 +15,7 @@ mod model_errors;
 mod press_roller;
 mod prismatic_spring;
 mod redundant;
+mod road;
 mod seed001_roller;
 mod state;
 
