@@ -145,6 +145,8 @@ pub(crate) struct RoadEval {
     pub height: f64,
     /// Penetration δ [m] (positive in contact).
     pub penetration: f64,
+    /// Its rate δ̇ = h'(s) ṡ − ż [m/s].
+    pub penetration_rate: f64,
     /// Vertical force on the wheel [N].
     pub force: f64,
 }
@@ -178,7 +180,7 @@ impl RoadContact {
         } else {
             0.0
         };
-        RoadEval { distance, height, penetration, force }
+        RoadEval { distance, height, penetration, penetration_rate: rate_pen, force }
     }
 
     /// Elastic potential ½ k δ² (δ > 0 with lift-off) [J].

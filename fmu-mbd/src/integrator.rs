@@ -43,6 +43,9 @@
 //! Velocity-level rows (velocity-form couplers, g = G v + g_t = 0) are imposed on v_{n+1}:
 //! their residual is scaled by 1/γ' instead of 1/β' and their matrix row is G (without T).
 //!
+//! With `[solver] energy_consistent`, each step ends with the velocity scaling of `energy`
+//! that closes the discrete energy balance (monotone energy decay of dissipative models).
+//!
 //! Before each communication step, `reconcile` shifts v̇_n, a_n and λ_n to the inputs just
 //! set, so a load held constant over the step gives its full impulse.
 
@@ -53,6 +56,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::body::{Kin, Pose, PoseSource};
 use crate::constraint::{Constraints, DriveState, Owner};
+use crate::energy;
 use crate::error::MbdError;
 use crate::force::{applied_forces, Contrib, ExternalLoad};
 use crate::joint::Row;
@@ -681,6 +685,16 @@ pub(crate) fn step(
     // Force scale for the residual test when the terms cancel (a body at rest): the largest
     // weight, with |g| taken as at least 1 m/s².
     let weight_scale = model.bodies.iter().fold(1e-300f64, |m, b| m.max(b.mass * model.gravity.norm().max(1.0)));
+    // Energy-consistent option: the energy and non-conservative power at t_n (see `energy`).
+    let energy_start = model.solver.energy_consistent.then(|| {
+        let kin0 = Kin::new(&st.poses);
+        let mut rows0 = Vec::new();
+        ctx.cons.eval(model, &kin0, st.time, &st.drives, &st.angles, &mut rows0);
+        let e0 = energy::mechanical(model, &kin0, &st.vel, st.time, &st.angles).total();
+        let p0 = energy::applied_power(model, &kin0, &st.vel, st.time, &st.ext, &st.angles)
+            + energy::coupler_loss(ctx.cons, model, &st.flow, &rows0, &st.lambda, &st.vel);
+        (e0, p0)
+    });
     loop {
         for k in 0..nv {
             let a = a0[k] + ka * vd[k];
@@ -774,6 +788,13 @@ pub(crate) fn step(
     }
     if !converged {
         return Err(MbdError::NewtonFailed { time: t1, residual, iterations: it });
+    }
+    if let Some((e0, p0)) = energy_start {
+        let power = |v: &[f64]| {
+            energy::applied_power(model, &sc.kin, v, t1, &st.ext, &st.angles)
+                + energy::coupler_loss(ctx.cons, model, &st.flow, &sc.rows, &lambda, v)
+        };
+        energy::balance(model, &sc.kin, &mut vel, t1, &st.angles, e0, p0, h, &power);
     }
     for k in 0..nv {
         st.alg[k] = a0[k] + ka * vd[k];

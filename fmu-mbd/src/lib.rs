@@ -31,6 +31,7 @@ pub mod coupler;
 pub mod curve;
 pub mod dof;
 pub mod driver;
+mod energy;
 pub mod error;
 #[rustfmt::skip]
 mod fmi2_exports;

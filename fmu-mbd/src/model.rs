@@ -9,6 +9,8 @@
 //! [solver]                           # all optional
 //! dt_max = 1e-3                      # largest internal step [s]
 //! rho_inf = 0.8                      # spectral radius at infinity of generalized-α, [0, 1]
+//! energy_consistent = false          # scale v after each step to close the energy balance
+//!                                    # (monotone decay of damped models; no drivers; see `energy`)
 //! [[body]]
 //! name = "arm"
 //! mass = 2.0                         # [kg]
@@ -125,6 +127,9 @@ pub struct SolverSettings {
     pub max_iterations: usize,
     /// Tolerance of the initial assembly on |Φ| [m or rad].
     pub assembly_tol: f64,
+    /// Close the discrete energy balance after each step by scaling the velocities (see
+    /// `energy`); needs a model without drivers.
+    pub energy_consistent: bool,
 }
 
 impl Default for SolverSettings {
@@ -136,6 +141,7 @@ impl Default for SolverSettings {
             newton_rtol: 1e-10,
             max_iterations: 25,
             assembly_tol: 1e-11,
+            energy_consistent: false,
         }
     }
 }
@@ -227,6 +233,7 @@ struct RawSolver {
     newton_rtol: Option<f64>,
     max_iterations: Option<usize>,
     assembly_tol: Option<f64>,
+    energy_consistent: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -1067,6 +1074,7 @@ impl Model {
                 }
                 solver.newton_rtol = v;
             }
+            solver.energy_consistent = s.energy_consistent.unwrap_or(false);
             if let Some(v) = s.max_iterations {
                 if v == 0 {
                     return Err(MbdError::entry(e, "max_iterations", "must be ≥ 1"));
@@ -1412,6 +1420,19 @@ impl Model {
                 &frame_at_start,
                 &markers,
             )?);
+        }
+
+        if solver.energy_consistent {
+            if let Some(j) = joints.iter().find(|j| j.driver.is_some()) {
+                return Err(MbdError::entry(
+                    "[solver]",
+                    "energy_consistent",
+                    format!(
+                        "scales the velocities, which needs constraints without drivers; joint '{}' has one",
+                        j.name
+                    ),
+                ));
+            }
         }
 
         let mut roads = Vec::new();

@@ -17,24 +17,7 @@ use crate::joint::JointType;
 use crate::math::wrap_angle;
 use crate::model::Model;
 
-/// Mechanical energy and its parts [J].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Energy {
-    /// Kinetic energy Σ ½ m v² + ½ ωᵀ J ω [J].
-    pub kinetic: f64,
-    /// Gravitational potential −Σ m g·r [J].
-    pub gravity: f64,
-    /// Elastic potential of the translational springs (Σ ½ k (L − L0)² + F0 (L − L0), or the
-    /// integral of the force table), torsion springs, bushings and road contacts [J].
-    pub spring: f64,
-}
-
-impl Energy {
-    /// Total [J].
-    pub fn total(&self) -> f64 {
-        self.kinetic + self.gravity + self.spring
-    }
-}
+pub use crate::energy::Energy;
 
 #[derive(Serialize, Deserialize)]
 struct Snapshot {
@@ -516,30 +499,8 @@ impl System {
 
     /// Kinetic, gravitational and spring energy [J].
     pub fn energy_parts(&self) -> Energy {
-        let mut kinetic = 0.0;
-        let mut gravity = 0.0;
-        for (b, body) in self.model.bodies.iter().enumerate() {
-            let v = &self.state.vel[6 * b..6 * b + 6];
-            let lin = Vector3::new(v[0], v[1], v[2]);
-            let w = Vector3::new(v[3], v[4], v[5]);
-            kinetic += 0.5 * body.mass * lin.norm_squared() + 0.5 * w.dot(&(body.inertia * w));
-            gravity -= body.mass * self.model.gravity.dot(&self.state.poses[b].r);
-        }
-        let mut spring: f64 =
-            (0..self.model.springs.len()).map(|i| self.model.springs[i].potential(self.spring_length(i))).sum();
-        for s in &self.model.torsion_springs {
-            let j = &self.model.joints[s.joint];
-            let ev =
-                s.eval(&self.model, &self.frame(j.i), &self.frame(j.j), &self.state.vel, self.state.angles[s.joint]);
-            spring += s.potential(ev.angle);
-        }
-        for b in &self.model.bushings {
-            spring += b.potential(&b.eval(&self.frame(b.i), &self.frame(b.j), &self.state.vel));
-        }
-        for i in 0..self.model.roads.len() {
-            spring += self.model.roads[i].potential(&self.road_eval(i));
-        }
-        Energy { kinetic, gravity, spring }
+        let st = &self.state;
+        crate::energy::mechanical(&self.model, &st.poses, &st.vel, st.time, &st.angles)
     }
 
     /// Total mechanical energy: kinetic + gravitational + spring [J].

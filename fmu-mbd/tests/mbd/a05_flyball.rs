@@ -20,7 +20,12 @@
 //! dampers dissipate ~0.1 mJ/s, and the O(h²) energy error of generalized-α oscillates with the
 //! 1 s swing of the rods (±0.6 mJ of 239 J at 1e-3 s), so single steps can gain up to 3e-7 E0
 //! (ρ∞ = 0.8, with ringing of the overdamped spring mode) or 2e-8 E0 (ρ∞ = 0.5); these bounds
-//! are asserted.
+//! are asserted. About half of the steps gain energy at any ρ∞ in [0, 0.8] and any step down to
+//! 1e-4 s (measured), so no choice of step or ρ∞ makes the plain integrator monotone. With
+//! `[solver] energy_consistent = true` (velocity scaling that closes the discrete energy
+//! balance, see the crate's `energy` module) every step loses energy, at 1e-3 and 1e-2 s: that
+//! is asserted step by step, with the slider motion kept within 5e-5 m of the plain run at 1e-3 s
+//! (the two ρ∞ differ by 1.6e-5 m) and the axial momentum to 1e-5.
 
 use fmu_mbd::{Model, System};
 use nalgebra::{UnitQuaternion, Vector3};
@@ -146,4 +151,55 @@ fn stiff_governor_is_stable_and_loses_energy_only_to_the_dampers() {
         assert!(s_range.0 > 0.0 && s_range.1 < 1.0, "slider left the shaft: {s_range:?}");
         assert!((h1 - h0).abs() < h_tol * h0.abs(), "axial momentum {h0} -> {h1}");
     }
+}
+
+/// With `[solver] energy_consistent = true` the velocities are scaled after each step to close
+/// the discrete energy balance E_{n+1} = E_n + h/2 (P_n + P_{n+1}) (P the dampers' power, ≤ 0),
+/// so the energy decays monotonically at every step, at 1e-3 s and at 1e-2 s and for any ρ∞; the
+/// motion stays that of the plain integrator (slider position within the integrator's own
+/// error of it), and the axial angular momentum is kept to the integrator's order.
+#[test]
+fn energy_consistent_governor_decays_monotonically() {
+    for (dt, rho, h_tol, s_tol) in [(1e-3, 0.8, 1e-5, 5e-5), (1e-3, 0.5, 1e-5, 5e-5), (1e-2, 0.8, 1e-4, 5e-3)] {
+        let plain = Model::from_toml_str(&model_toml(dt)).unwrap();
+        let text = model_toml(dt).replace("[solver]\n", "[solver]\nenergy_consistent = true\n");
+        let mut model = Model::from_toml_str(&text).unwrap();
+        assert!(model.solver.energy_consistent);
+        model.solver.rho_inf = rho;
+        let mut reference = plain.clone();
+        reference.solver.rho_inf = rho;
+        let (mut sys, mut base) = (System::new(model).unwrap(), System::new(reference).unwrap());
+        let slide = sys.joint_index("slide").unwrap();
+        let (e0, h0) = (sys.energy(), axial_momentum(&sys));
+        let (mut prev, mut worst_rise, mut smallest_drop, mut ds): (f64, f64, f64, f64) =
+            (e0, f64::NEG_INFINITY, f64::INFINITY, 0.0);
+        let n = (10.0 / dt).round() as usize;
+        for _ in 0..n {
+            sys.advance(dt).unwrap();
+            base.advance(dt).unwrap();
+            let e = sys.energy();
+            worst_rise = worst_rise.max(e - prev);
+            smallest_drop = smallest_drop.min(prev - e);
+            prev = e;
+            ds = ds.max((sys.joint_coordinate(slide) - base.joint_coordinate(slide)).abs());
+        }
+        let h1 = axial_momentum(&sys);
+        eprintln!(
+            "A05 energy-consistent dt {dt:e} rho {rho}: E {e0:.6} -> {prev:.6} J, every step drops by >= {smallest_drop:.2e} J, |s - s_plain| <= {ds:.2e} m, axial momentum {h0:.6} -> {h1:.6}"
+        );
+        assert!(worst_rise <= 0.0, "energy rose by {worst_rise} J in a step at dt {dt}, rho {rho}");
+        assert!(prev < e0);
+        assert!(ds < s_tol, "slider moved {ds} m from the plain integrator's");
+        assert!((h1 - h0).abs() < h_tol * h0.abs(), "axial momentum {h0} -> {h1}");
+    }
+}
+
+#[test]
+fn energy_consistent_refuses_drivers() {
+    let text = model_toml(1e-3).replace("[solver]\n", "[solver]\nenergy_consistent = true\n").replace(
+        "name = \"spin\"\ntype = \"revolute\"\ni = \"ground.o\"\nj = \"shaft.base\"\n",
+        "name = \"spin\"\ntype = \"revolute\"\ni = \"ground.o\"\nj = \"shaft.base\"\ndriver = { speed = 6.283185307179586 }\n",
+    );
+    let e = Model::from_toml_str(&text).unwrap_err().to_string();
+    assert!(e.contains("energy_consistent") && e.contains("'spin'"), "{e}");
 }
