@@ -55,13 +55,14 @@ fn adaptive(s: &mut System, tolerance: f64, absolute_tolerance: f64, estimate_fr
     });
 }
 
-fn iterative(s: &mut System, h: f64, tolerance: f64, max_iterations: usize) {
+fn iterative(s: &mut System, h: f64, tolerance: f64, max_iterations: usize, averaged: &[&str]) {
     s.experiment.algorithm = AlgorithmKind::Iterative;
     s.experiment.step = h;
     s.experiment.iterative = Some(IterativeConfig {
         tolerance,
-        absolute_tolerance: Some(0.0),
+        absolute_tolerance: Some(1e-5),
         max_iterations,
+        averaged: averaged.iter().map(|x| (*x).to_owned()).collect(),
         ..IterativeConfig::default()
     });
 }
@@ -78,8 +79,10 @@ fn variants() -> Vec<Variant> {
         Variant { name: "adaptive-all-1e-2", apply: |s| adaptive(s, 1e-2, 1e-2, &[]) },
         Variant { name: "adaptive-motion-1e-3", apply: |s| adaptive(s, 1e-3, 1e-5, &["mbd"]) },
         Variant { name: "adaptive-motion-1e-4", apply: |s| adaptive(s, 1e-4, 1e-6, &["mbd"]) },
-        Variant { name: "iterative-2e-3", apply: |s| iterative(s, 2e-3, 1e-3, 3) },
-        Variant { name: "iterative-1e-3", apply: |s| iterative(s, 1e-3, 1e-3, 3) },
+        Variant { name: "adaptive-motion-1e-2", apply: |s| adaptive(s, 1e-2, 1e-4, &["mbd"]) },
+        Variant { name: "iterative-2e-3", apply: |s| iterative(s, 2e-3, 1e-3, 4, &[]) },
+        Variant { name: "iterative-averaged-4e-3", apply: |s| iterative(s, 4e-3, 1e-3, 4, &["dem"]) },
+        Variant { name: "iterative-averaged-2e-3", apply: |s| iterative(s, 2e-3, 1e-3, 4, &["dem"]) },
     ]
 }
 

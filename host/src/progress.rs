@@ -1,5 +1,6 @@
 //! The progress bar of `seedsim run` (indicatif): the share of the simulated span done, the
-//! current simulated time, the accepted steps, elapsed time and ETA. Drawn on stderr, only when
+//! current simulated time, the accepted steps, elapsed time (initialization included) and ETA
+//! (from the rate of the steps). Drawn on stderr, only when
 //! stderr is a terminal (and not with `--quiet`); fed by the master's step observer
 //! ([`crate::master::StepObserver`]), so it works the same under every algorithm.
 
@@ -22,6 +23,7 @@ pub struct RunProgress {
     start: f64,
     stop: f64,
     last: Option<Instant>,
+    stepping: bool,
 }
 
 impl RunProgress {
@@ -32,18 +34,19 @@ impl RunProgress {
             let bar = ProgressBar::with_draw_target(Some(ticks.max(1)), ProgressDrawTarget::stderr());
             bar.set_style(
                 ProgressStyle::with_template(
-                    "{spinner} {prefix} [{elapsed_precise}] {bar:30.cyan/blue} {percent:>3}%  {msg}, ETA {eta}",
+                    "{spinner} {prefix} [{elapsed_precise}] {wide_bar:.cyan/blue} {msg} ETA {eta}",
                 )
                 .expect("a valid template")
                 .progress_chars("=> "),
             );
             bar.set_prefix(name.to_owned());
+            bar.set_message("initializing");
             bar.enable_steady_tick(Duration::from_millis(200));
             bar
         } else {
             ProgressBar::hidden()
         };
-        Self { bar, start, stop, last: None }
+        Self { bar, start, stop, last: None, stepping: false }
     }
 
     /// A visible bar when stderr is a terminal, else `None`.
@@ -53,7 +56,7 @@ impl RunProgress {
 
     /// The message for simulated time `t` after `steps` steps.
     pub fn message(&self, t: f64, steps: usize) -> String {
-        format!("t = {t:.6} s of {} s, {steps} steps", self.stop)
+        format!("t = {t:.6}/{} s, {steps} steps", self.stop)
     }
 
     /// The bar's position for simulated time `t` \[s\].
@@ -69,6 +72,11 @@ impl RunProgress {
 
 impl StepObserver for RunProgress {
     fn stepped(&mut self, e: &StepEvent) {
+        if !self.stepping {
+            // The rate of the ETA is that of the steps, not of the initialization before them.
+            self.stepping = true;
+            self.bar.reset_eta();
+        }
         let now = Instant::now();
         let due = self.last.is_none_or(|l| now.duration_since(l) >= REFRESH) || e.time >= self.stop;
         if due {
@@ -94,6 +102,6 @@ mod tests {
         assert_eq!(p.position(0.5), 0);
         assert_eq!(p.position(0.75), 250_000);
         assert_eq!(p.position(1.0), 500_000);
-        assert_eq!(p.message(0.75, 3), "t = 0.750000 s of 1 s, 3 steps");
+        assert_eq!(p.message(0.75, 3), "t = 0.750000/1 s, 3 steps");
     }
 }

@@ -25,6 +25,8 @@
 //! # absolute_tolerance = 1e-6  # absolute (default: tolerance)
 //! # max_iterations = 10        # passes per step, predictor included (default 10)
 //! # sweep = "gauss-seidel"     # or "jacobi" (default "gauss-seidel")
+//! # averaged = ["dem"]         # components whose outputs are step averages: their inputs hold
+//! #                            # the iterate's end value (default none)
 //!
 //! [[component]]
 //! name = "mbd"
@@ -187,6 +189,10 @@ pub struct IterativeConfig {
     /// How members are visited within a pass.
     #[serde(default, skip_serializing_if = "is_default")]
     pub sweep: Sweep,
+    /// Components whose outputs are averages over the step they end (the DEM unit): inputs
+    /// fed from them hold the latest iterate's end value over the step.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub averaged: Vec<String>,
 }
 
 impl Default for IterativeConfig {
@@ -196,6 +202,7 @@ impl Default for IterativeConfig {
             absolute_tolerance: None,
             max_iterations: default_max_iterations(),
             sweep: Sweep::default(),
+            averaged: Vec::new(),
         }
     }
 }
@@ -686,6 +693,11 @@ impl System {
                     entry,
                     format!("absolute_tolerance = {} must not be negative", it.absolute_tolerance.unwrap_or(0.0)),
                 );
+            }
+            for n in &it.averaged {
+                if !known(n) {
+                    add(&format!("{entry} averaged"), unknown(n));
+                }
             }
             if it.max_iterations == 0 {
                 add(entry, "max_iterations must be at least 1".into());

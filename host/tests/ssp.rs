@@ -46,6 +46,7 @@ estimate_from = ["a", "b.f_c"]
 tolerance = 1e-8
 max_iterations = 4
 sweep = "jacobi"
+averaged = ["b"]
 
 [[component]]
 name = "a"

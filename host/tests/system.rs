@@ -105,6 +105,16 @@ fn experiment_errors_name_the_entry() {
     assert!(e.contains("[experiment] order") && e.contains("'dem' is missing"), "{e}");
     let e = invalid(&GOOD.replace("interval = 2e-3", "interval = 1.5e-3"));
     assert!(e.contains("[output] interval") && e.contains("multiple"), "{e}");
+    let adaptive = "order = [\"mbd\", \"dem\"]\n[experiment.adaptive]\nestimate_from = [\"mbd.roller.pos.z\", \"dme\"]";
+    let e = invalid(&GOOD.replace("order = [\"mbd\", \"dem\"]", adaptive));
+    assert!(e.contains("[experiment.adaptive] estimate_from \"dme\"") && e.contains("close names: dem"), "{e}");
+    let iterative =
+        "algorithm = \"iterative\"\norder = [\"mbd\", \"dem\"]\n[experiment.iterative]\naveraged = [\"dm\"]";
+    let e = invalid(&GOOD.replace("algorithm = \"gauss-seidel\"\norder = [\"mbd\", \"dem\"]", iterative));
+    assert!(e.contains("[experiment.iterative] averaged") && e.contains("'dm'"), "{e}");
+    let ok =
+        GOOD.replace("algorithm = \"gauss-seidel\"\norder = [\"mbd\", \"dem\"]", &iterative.replace("dm\"", "dem\""));
+    assert_eq!(parse(&ok).unwrap().experiment.iterative.unwrap().averaged, ["dem"]);
 }
 
 #[test]

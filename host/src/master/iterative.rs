@@ -8,7 +8,12 @@
 //!    y(t) to the latest iterate y⁽ⁱ⁻¹⁾(t+h) (value y(t), derivative (y⁽ⁱ⁻¹⁾ − y(t))/h through
 //!    fmi2SetRealInputDerivatives) — in a Gauss–Seidel sweep the iterate of a source already
 //!    stepped in this pass is the fresh one. A receiver without canInterpolateInputs holds the
-//!    mean ½(y(t) + y⁽ⁱ⁻¹⁾(t+h)), which has the same impulse over the step.
+//!    mean ½(y(t) + y⁽ⁱ⁻¹⁾(t+h)), which has the same impulse over the step. An input fed by a
+//!    component listed in `averaged` (one whose outputs are averages over the step they end,
+//!    as the DEM's contact force is) holds the iterate's end value y⁽ⁱ⁻¹⁾(t+h): that is the
+//!    average over this very step, so the receiver gets the impulse the source delivered and
+//!    the converged exchange conserves the interface energy; a line from the previous step's
+//!    average would lag it by half a step.
 //! 4. Stop when max |y⁽ⁱ⁾ − y⁽ⁱ⁻¹⁾| / (atol + rtol·|y⁽ⁱ⁾|) ≤ 1 over the connected outputs, or
 //!    after `max_iterations` passes (the step is then accepted as not converged, and counted).
 //!
@@ -50,6 +55,10 @@ pub struct Iterative {
     pub absolute_tolerance: f64,
     /// Largest number of passes per step (predictor included), ≥ 1.
     pub max_iterations: usize,
+    /// Components whose outputs are averages over the step they end (the DEM's contact force
+    /// and torque): inputs fed from them hold the latest iterate's end value over the step —
+    /// the average the source delivered — instead of following a line to it.
+    pub averaged: Vec<String>,
 }
 
 impl Default for Iterative {
@@ -61,6 +70,7 @@ impl Default for Iterative {
             tolerance: 1e-6,
             absolute_tolerance: 1e-6,
             max_iterations: 10,
+            averaged: Vec::new(),
         }
     }
 }
@@ -109,6 +119,7 @@ impl Iterative {
         fresh: bool,
     ) -> Result<(), MasterError> {
         let feeds: Vec<(usize, usize)> = world.members[m].feeds.iter().map(|f| (f.source, f.slot)).collect();
+        let averaged: Vec<bool> = feeds.iter().map(|&(s, _)| self.averaged.contains(&world.members[s].name)).collect();
         let ends: Vec<f64> = feeds
             .iter()
             .map(
@@ -123,9 +134,11 @@ impl Iterative {
             .collect();
         let mut k = 0usize;
         world.set_inputs_by(m, None, |view, interpolates| {
-            let end = ends[k];
+            let (end, averaged) = (ends[k], averaged[k]);
             k += 1;
-            if interpolates {
+            if averaged {
+                InputValue::held(end)
+            } else if interpolates {
                 InputValue::line(view.start, (end - view.start) / h)
             } else {
                 InputValue::held(0.5 * (view.start + end))
@@ -171,6 +184,9 @@ impl Algorithm for Iterative {
             )));
         }
         self.order = self.order(world);
+        if let Some(name) = self.averaged.iter().find(|n| world.index(n).is_none()) {
+            return Err(MasterError::Plan(format!("iterative: averaged names no component '{name}'")));
+        }
         Ok(())
     }
 

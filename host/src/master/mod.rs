@@ -136,6 +136,7 @@ pub fn algorithm_for(system: &System) -> Box<dyn Algorithm> {
                 tolerance: c.tolerance,
                 absolute_tolerance: c.absolute_tolerance.unwrap_or(c.tolerance),
                 max_iterations: c.max_iterations,
+                averaged: c.averaged.clone(),
             })
         }
     };

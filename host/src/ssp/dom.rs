@@ -65,8 +65,7 @@ pub fn parse(text: &str) -> Result<Element, String> {
             }
         };
         match event {
-            Event::Start(e) | Event::Empty(e) if root.is_some() => {
-                let _ = e;
+            Event::Start(_) | Event::Empty(_) if root.is_some() => {
                 return Err(format!("line {}: content after the root element", line_at(pos)));
             }
             Event::Start(ref e) | Event::Empty(ref e) => {
