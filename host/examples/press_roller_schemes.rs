@@ -78,7 +78,6 @@ fn variants() -> Vec<Variant> {
         Variant { name: "gs-5e-5", apply: |s| gs(5e-5)(s) },
         Variant { name: "adaptive-all-1e-2", apply: |s| adaptive(s, 1e-2, 1e-2, &[]) },
         Variant { name: "adaptive-motion-1e-3", apply: |s| adaptive(s, 1e-3, 1e-5, &["mbd"]) },
-        Variant { name: "adaptive-motion-1e-4", apply: |s| adaptive(s, 1e-4, 1e-6, &["mbd"]) },
         Variant { name: "adaptive-motion-1e-2", apply: |s| adaptive(s, 1e-2, 1e-4, &["mbd"]) },
         Variant { name: "iterative-2e-3", apply: |s| iterative(s, 2e-3, 1e-3, 4, &[]) },
         Variant { name: "iterative-averaged-4e-3", apply: |s| iterative(s, 4e-3, 1e-3, 4, &["dem"]) },

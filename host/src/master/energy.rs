@@ -17,8 +17,19 @@
 //! to zero with the step for a consistent scheme; its size relative to the energy that crossed
 //! the interface, `transferred = ∫|F_in·v| dt`, is the figure reported.
 //!
-//! Bonds come from every `[[coupling]]` (force·vel and torque·omega per axis) and every
-//! `[[power_bond]]` of the system file.
+//! A force that is an average over the step it ends — the DEM's contact force and torque of a
+//! `[[coupling]]` (DESIGN.md) — is not a point value: the work it did on the velocity the
+//! force side was given is F(t+h)·∫v_in dt, so for such a bond
+//!
+//! ```text
+//!   sent (by P) = Σ_steps h · F(t+h) · ½ [ v_in(t) + v_in(t+h) ]
+//! ```
+//!
+//! (the trapezoid between two successive averages would charge the force side with the noise
+//! of its step-to-step changes). The received side is unchanged: it is what the master set.
+//!
+//! Bonds come from every `[[coupling]]` (force·vel and torque·omega per axis, averaged) and
+//! every `[[power_bond]]` of the system file (point values).
 
 use super::world::Member;
 
@@ -43,6 +54,8 @@ pub struct Bond {
     pub sent: f64,
     /// ∫|F_in·v| dt \[J\].
     pub transferred: f64,
+    /// The force is an average over the step it ends (a coupling's load), not a point value.
+    pub averaged: bool,
 }
 
 impl Bond {
@@ -52,6 +65,7 @@ impl Bond {
         f_feed: (usize, usize),
         v_src: (usize, usize),
         v_feed: (usize, usize),
+        averaged: bool,
     ) -> Self {
         Self {
             force: label.0,
@@ -63,6 +77,7 @@ impl Bond {
             received: 0.0,
             sent: 0.0,
             transferred: 0.0,
+            averaged,
         }
     }
 
@@ -80,7 +95,7 @@ impl Bond {
         let (v_in0, v_in1) = (v_in.value, v_in.value + v_in.derivative * h);
         let (f0, f1) = (p.start[self.f_src.1], p.values[self.f_src.1]);
         self.received += 0.5 * h * (f_in0 * v0 + f_in1 * v1);
-        self.sent += 0.5 * h * (f0 * v_in0 + f1 * v_in1);
+        self.sent += if self.averaged { h * f1 * 0.5 * (v_in0 + v_in1) } else { 0.5 * h * (f0 * v_in0 + f1 * v_in1) };
         self.transferred += 0.5 * h * ((f_in0 * v0).abs() + (f_in1 * v1).abs());
     }
 

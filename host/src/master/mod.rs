@@ -271,12 +271,15 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
             })
             .collect();
     }
-    for (force, velocity) in system.power_bond_pairs() {
+    // The first six pairs of each [[coupling]] are its loads: averages over the step (DESIGN.md).
+    let averaged_pairs = 6 * system.couplings.len();
+    for (i, (force, velocity)) in system.power_bond_pairs().into_iter().enumerate() {
         let at = |v: &crate::system::VarRef| {
             let m = system.components.iter().position(|c| c.name == v.component).expect("checked component");
             (m, fmus[m].variable(&v.variable).expect("checked variable").value_reference)
         };
-        if let Err(why) = world.add_bond(at(&force), at(&velocity), (force.to_string(), velocity.to_string())) {
+        let label = (force.to_string(), velocity.to_string());
+        if let Err(why) = world.add_bond(at(&force), at(&velocity), label, i < averaged_pairs) {
             return Err(MasterError::Plan(format!("power bond {force}·{velocity}: {why}")));
         }
     }

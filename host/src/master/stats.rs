@@ -25,6 +25,9 @@ pub struct EnergyResidual {
     pub transferred_j: f64,
     /// |residual| / transferred (0 when nothing was transferred).
     pub relative: f64,
+    /// The force is an average over the step it ends (a coupling's load; sent = h·F·mean v_in).
+    #[serde(default)]
+    pub averaged: bool,
 }
 
 /// How the coupling went.
@@ -105,6 +108,7 @@ impl CouplingStats {
                     residual_j: residual,
                     transferred_j: b.transferred,
                     relative: if b.transferred > 0.0 { residual.abs() / b.transferred } else { 0.0 },
+                    averaged: b.averaged,
                 }
             })
             .collect();

@@ -474,12 +474,14 @@ impl World {
 
     /// Adds a power bond (see [`super::energy`]): `force` = (member, value reference) of a
     /// force or torque output, `velocity` the (linear or angular) velocity output of the member
-    /// it acts on; each must feed the other's member. `Err` says which connection is missing.
+    /// it acts on; each must feed the other's member; `averaged`: the force is an average over
+    /// the step it ends (a coupling's load). `Err` says which connection is missing.
     pub fn add_bond(
         &mut self,
         force: (usize, u32),
         velocity: (usize, u32),
         label: (String, String),
+        averaged: bool,
     ) -> Result<(), String> {
         let (fm, fvr) = force;
         let (vm, vvr) = velocity;
@@ -495,7 +497,7 @@ impl World {
             .iter()
             .position(|f| f.source == vm && f.slot == vslot)
             .ok_or_else(|| format!("{} feeds no input of component '{}'", label.1, self.members[fm].name))?;
-        self.bonds.push(Bond::new(label, (fm, fslot), (vm, force_feed), (vm, vslot), (fm, velocity_feed)));
+        self.bonds.push(Bond::new(label, (fm, fslot), (vm, force_feed), (vm, vslot), (fm, velocity_feed), averaged));
         Ok(())
     }
 
