@@ -9,7 +9,12 @@
 //! `NAME.pos.x|y|z` [m], `NAME.quat.w|x|y|z`, `NAME.vel.x|y|z` [m/s], `NAME.omega.x|y|z`
 //! [rad/s]; outputs `NAME.force.x|y|z` [N], `NAME.torque.x|y|z` [N.m] (about the reference
 //! point, world frame), `NAME.force_inst.*`, `NAME.torque_inst.*`; then `dem.kinetic_energy`
-//! [J], `dem.particle_count`, `dem.max_speed` [m/s], `dem.removed_count`, `bed.surface_z` [m].
+//! [J], `dem.particle_count`, `dem.max_speed` [m/s], `dem.removed_count`, `bed.surface_z` [m];
+//! then the `[measure]` outputs (`measure::recorder::output_names`): `dem.max_speed_peak`,
+//! `zone.NAME.mass|count`, `zones.mass_mean|mass_cv`, `tracked.NAME.x|y|z|dx|dy|dz|depth`,
+//! `penetrometer.mean_resistance|cvsc`, `TOOL.force_peak|force_mean`. With
+//! `measure.results_dir` the CSV files are written when a step reaches the stop time (or when
+//! the instance is dropped).
 //!
 //! At fmi2ExitInitializationMode the world is built from the scenario with the parameters set
 //! so far, the bed is settled (limit `bed.settle_time`) with the tools at their scenario poses,
@@ -23,6 +28,8 @@ use fmu_core::{Unit, UnitError, UnitInfo, Variable, VariableTable};
 use serde::{Deserialize, Serialize};
 
 use crate::error::DemError;
+use crate::measure::recorder::output_names;
+use crate::measure::Recorder;
 use crate::scenario::Scenario;
 use crate::world::World;
 
@@ -54,6 +61,7 @@ enum Slot {
     Input { tool: usize, k: usize },
     Output { tool: usize, k: usize },
     Measure(usize),
+    Recorded(usize),
 }
 
 /// Measurement outputs: name, unit, description.
@@ -76,6 +84,7 @@ struct DemState {
     inputs: Vec<[f64; 13]>,
     world: Option<Vec<u8>>,
     start_time: f64,
+    recorder: Option<Recorder>,
 }
 
 /// The DEM unit.
@@ -89,6 +98,9 @@ pub struct DemUnit {
     world: Option<World>,
     measures: [f64; 5],
     start_time: f64,
+    stop_time: Option<f64>,
+    recorder: Option<Recorder>,
+    recorded: Vec<f64>,
 }
 
 fn unit_err(e: DemError) -> UnitError {
@@ -167,6 +179,12 @@ impl DemUnit {
             vars.push(Variable::output(*n, *unit, *d));
             slots.push(Slot::Measure(k));
         }
+        let tool_names: Vec<String> = scenario.tools.iter().map(|t| t.name.clone()).collect();
+        let rec_names = output_names(&scenario.measure, &tool_names);
+        for (k, (n, unit, d)) in rec_names.iter().enumerate() {
+            vars.push(Variable::output(n.clone(), *unit, d.clone()));
+            slots.push(Slot::Recorded(k));
+        }
         let table = VariableTable::new(vars).map_err(UnitError::error)?;
         Ok(Self {
             resources: resources.to_path_buf(),
@@ -178,6 +196,9 @@ impl DemUnit {
             world: None,
             measures: [0.0; 5],
             start_time: 0.0,
+            stop_time: None,
+            recorder: None,
+            recorded: vec![0.0; rec_names.len()],
         })
     }
 
@@ -215,6 +236,20 @@ impl DemUnit {
                 w.removed_count() as f64,
                 w.bed_surface_z().unwrap_or_else(|| w.container().map_or(0.0, |c| c.min[2])),
             ];
+            if let Some(r) = &self.recorder {
+                self.recorded = r.values(w);
+            }
+        }
+    }
+}
+
+impl Drop for DemUnit {
+    /// Runs without a stop time write their CSV files when the instance goes away.
+    fn drop(&mut self) {
+        if let (Some(r), Some(w)) = (&mut self.recorder, &self.world) {
+            if !r.written() {
+                let _ = r.write_csv(w, Path::new("."));
+            }
         }
     }
 }
@@ -262,7 +297,7 @@ impl Unit for DemUnit {
                 self.inputs[tool][k] = value;
                 Ok(())
             }
-            Slot::Output { .. } | Slot::Measure(_) => {
+            Slot::Output { .. } | Slot::Measure(_) | Slot::Recorded(_) => {
                 Err(UnitError::Error(format!("value reference {vr} is an output")))
             }
         }
@@ -286,11 +321,13 @@ impl Unit for DemUnit {
                 }
             },
             Slot::Measure(k) => self.measures[k],
+            Slot::Recorded(k) => self.recorded[k],
         })
     }
 
-    fn setup(&mut self, start_time: f64, _stop_time: Option<f64>) -> Result<(), UnitError> {
+    fn setup(&mut self, start_time: f64, stop_time: Option<f64>) -> Result<(), UnitError> {
         self.start_time = start_time;
+        self.stop_time = stop_time;
         Ok(())
     }
 
@@ -303,6 +340,7 @@ impl Unit for DemUnit {
         .map_err(unit_err)?;
         w.lay_scenario_straw(&self.scenario).map_err(unit_err)?;
         w.set_time(self.start_time);
+        self.recorder = Some(Recorder::new(&self.scenario.measure, &w).map_err(unit_err)?);
         self.world = Some(w);
         self.update_measures();
         Ok(())
@@ -321,6 +359,13 @@ impl Unit for DemUnit {
             .map_err(unit_err)?;
         }
         w.advance(h).map_err(unit_err)?;
+        if let Some(r) = &mut self.recorder {
+            r.sample(w).map_err(unit_err)?;
+            // CSV files at the stop time (else when the instance is dropped).
+            if self.stop_time.is_some_and(|s| w.time() >= s - 1e-9 * s.abs().max(1.0)) {
+                r.write_csv(w, Path::new(".")).map_err(unit_err)?;
+            }
+        }
         self.update_measures();
         Ok(())
     }
@@ -331,6 +376,7 @@ impl Unit for DemUnit {
             inputs: self.inputs.clone(),
             world: self.world.as_ref().map(World::save_state).transpose().map_err(UnitError::error)?,
             start_time: self.start_time,
+            recorder: self.recorder.clone(),
         };
         postcard::to_stdvec(&s).map_err(UnitError::error)
     }
@@ -346,6 +392,7 @@ impl Unit for DemUnit {
         self.scenario = scenario;
         self.inputs = s.inputs;
         self.start_time = s.start_time;
+        self.recorder = s.recorder;
         self.update_measures();
         Ok(())
     }

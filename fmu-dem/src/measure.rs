@@ -2,6 +2,17 @@
 //! rotational ½ I ω²), gravitational potential energy, particle count in a region, bed surface
 //! height (mean over xy columns of the highest particle top) and bulk packing fraction. Sums run
 //! in storage order (deterministic).
+//!
+//! Submodules: `zones` (box zones, mean and CV), `tracked` (tracked particles, local surface),
+//! `penetrometer` (virtual probe, CVSC), `recorder` (the `[measure]` configuration, FMU
+//! outputs, CSV files).
+
+pub mod penetrometer;
+pub mod recorder;
+pub mod tracked;
+pub mod zones;
+
+pub use recorder::{MeasureSpec, Recorder};
 
 use crate::particles::Particles;
 use crate::Vec3;

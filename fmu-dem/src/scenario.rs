@@ -370,6 +370,9 @@ pub struct Scenario {
     /// Bonding V2 parameters and listed bonded pairs (`[bonds]`, see `bond.rs`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bonds: Option<BondsSpec>,
+    /// Measurements (`[measure]`, see `measure/recorder.rs`).
+    #[serde(default, skip_serializing_if = "crate::measure::MeasureSpec::is_empty")]
+    pub measure: crate::measure::MeasureSpec,
 }
 
 /// The `[bonds]` table: Bonding V2 parameters (see `bond.rs`) of the straw bonds between
@@ -453,7 +456,6 @@ const RESERVED: &[&str] = &[
     "straw",
     "bonds",
     "measure",
-    "tracked",
 ];
 
 #[derive(Clone, Copy, Debug)]
@@ -726,6 +728,7 @@ impl Scenario {
                 return Err(DemError::config("straw", "needs a [bonds] table (the bonds between straw elements)"));
             }
         }
+        self.measure.validate()?;
         let sim = &self.simulation;
         match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(_), Some(_)) => {

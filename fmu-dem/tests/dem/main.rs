@@ -13,6 +13,7 @@ mod contact_laws;
 mod determinism;
 mod fmu_unit;
 mod friction;
+mod measurements;
 mod restitution;
 mod scenario_errors;
 mod scenario_laws;

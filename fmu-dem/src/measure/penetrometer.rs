@@ -1,0 +1,189 @@
+//! Virtual penetrometer (seeds 001, 002): a rigid flat-ended cylindrical probe of base diameter
+//! d, axis vertical, pushed down at constant speed v from just above the local soil surface on
+//! a copy of the world (the run itself is not disturbed); all sampling points are probed at the
+//! same time, so keep them more than a few diameters apart. The resistance is the vertical
+//! contact force on the probe averaged over each depth increment, divided by the base area:
+//! q = F_z / (π d²/4) [Pa] (tip plus shaft friction, as a cone penetrometer reads), against
+//! the tip depth below the local surface at the start. The flat tip stands in for the 30° cone
+//! of ASABE S313 / the TJS-100 (a cone mesh can replace it once tool cones exist); the push
+//! speed should stay slow against the particles' rebound (the ASABE rate is 0.03 m/s; faster
+//! pushes add inertia to q). The coefficient of variation of compaction (CVSC, seed 002) is the
+//! CV (sample standard deviation) of q at `cvsc_depth` over the sampling points.
+
+use serde::{Deserialize, Serialize};
+
+use super::zones::mean_cv;
+use crate::error::DemError;
+use crate::measure::tracked::local_surface_at;
+use crate::tool::{Tool, ToolShape};
+use crate::world::World;
+
+/// The `[measure.penetrometer]` table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PenetrometerSpec {
+    /// Sampling points (x, y) [m].
+    pub points: Vec<[f64; 2]>,
+    /// Probe base diameter [m].
+    #[serde(default = "d_diameter")]
+    pub base_diameter: f64,
+    /// Deepest tip depth [m].
+    #[serde(default = "d_depth")]
+    pub max_depth: f64,
+    /// Depth increment of the reading [m].
+    #[serde(default = "d_step")]
+    pub depth_step: f64,
+    /// Push speed [m/s].
+    #[serde(default = "d_speed")]
+    pub speed: f64,
+    /// Depth of the CVSC reading [m] (seed 002: 0.05).
+    #[serde(default = "d_cvsc")]
+    pub cvsc_depth: f64,
+    /// Simulation time of the measurement [s] (default: at the end of initialization).
+    #[serde(default)]
+    pub time: Option<f64>,
+}
+
+fn d_diameter() -> f64 {
+    0.02
+}
+fn d_depth() -> f64 {
+    0.06
+}
+fn d_step() -> f64 {
+    0.005
+}
+fn d_speed() -> f64 {
+    0.1
+}
+fn d_cvsc() -> f64 {
+    0.05
+}
+
+impl PenetrometerSpec {
+    /// Check ranges; errors name `measure.penetrometer.FIELD`.
+    pub fn validate(&self) -> Result<(), DemError> {
+        let f = |k: &str| format!("measure.penetrometer.{k}");
+        if self.points.is_empty() || !self.points.iter().flatten().all(|v| v.is_finite()) {
+            return Err(DemError::config(f("points"), "needs at least one finite [x, y] point"));
+        }
+        for (k, v) in [
+            ("base_diameter", self.base_diameter),
+            ("max_depth", self.max_depth),
+            ("depth_step", self.depth_step),
+            ("speed", self.speed),
+            ("cvsc_depth", self.cvsc_depth),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(DemError::param(f(k), v, "must be finite and > 0"));
+            }
+        }
+        if self.depth_step > self.max_depth || self.cvsc_depth > self.max_depth {
+            return Err(DemError::config(f("max_depth"), "must be at least depth_step and cvsc_depth"));
+        }
+        if let Some(t) = self.time {
+            if !(t.is_finite() && t >= 0.0) {
+                return Err(DemError::param(f("time"), t, "must be finite and >= 0 s"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Resistance against depth at one sampling point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PenetrationCurve {
+    /// Sampling point (x, y) [m].
+    pub point: [f64; 2],
+    /// Local surface height at the start [m].
+    pub surface: f64,
+    /// Tip depths below the surface [m].
+    pub depth: Vec<f64>,
+    /// Resistance at each depth [Pa].
+    pub resistance: Vec<f64>,
+}
+
+impl PenetrationCurve {
+    /// Resistance at depth `d` [m], linear between readings (0 above the first).
+    #[must_use]
+    pub fn at(&self, d: f64) -> f64 {
+        let k = self.depth.partition_point(|&x| x < d);
+        if k == 0 {
+            return if self.depth.first() == Some(&d) { self.resistance[0] } else { 0.0 };
+        }
+        if k == self.depth.len() {
+            return *self.resistance.last().unwrap_or(&0.0);
+        }
+        let (d0, d1) = (self.depth[k - 1], self.depth[k]);
+        let (q0, q1) = (self.resistance[k - 1], self.resistance[k]);
+        q0 + (q1 - q0) * (d - d0) / (d1 - d0)
+    }
+}
+
+/// Result of a penetrometer measurement.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Penetration {
+    /// One curve per sampling point.
+    pub curves: Vec<PenetrationCurve>,
+    /// Mean resistance at `cvsc_depth` [Pa].
+    pub mean: f64,
+    /// CVSC: coefficient of variation of the resistance at `cvsc_depth` over the points [%].
+    pub cvsc: f64,
+    /// Simulation time of the measurement [s].
+    pub time: f64,
+}
+
+/// Probe every point of `spec` on a copy of `world`. The probes use the world's `tool`
+/// material (a scenario world has it).
+pub fn measure(world: &World, spec: &PenetrometerSpec) -> Result<Penetration, DemError> {
+    spec.validate()?;
+    let mut w = world.clone();
+    let mat = w
+        .materials
+        .find("tool")
+        .ok_or_else(|| DemError::config("measure.penetrometer", "the world has no `tool` material for the probe"))?;
+    let radius = 0.5 * spec.base_diameter;
+    let half = 0.5 * spec.max_depth + spec.base_diameter;
+    let gap = 0.1 * radius;
+    // Rotation by +90° about x turns the cylinder axis (local y) to z.
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    let quat = [s, s, 0.0, 0.0];
+    let column = 2.0 * radius;
+    let mut first = Vec::new();
+    let mut surfaces = Vec::new();
+    for (k, pt) in spec.points.iter().enumerate() {
+        let surface = local_surface_at(&w.particles, *pt, column).ok_or_else(|| {
+            DemError::config("measure.penetrometer.points", format!("no particles under point {k} {pt:?}"))
+        })?;
+        let pos = [pt[0], pt[1], surface + gap + half];
+        let shape = ToolShape::Cylinder { radius, half_length: half };
+        w.tools.push(Tool::new(&format!("penetrometer_{k}"), shape, mat, pos, quat)?);
+        first.push(w.tools.len() - 1);
+        surfaces.push(surface);
+    }
+    w.neighbours.invalidate();
+    for &t in &first {
+        let pos = w.tools[t].position();
+        w.set_tool_motion(t, pos, quat, [0.0, 0.0, -spec.speed], [0.0; 3])?;
+    }
+    let area = std::f64::consts::PI * radius * radius;
+    let mut curves: Vec<PenetrationCurve> = spec
+        .points
+        .iter()
+        .zip(&surfaces)
+        .map(|(&point, &surface)| PenetrationCurve { point, surface, depth: Vec::new(), resistance: Vec::new() })
+        .collect();
+    // Approach the surface, then read every depth step.
+    w.advance(gap / spec.speed)?;
+    let n = (spec.max_depth / spec.depth_step).round().max(1.0) as usize;
+    for k in 1..=n {
+        w.advance(spec.depth_step / spec.speed)?;
+        for (c, &t) in curves.iter_mut().zip(&first) {
+            c.depth.push(k as f64 * spec.depth_step);
+            c.resistance.push(w.tools[t].loads().force_avg[2] / area);
+        }
+    }
+    let at: Vec<f64> = curves.iter().map(|c| c.at(spec.cvsc_depth)).collect();
+    let (mean, cvsc) = mean_cv(&at);
+    Ok(Penetration { curves, mean, cvsc, time: world.time() })
+}

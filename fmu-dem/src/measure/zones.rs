@@ -1,0 +1,51 @@
+//! Box zones: particle mass and count with centre inside an axis-aligned box, and the mean and
+//! coefficient of variation over zones, CV = S / M̄ × 100 % with the sample standard deviation
+//! S = √(Σ (Mi − M̄)² / (N − 1)) (seed 001, soil-covering mass over measurement sections).
+
+use crate::domain::Aabb;
+use crate::particles::Particles;
+
+/// Mass [kg] and count of the particles whose centre lies in `zone` (boundary included), of
+/// material `material` only if given. Summed in storage order.
+#[must_use]
+pub fn zone_mass_count(p: &Particles, zone: &Aabb, material: Option<u16>) -> (f64, usize) {
+    let mut m = 0.0;
+    let mut n = 0;
+    for i in 0..p.len() {
+        if material.is_none_or(|k| p.material[i] == k) && zone.contains(&p.pos[i]) {
+            m += p.mass[i];
+            n += 1;
+        }
+    }
+    (m, n)
+}
+
+/// Mean and coefficient of variation [%] of `values` (sample standard deviation, N − 1).
+/// CV is 0 for fewer than two values and NaN for a zero mean.
+#[must_use]
+pub fn mean_cv(values: &[f64]) -> (f64, f64) {
+    let n = values.len();
+    if n == 0 {
+        return (0.0, 0.0);
+    }
+    let mean = values.iter().sum::<f64>() / n as f64;
+    if n < 2 {
+        return (mean, 0.0);
+    }
+    let var = values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+    (mean, 100.0 * var.sqrt() / mean)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cv_by_hand() {
+        // 2, 4, 6: mean 4, S = √((4 + 0 + 4)/2) = 2, CV = 50 %.
+        let (m, cv) = mean_cv(&[2.0, 4.0, 6.0]);
+        assert_eq!(m, 4.0);
+        assert!((cv - 50.0).abs() < 1e-12);
+        assert_eq!(mean_cv(&[3.0]), (3.0, 0.0));
+    }
+}

@@ -1,0 +1,192 @@
+//! Measurements (measure/): zone mass and count against a hand-placed particle set (exact),
+//! the CV formula over zones, tracked-particle displacement and depth after a prescribed push,
+//! the virtual penetrometer on a settled bed (resistance rises with depth and with the bed's
+//! weight), and the FMU outputs and CSV files of a `[measure]` table.
+
+use fmu_core::Unit;
+use fmu_dem::fmu::DemUnit;
+use fmu_dem::measure::penetrometer::{self, PenetrometerSpec};
+use fmu_dem::measure::zones::{mean_cv, zone_mass_count};
+use fmu_dem::measure::{MeasureSpec, Recorder};
+use fmu_dem::{Aabb, InteractionPair, Material, ParticleSpec, Scenario, TimeStep, World, WorldBuilder};
+
+use crate::common::small_bed_toml;
+
+fn loose(specs: &[ParticleSpec], g: [f64; 3]) -> World {
+    let mut b = WorldBuilder::new();
+    let m = b.add_material("soil", Material { density: 2000.0, youngs_modulus: 1e7, poisson: 0.3 }).unwrap();
+    b.set_interaction(m, m, InteractionPair { restitution: 0.5, friction: 0.5, rolling_friction: 0.0 }).unwrap();
+    for s in specs {
+        let mut s = *s;
+        s.material = m;
+        b.add_particle(s);
+    }
+    b.time_step(TimeStep::Absolute(1e-5)).gravity(g);
+    b.build().unwrap()
+}
+
+#[test]
+fn zone_mass_and_count_of_hand_placed_particles_and_cv() {
+    // Zone k (x in [k, k+1) × 0.1 m) holds k + 1 spheres of radius 4 mm; one sphere on the
+    // boundary x = 0.1 counts in both zones 0 and 1 (boundaries are inclusive).
+    let r = 0.004;
+    let mut specs = Vec::new();
+    for k in 0..3 {
+        for j in 0..=k {
+            specs.push(ParticleSpec::at_rest(
+                [0.1 * k as f64 + 0.02 + 0.012 * j as f64, 0.05, 0.05],
+                r,
+                fmu_dem::MaterialId(0),
+            ));
+        }
+    }
+    specs.push(ParticleSpec::at_rest([0.1, 0.05, 0.08], r, fmu_dem::MaterialId(0)));
+    let w = loose(&specs, [0.0; 3]);
+    let m = 2000.0 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let zone = |k: usize| Aabb::new([0.1 * k as f64, 0.0, 0.0], [0.1 * (k + 1) as f64, 0.1, 0.1]);
+    let got: Vec<(f64, usize)> = (0..3).map(|k| zone_mass_count(w.particles(), &zone(k), None)).collect();
+    assert_eq!(got[0], (m + m, 2));
+    assert_eq!(got[1], (m + m + m, 3));
+    assert_eq!(got[2], (m + m + m, 3));
+    assert_eq!(zone_mass_count(w.particles(), &Aabb::new([0.5, 0.0, 0.0], [0.6, 0.1, 0.1]), None), (0.0, 0));
+    // CV of (2m, 3m, 3m): mean 8m/3, S = √((4/9 + 1/9 + 1/9)/2) m = m/√3.
+    let (mean, cv) = mean_cv(&got.iter().map(|g| g.0).collect::<Vec<_>>());
+    assert!((mean - 8.0 * m / 3.0).abs() < 1e-15);
+    let expect = 100.0 * (1.0 / 3f64.sqrt()) / (8.0 / 3.0);
+    assert!((cv - expect).abs() < 1e-9, "{cv} vs {expect}");
+}
+
+#[test]
+fn tracked_particle_displacement_and_depth_after_a_push() {
+    let r = 0.004;
+    let v = [0.2, -0.1, 0.05];
+    // A tracked seed with a particle 30 mm above it, both pushed with the same velocity.
+    let mut a = ParticleSpec::at_rest([0.0, 0.0, 0.0], r, fmu_dem::MaterialId(0));
+    a.vel = v;
+    let mut b = ParticleSpec::at_rest([0.002, 0.0, 0.03], r, fmu_dem::MaterialId(0));
+    b.vel = v;
+    let mut w = loose(&[a, b], [0.0; 3]);
+    let spec: MeasureSpec = toml::from_str("[[tracked]]\nname = \"seed\"\nposition = [0.001, 0.0, -0.002]").unwrap();
+    let rec = Recorder::new(&spec, &w).unwrap();
+    assert_eq!(rec.tracked()[0].id, 0);
+    assert!((rec.tracked()[0].initial_depth - (0.03 + r)).abs() < 1e-15);
+    let n = 500;
+    for _ in 0..n {
+        w.advance(1e-5).unwrap();
+    }
+    let vals = rec.values(&w);
+    // Outputs: peak speed, x, y, z, dx, dy, dz, depth (no tools).
+    let t = n as f64 * 1e-5;
+    for k in 0..3 {
+        assert!((vals[4 + k] - v[k] * t).abs() < 1e-12, "axis {k}: {} vs {}", vals[4 + k], v[k] * t);
+        assert!((vals[1 + k] - v[k] * t).abs() < 1e-12);
+    }
+    assert!((vals[7] - (0.03 + r)).abs() < 1e-12, "depth {}", vals[7]);
+}
+
+fn settled_bed(density: f64) -> World {
+    let toml = small_bed_toml(500).replace("density = 2500.0", &format!("density = {density}"));
+    let s = Scenario::from_toml_str(&toml).unwrap();
+    let mut w = World::new(&s).unwrap();
+    w.settle(1.0).unwrap();
+    w
+}
+
+#[test]
+fn penetrometer_resistance_rises_with_depth_and_bed_weight() {
+    let spec = PenetrometerSpec {
+        points: vec![[0.05, 0.05]],
+        base_diameter: 0.03,
+        max_depth: 0.03,
+        depth_step: 0.005,
+        speed: 0.05,
+        cvsc_depth: 0.02,
+        time: None,
+    };
+    let light = penetrometer::measure(&settled_bed(1250.0), &spec).unwrap();
+    let heavy = penetrometer::measure(&settled_bed(2500.0), &spec).unwrap();
+    for (label, p) in [("1250 kg/m3", &light), ("2500 kg/m3", &heavy)] {
+        let c = &p.curves[0];
+        let kpa: Vec<String> = c.resistance.iter().map(|q| format!("{:.2}", q / 1e3)).collect();
+        println!(
+            "penetrometer, particle density {label}: surface {:.4} m, q [kPa] at 5..30 mm: {}",
+            c.surface,
+            kpa.join(" ")
+        );
+    }
+    let q = &heavy.curves[0].resistance;
+    let shallow = (q[0] + q[1]) / 2.0;
+    let deep = (q[4] + q[5]) / 2.0;
+    assert!(deep > shallow, "resistance must rise with depth: {shallow} -> {deep}");
+    let sum = |p: &penetrometer::Penetration| p.curves[0].resistance.iter().sum::<f64>();
+    assert!(sum(&heavy) > sum(&light), "a heavier bed must resist more");
+    // One point: CV 0; the mean is the reading at cvsc_depth.
+    assert_eq!(heavy.cvsc, 0.0);
+    assert!((heavy.mean - heavy.curves[0].resistance[3]).abs() < 1e-9 * heavy.mean.abs());
+}
+
+#[test]
+fn fmu_measure_outputs_and_csv_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let results = dir.path().join("results");
+    let toml = format!(
+        r#"{}
+[measure]
+results_dir = "{}"
+[[measure.zones]]
+name = "left"
+min = [0.0, 0.0, 0.0]
+max = [0.05, 0.1, 0.2]
+[[measure.zones]]
+name = "right"
+min = [0.05, 0.0, 0.0]
+max = [0.1, 0.1, 0.2]
+[[measure.tracked]]
+name = "seed"
+position = [0.05, 0.05, 0.01]
+[measure.surface_line]
+start = [0.01, 0.05]
+end = [0.09, 0.05]
+points = 9
+"#,
+        small_bed_toml(150),
+        results.display()
+    );
+    std::fs::write(dir.path().join("scenario.toml"), toml).unwrap();
+    let mut u = DemUnit::load(dir.path()).unwrap();
+    let vr = |u: &DemUnit, n: &str| u.variables().by_name(n).unwrap_or_else(|| panic!("no {n}")).vr;
+    u.setup(0.0, Some(0.02)).unwrap();
+    u.initialize().unwrap();
+    u.do_step(0.0, 0.01).unwrap();
+    u.do_step(0.01, 0.01).unwrap();
+    let left = u.get_real(vr(&u, "zone.left.mass")).unwrap();
+    let right = u.get_real(vr(&u, "zone.right.mass")).unwrap();
+    let nl = u.get_real(vr(&u, "zone.left.count")).unwrap();
+    let nr = u.get_real(vr(&u, "zone.right.count")).unwrap();
+    assert!(left > 0.0 && right > 0.0 && nl + nr >= 150.0 - 1.0, "{nl} + {nr}");
+    let (mean, cv) = mean_cv(&[left, right]);
+    assert_eq!(u.get_real(vr(&u, "zones.mass_mean")).unwrap(), mean);
+    assert_eq!(u.get_real(vr(&u, "zones.mass_cv")).unwrap(), cv);
+    assert!(u.get_real(vr(&u, "tracked.seed.depth")).unwrap() >= 0.0);
+    assert!(u.get_real(vr(&u, "dem.max_speed_peak")).unwrap() >= u.get_real(vr(&u, "dem.max_speed")).unwrap());
+    assert!(u.get_real(vr(&u, "plate.force_peak")).unwrap() >= u.get_real(vr(&u, "plate.force_mean")).unwrap());
+    for f in ["summary.csv", "zones.csv", "tracked.csv", "surface.csv", "tool_plate.csv", "tool_roller.csv"] {
+        let text = std::fs::read_to_string(results.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+        assert!(text.lines().count() >= 2, "{f}");
+    }
+    let summary = std::fs::read_to_string(results.join("summary.csv")).unwrap();
+    assert!(summary.contains(&format!("zone.left.mass,{left},kg")), "{summary}");
+    assert_eq!(std::fs::read_to_string(results.join("tool_plate.csv")).unwrap().lines().count(), 3);
+}
+
+#[test]
+fn bad_measure_entries_are_named() {
+    let bad =
+        |extra: &str| Scenario::from_toml_str(&format!("{}\n{extra}", small_bed_toml(10))).unwrap_err().to_string();
+    let e = bad("[[measure.zones]]\nname = \"a\"\nmin = [0.0, 0.0, 0.0]\nmax = [0.0, 1.0, 1.0]");
+    assert!(e.contains("measure.zones[0].max"), "{e}");
+    let e = bad("[measure.penetrometer]\npoints = [[0.05, 0.05]]\nspeed = -1.0");
+    assert!(e.contains("measure.penetrometer.speed"), "{e}");
+    let e = bad("[measure]\nzone = []");
+    assert!(e.contains("zone"), "{e}");
+}
