@@ -375,6 +375,9 @@ pub struct Scenario {
     /// the current directory unless set.
     #[serde(skip)]
     pub base_dir: Option<std::path::PathBuf>,
+    /// Measurements (`[measure]`, see `measure/recorder.rs`).
+    #[serde(default, skip_serializing_if = "crate::measure::MeasureSpec::is_empty")]
+    pub measure: crate::measure::MeasureSpec,
 }
 
 /// The `[bonds]` table: Bonding V2 parameters (see `bond.rs`) of the straw bonds between
@@ -458,7 +461,6 @@ const RESERVED: &[&str] = &[
     "straw",
     "bonds",
     "measure",
-    "tracked",
 ];
 
 #[derive(Clone, Copy, Debug)]
@@ -733,6 +735,7 @@ impl Scenario {
                 return Err(DemError::config("straw", "needs a [bonds] table (the bonds between straw elements)"));
             }
         }
+        self.measure.validate()?;
         let sim = &self.simulation;
         match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(_), Some(_)) => {
