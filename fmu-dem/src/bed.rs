@@ -118,6 +118,10 @@ pub struct BedSpec {
     /// friction is restored for the second half (none: settle with the real friction).
     #[serde(default)]
     pub packing_friction: Option<f64>,
+    /// A saved bed to load instead of generating one (`bed_file.rs`), relative to the
+    /// scenario's directory (the FMU's resources/); `count`/`fill_height` are then not used.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
 }
 
 fn default_seed() -> u64 {
@@ -146,6 +150,7 @@ impl BedSpec {
             s.validate("bed.spread")?;
         }
         match (self.count, self.fill_height) {
+            _ if self.file.is_some() => {}
             (Some(_), Some(_)) => {
                 return Err(DemError::config("bed.count", "give either bed.count or bed.fill_height, not both"))
             }
@@ -380,6 +385,7 @@ mod tests {
             settle_speed: 0.01,
             packing_friction: None,
             lattice_gap: 0.1,
+            file: None,
         };
         let b = Aabb::new([0.0, 0.0, 0.0], [0.1, 0.08, 0.3]);
         let (ps, rep) = generate(&spec, &b, 1.0, MaterialId(0)).unwrap();

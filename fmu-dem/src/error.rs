@@ -120,6 +120,14 @@ pub enum DemError {
         /// What is wrong.
         reason: String,
     },
+    /// A saved bed file is unreadable, corrupt, truncated or of another version.
+    #[error("bed file `{path}`: {reason}")]
+    BedFile {
+        /// The file.
+        path: String,
+        /// What is wrong.
+        reason: String,
+    },
     /// Saving or restoring the world state failed.
     #[error("world state {action} failed: {message}")]
     State {

@@ -267,6 +267,9 @@ pub struct FactoryState {
     rng: SplitMix64,
     report: FactoryReport,
     next_time: f64,
+    /// Smallest and mean sphere radius it can create [m].
+    radius_min: f64,
+    radius_mean: f64,
 }
 
 impl FactoryState {
@@ -284,10 +287,17 @@ impl FactoryState {
             return Err(DemError::config(format!("{f}.material"), format!("unknown material id {}", spec.material.0)));
         }
         let mut spec = spec;
+        let size = spec.size_spec();
+        let (mut radius_min, mut radius_mean) = (size.min(), size.mean());
         if let Some(s) = shape {
-            spec.material = MaterialId(clumps.shapes()[s as usize].material);
+            let sh = &clumps.shapes()[s as usize];
+            spec.material = MaterialId(sh.material);
+            radius_min *= sh.min_radius();
+            radius_mean *= sh.spheres.iter().map(|x| x.radius).sum::<f64>() / sh.spheres.len() as f64;
         }
         Ok(Self {
+            radius_min,
+            radius_mean,
             size: spec.size_spec(),
             rng: SplitMix64::new(spec.seed),
             report: FactoryReport { name: spec.name.clone(), placed: 0, placed_mass: 0.0, failed: 0, done: false },
@@ -299,18 +309,12 @@ impl FactoryState {
 
     /// Rayleigh time of the smallest sphere this factory can create [s].
     pub(crate) fn rayleigh_time(&self, materials: &MaterialTable) -> f64 {
-        // Shapes: the scale multiplies the member radii; the world checks at insertion too.
-        let r = self.size.min();
-        materials.material(self.spec.material).rayleigh_time(if self.shape.is_some() { f64::INFINITY } else { r })
+        materials.material(self.spec.material).rayleigh_time(self.radius_min)
     }
 
-    /// Mean sphere radius (for the default skin) [m]; 0 for shapes.
+    /// Mean sphere radius (for the default skin) [m].
     pub(crate) fn nominal_radius(&self) -> f64 {
-        if self.shape.is_some() {
-            0.0
-        } else {
-            self.size.mean()
-        }
+        self.radius_mean
     }
 
     /// The report.

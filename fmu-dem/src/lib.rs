@@ -18,6 +18,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod bed;
+pub mod bed_file;
 pub mod clump;
 mod clump_world;
 pub mod contact;
@@ -29,6 +30,7 @@ pub mod factory;
 pub mod fmi2_exports;
 pub mod fmu;
 mod forces;
+pub mod furrow;
 pub mod grid;
 pub mod history;
 mod integrate;
@@ -39,6 +41,7 @@ pub mod neighbour;
 pub mod particles;
 pub mod rng;
 pub mod scenario;
+pub mod scenario_particles;
 pub mod size_dist;
 mod step;
 pub mod timers;

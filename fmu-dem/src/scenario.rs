@@ -364,6 +364,18 @@ pub struct Scenario {
     /// `[soil]` and the listed pairs.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub soil_moisture: Option<MoistureSpec>,
+    /// Clump shapes (`[[shapes]]`), of the soil material.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub shapes: Vec<crate::scenario_particles::ShapeSpec>,
+    /// Particle factories (`[[factories]]`), inserting soil spheres or clumps during the run.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub factories: Vec<crate::factory::FactorySpec>,
+    /// Furrows cut into a loaded bed or ridges built on it (`[[furrows]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub furrows: Vec<crate::furrow::FurrowSpec>,
+    /// Directory relative paths (`bed.file`) are resolved against: the scenario file's directory.
+    #[serde(skip)]
+    pub base_dir: Option<std::path::PathBuf>,
 }
 
 /// Description of one settable numeric parameter.
@@ -402,6 +414,9 @@ const RESERVED: &[&str] = &[
     "dem",
     "tools",
     "soil_moisture",
+    "shapes",
+    "factories",
+    "furrows",
 ];
 
 #[derive(Clone, Copy, Debug)]
@@ -530,8 +545,10 @@ impl Scenario {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path)
             .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })?;
-        Self::from_toml_str(&text)
-            .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })
+        let mut s = Self::from_toml_str(&text)
+            .map_err(|e| DemError::ScenarioFile { path: path.to_path_buf(), message: e.to_string() })?;
+        s.base_dir = path.parent().map(Path::to_path_buf);
+        Ok(s)
     }
 
     /// The scenario as TOML text.
@@ -662,6 +679,7 @@ impl Scenario {
             return Err(DemError::param("container.removal_margin", c.removal_margin, "must be finite and >= 0 m"));
         }
         self.bed.validate()?;
+        crate::scenario_particles::validate(self)?;
         let sim = &self.simulation;
         match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(_), Some(_)) => {
@@ -774,10 +792,13 @@ impl Scenario {
             b.add_tool(Tool::new(&t.name, t.shape, mat, t.position, t.quaternion)?);
         }
         let domain = self.domain();
-        let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;
-        for p in particles {
-            b.add_particle(p);
+        if self.bed.file.is_none() {
+            let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;
+            for p in particles {
+                b.add_particle(p);
+            }
         }
+        crate::scenario_particles::add_to_builder(self, &mut b, soil)?;
         let sim = &self.simulation;
         b.time_step(match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(dt), _) => TimeStep::Absolute(dt),
@@ -1212,6 +1233,8 @@ impl World {
     /// Build the world of a scenario: materials and mixed tables, container, tools, and the bed
     /// placed on its lattice (not settled; call [`World::settle`]).
     pub fn new(s: &Scenario) -> Result<World, DemError> {
-        s.builder()?.build()
+        let mut w = s.builder()?.build()?;
+        crate::scenario_particles::cut_furrows(s, &mut w)?;
+        Ok(w)
     }
 }

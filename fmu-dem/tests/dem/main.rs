@@ -10,6 +10,7 @@ mod clumps;
 mod common;
 mod contact_laws;
 mod determinism;
+mod factories;
 mod fmu_unit;
 mod friction;
 mod restitution;
