@@ -18,6 +18,7 @@
 #![allow(rustdoc::broken_intra_doc_links)]
 
 pub mod bed;
+pub mod bed_file;
 pub mod bond;
 pub mod bvh;
 pub mod clump;
@@ -31,6 +32,7 @@ pub mod factory;
 pub mod fmi2_exports;
 pub mod fmu;
 mod forces;
+pub mod furrow;
 pub mod geometry;
 pub mod grid;
 pub mod history;
@@ -43,6 +45,7 @@ pub mod neighbour;
 pub mod particles;
 pub mod rng;
 pub mod scenario;
+pub mod scenario_particles;
 pub mod size_dist;
 mod step;
 pub mod stl;

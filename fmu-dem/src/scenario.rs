@@ -378,6 +378,15 @@ pub struct Scenario {
     /// Measurements (`[measure]`, see `measure/recorder.rs`).
     #[serde(default, skip_serializing_if = "crate::measure::MeasureSpec::is_empty")]
     pub measure: crate::measure::MeasureSpec,
+    /// Clump shapes (`[[shapes]]`), of the soil material.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub shapes: Vec<crate::scenario_particles::ShapeSpec>,
+    /// Particle factories (`[[factories]]`), inserting soil spheres or clumps during the run.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub factories: Vec<crate::factory::FactorySpec>,
+    /// Furrows cut into a loaded bed or ridges built on it (`[[furrows]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub furrows: Vec<crate::furrow::FurrowSpec>,
 }
 
 /// The `[bonds]` table: Bonding V2 parameters (see `bond.rs`) of the straw bonds between
@@ -461,6 +470,9 @@ const RESERVED: &[&str] = &[
     "straw",
     "bonds",
     "measure",
+    "shapes",
+    "factories",
+    "furrows",
 ];
 
 #[derive(Clone, Copy, Debug)]
@@ -736,6 +748,7 @@ impl Scenario {
             }
         }
         self.measure.validate()?;
+        crate::scenario_particles::validate(self)?;
         let sim = &self.simulation;
         match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(_), Some(_)) => {
@@ -854,10 +867,13 @@ impl Scenario {
             crate::straw::add_materials(&mut b, st, soil, wall, &body_mats)?;
         }
         let domain = self.domain();
-        let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;
-        for p in particles {
-            b.add_particle(p);
+        if self.bed.file.is_none() {
+            let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;
+            for p in particles {
+                b.add_particle(p);
+            }
         }
+        crate::scenario_particles::add_to_builder(self, &mut b, soil)?;
         let sim = &self.simulation;
         b.time_step(match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(dt), _) => TimeStep::Absolute(dt),
@@ -1300,6 +1316,7 @@ impl World {
     /// placed on its lattice (not settled; call [`World::settle`]).
     pub fn new(s: &Scenario) -> Result<World, DemError> {
         let mut w = s.builder()?.build()?;
+        crate::scenario_particles::cut_furrows(s, &mut w)?;
         if let Some(bs) = s.bonds.as_ref().filter(|b| b.formation_time > 0.0) {
             for &[a, b] in &bs.pairs {
                 w.bonds.schedule(bs.formation_time, a, b, bs.params())?;
