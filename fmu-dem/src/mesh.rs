@@ -15,7 +15,7 @@ use crate::Vec3;
 
 /// A face is degenerate when its doubled area |(b − a) × (c − a)| is below this fraction of its
 /// longest edge squared (a needle or a point) [1].
-pub const DEGENERATE_RATIO: f64 = 1e-12;
+pub(crate) const DEGENERATE_RATIO: f64 = 1e-12;
 
 /// Why a mesh was refused.
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]

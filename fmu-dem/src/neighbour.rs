@@ -25,9 +25,9 @@ use crate::wall::Wall;
 use crate::Vec3;
 
 /// Bits of a candidate's body index that hold its contact slot (mesh tools).
-pub const SLOT_BITS: u32 = 2;
+pub(crate) const SLOT_BITS: u32 = 2;
 /// Largest number of walls + tools.
-pub const MAX_BODIES: usize = (1 << (16 - SLOT_BITS)) - 1;
+pub(crate) const MAX_BODIES: usize = (1 << (16 - SLOT_BITS)) - 1;
 
 /// (body index, contact slot) of a candidate's body field.
 #[inline]

@@ -26,11 +26,11 @@ use crate::Vec3;
 use super::ContactGeometry;
 
 /// Tolerance on barycentric coordinates and edge parameters for face/edge/vertex classification [1].
-pub const FEATURE_EPS: f64 = 1e-9;
+pub(crate) const FEATURE_EPS: f64 = 1e-9;
 /// Two contacts whose unit normals n₁, n₂ have 1 − n₁·n₂ below this are the same contact [1].
-pub const NORMAL_TOL: f64 = 1e-6;
+pub(crate) const NORMAL_TOL: f64 = 1e-6;
 /// Most contacts one sphere keeps with one mesh (history slots per particle–mesh pair).
-pub const MAX_MESH_CONTACTS: usize = 4;
+pub(crate) const MAX_MESH_CONTACTS: usize = 4;
 
 /// The surface feature a closest point lies on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,7 +53,7 @@ pub struct MeshContact {
 }
 
 /// A blank entry for contact buffers.
-pub const EMPTY_CONTACT: MeshContact = MeshContact {
+pub(crate) const EMPTY_CONTACT: MeshContact = MeshContact {
     geom: ContactGeometry { normal: Vec3::new(0.0, 0.0, 0.0), overlap: 0.0, point: Vec3::new(0.0, 0.0, 0.0) },
     feature: Feature::Face(0),
 };

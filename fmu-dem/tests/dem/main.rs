@@ -11,6 +11,7 @@ mod contact_laws;
 mod determinism;
 mod fmu_unit;
 mod friction;
+mod mesh_tools;
 mod restitution;
 mod scenario_errors;
 mod scenario_laws;
