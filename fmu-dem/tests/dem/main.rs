@@ -16,6 +16,7 @@ mod factories;
 mod fmu_unit;
 mod friction;
 mod measurements;
+mod mesh_tools;
 mod restitution;
 mod scenario_errors;
 mod scenario_laws;
