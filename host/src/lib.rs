@@ -9,6 +9,7 @@
 
 pub mod bench;
 pub mod check;
+pub mod diagnose;
 pub mod fmu;
 pub mod info;
 pub mod master;

@@ -7,6 +7,7 @@
 //! seedsim validate <FMU | EXAMPLE_DIR | system.toml>
 //! seedsim sweep <EXAMPLE_DIR | system.toml> --design ccd|bbd|full|single|lhs --factor comp.param=low:high... [--response NAME=FUNC(SIGNAL[, T0, T1])]... --out DIR [--jobs J] [--quiet] [--plan-only]
 //! seedsim plot <RUN_DIR> [--signals a,b,...]
+//! seedsim diagnose <MACHINE> --measured F.csv [--holdout EXPR] --out DIR | diagnose [MACHINE] --benchmark --campaigns K --out DIR
 //! seedsim run-spec <SPEC.json> [--quiet]      (hidden: one run of a sweep, as a scheduler runs it)
 //! ```
 //!
@@ -113,6 +114,8 @@ enum Command {
     /// Benchmarks: `bench dem` runs the standard packed-bed DEM case and prints one JSON line.
     #[command(subcommand)]
     Bench(BenchCommand),
+    /// Diagnose the sim-to-real gap (where, which unmodelled effect, how far), or run its blind benchmark.
+    Diagnose(Box<host::diagnose::cli::DiagnoseArgs>),
     /// Fit a quadratic response surface to any CSV and print its ANOVA (Design-Expert form).
     Rsm {
         /// The CSV file (header row).
@@ -251,6 +254,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
             host::bench::run_dem(&b, &PackOptions { quiet, ..PackOptions::default() })?;
             Ok(ExitCode::SUCCESS)
         }
+        Command::Diagnose(args) => Ok(host::diagnose::cli::run(*args)?),
         Command::Rsm { data, factors, response, json } => {
             print!("{}", host::doe::rsm_cli(&data, &factors, &response, json)?);
             Ok(ExitCode::SUCCESS)

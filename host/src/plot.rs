@@ -203,13 +203,13 @@ impl Ticks {
 }
 
 /// Width of a text in pixels at `scale`.
-fn text_width(text: &str, scale: i32) -> i32 {
+pub(crate) fn text_width(text: &str, scale: i32) -> i32 {
     text.chars().count() as i32 * 8 * scale
 }
 
 /// Draws `text` with its top-left corner at `(x, y)`, each glyph pixel a `scale`×`scale`
 /// square (characters outside ASCII are drawn as '?').
-fn draw_text<DB: DrawingBackend>(
+pub(crate) fn draw_text<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     text: &str,
     (x, y): (i32, i32),

@@ -1,0 +1,340 @@
+//! WHICH unmodelled effect: each catalog effect is added in turn and its strength s calibrated
+//! on the calibration trials through its surrogate, on a grid over the prior range (uniform
+//! prior): the likelihood is Gaussian with the block covariance of [`super::frame::block_loglik`]
+//! and per-row variance u_D² + u_num² + u_input² + (u_surr·|s|/max|prior|)², u_surr the
+//! surrogate's cross-validated error. From the grid: the posterior mean and 90 % interval of s,
+//! the marginal likelihood (mean of the likelihood over the grid) and the Bayes factor against
+//! the baseline (s = 0). Candidates are ranked by the leave-one-condition-out predictive score
+//! Σ_g ln p(D_g | D_−g) (each condition's trials predicted from the posterior of the others).
+//! An effect whose sensitivity signature (its change of every measured response at every design
+//! condition, in units of the measurement uncertainty) lies within 0.95 of the span of the
+//! calibrated parameters' signatures (cosine of the projection) is flagged not identifiable:
+//! recalibrating those parameters absorbs it; the design condition where the residual of the
+//! projection is largest is suggested as the separating experiment.
+//!
+//! Verdict: a candidate is supported when its score beats the baseline's by at least
+//! `min_score_gain`, ln BF ≥ `min_log_bf` and its interval excludes zero (the interval's end
+//! nearest 0 more than one grid step from it). None supported: "none" when the baseline passes
+//! a χ² test at 1 % on the calibration data, else "undecidable". The best supported flagged
+//! not identifiable: "confounded". A second supported candidate within 1 of the score and ln 3
+//! of the Bayes factor: "undecidable". Else "identified".
+
+use serde::Serialize;
+use statrs::distribution::{ChiSquared, ContinuousCDF};
+
+use super::catalog::Catalog;
+use super::frame::{block_loglik, Frame};
+use super::stats::{cosine, log_sum_exp};
+use super::surrogate::Surrogates;
+
+/// Settings of the WHICH answer.
+#[derive(Clone, Debug, Serialize)]
+pub struct WhichSettings {
+    /// Grid points over each prior.
+    pub grid: usize,
+    /// Least gain of the predictive score over the baseline [nats].
+    pub min_score_gain: f64,
+    /// Least ln Bayes factor.
+    pub min_log_bf: f64,
+    /// Signature cosine above which an effect is not identifiable.
+    pub confound: f64,
+}
+
+impl Default for WhichSettings {
+    fn default() -> Self {
+        Self { grid: 61, min_score_gain: 2.0, min_log_bf: 10f64.ln(), confound: 0.95 }
+    }
+}
+
+/// One candidate effect.
+#[derive(Clone, Debug, Serialize)]
+pub struct Candidate {
+    /// The effect.
+    pub effect: String,
+    /// The conditions it acts through.
+    pub through: Vec<String>,
+    /// Leave-one-condition-out predictive score [nats].
+    pub score: f64,
+    /// Its gain over the baseline's score.
+    pub score_gain: f64,
+    /// ln Bayes factor against the baseline.
+    pub log_bayes_factor: f64,
+    /// Posterior mean of the strength.
+    pub strength: f64,
+    /// Its 90 % posterior interval.
+    pub interval: [f64; 2],
+    /// Whether the interval excludes zero.
+    pub excludes_zero: bool,
+    /// Whether the effect is identifiable from these data against the calibrated parameters.
+    pub identifiable: bool,
+    /// The calibrated parameter whose signature is closest.
+    pub closest_parameter: Option<String>,
+    /// |cosine| with it.
+    pub correlation: f64,
+    /// Cosine of the signature's projection on the span of all calibrated parameters.
+    pub absorbed: f64,
+    /// The condition that separates it best from the calibrated parameters, and what to do.
+    pub separating_experiment: String,
+    /// Whether it is supported (score, Bayes factor, interval).
+    pub supported: bool,
+    /// The posterior over the grid: (strength, weight).
+    #[serde(skip)]
+    pub posterior: Vec<(f64, f64)>,
+}
+
+/// The WHICH answer.
+#[derive(Clone, Debug, Serialize)]
+pub struct Which {
+    /// "identified", "confounded", "none" or "undecidable".
+    pub verdict: String,
+    /// The chosen effect (identified or confounded).
+    pub effect: Option<String>,
+    /// What the verdict means here.
+    pub explanation: String,
+    /// The baseline's predictive score.
+    pub baseline_score: f64,
+    /// χ² p-value of the baseline on the calibration data.
+    pub baseline_p: f64,
+    /// The candidates, best score first.
+    pub candidates: Vec<Candidate>,
+    /// The settings.
+    pub settings: WhichSettings,
+}
+
+/// The grid over a prior, with 0 exactly on it.
+pub fn grid(prior: [f64; 2], n: usize) -> Vec<f64> {
+    let n = n.max(3);
+    let mut g: Vec<f64> = (0..n).map(|k| prior[0] + (prior[1] - prior[0]) * k as f64 / (n - 1) as f64).collect();
+    let near = (0..n).min_by(|&a, &b| g[a].abs().total_cmp(&g[b].abs())).expect("n >= 3");
+    g[near] = 0.0;
+    g
+}
+
+/// The model of one candidate at one grid strength: predicted means and variances per trial
+/// and response.
+pub(crate) fn predict(
+    frame: &Frame,
+    surrogates: &Surrogates,
+    effect: Option<usize>,
+    catalog: &Catalog,
+    s: f64,
+    i: usize,
+    j: usize,
+) -> (f64, f64) {
+    let base = (frame.s[i][j], frame.var(i, j));
+    let Some(e) = effect else { return base };
+    let fit = &surrogates.effects[e].fits[frame.index[j]];
+    let top = catalog.effects[e].prior[0].abs().max(catalog.effects[e].prior[1].abs());
+    let u = fit.cv_rmse * s.abs() / top;
+    (base.0 + fit.predict(&frame.conditions[i], s), base.1 + u * u)
+}
+
+/// ln p(D_rows | s) over the rows, summed over responses.
+fn loglik(frame: &Frame, sur: &Surrogates, cat: &Catalog, effect: Option<usize>, s: f64, rows: &[usize]) -> f64 {
+    let mut total = 0.0;
+    for j in 0..frame.names.len() {
+        let (mut r, mut v, mut g) = (Vec::new(), Vec::new(), Vec::new());
+        for &i in rows {
+            let (m, var) = predict(frame, sur, effect, cat, s, i, j);
+            r.push(frame.d[i][j] - m);
+            v.push(var);
+            g.push(frame.group[i]);
+        }
+        total += block_loglik(&r, &v, &g, frame.tau2[j]).1;
+    }
+    total
+}
+
+/// The calibration rows without each calibration condition, and that condition's rows.
+fn folds(frame: &Frame) -> Vec<(Vec<usize>, Vec<usize>)> {
+    frame
+        .condition_groups
+        .iter()
+        .filter(|g| !frame.heldout[g[0]])
+        .map(|g| {
+            let out: Vec<usize> = g.iter().copied().filter(|&i| !frame.heldout[i]).collect();
+            let rest: Vec<usize> = frame.calibration().into_iter().filter(|i| !out.contains(i)).collect();
+            (rest, out)
+        })
+        .collect()
+}
+
+/// The WHICH answer.
+pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &WhichSettings) -> Which {
+    let cal = frame.calibration();
+    let folds = folds(frame);
+    let base_all = loglik(frame, sur, catalog, None, 0.0, &cal);
+    let base_score: f64 = folds.iter().map(|(rest, _)| base_all - loglik(frame, sur, catalog, None, 0.0, rest)).sum();
+    let mut maha = 0.0;
+    let mut rows = 0usize;
+    for j in 0..frame.names.len() {
+        let (mut r, mut v, mut g) = (Vec::new(), Vec::new(), Vec::new());
+        for &i in &cal {
+            r.push(frame.d[i][j] - frame.s[i][j]);
+            v.push(frame.var(i, j));
+            g.push(frame.group[i]);
+        }
+        maha += block_loglik(&r, &v, &g, frame.tau2[j]).0;
+        rows += r.len();
+    }
+    let baseline_p = ChiSquared::new(rows.max(1) as f64).map(|c| 1.0 - c.cdf(maha)).unwrap_or(f64::NAN);
+    // Measurement scale per response, for the signatures.
+    let scale: Vec<f64> = (0..frame.names.len())
+        .map(|j| super::stats::median(&frame.u_d.iter().map(|u| u[j]).collect::<Vec<_>>()))
+        .collect();
+    let mut candidates = Vec::new();
+    for (e, effect) in catalog.effects.iter().enumerate() {
+        let g = grid(effect.prior, settings.grid);
+        let step = (effect.prior[1] - effect.prior[0]) / (g.len() - 1) as f64;
+        let all: Vec<f64> = g.iter().map(|&s| loglik(frame, sur, catalog, Some(e), s, &cal)).collect();
+        let zero = g.iter().position(|&s| s == 0.0).expect("0 is on the grid");
+        let log_m = log_sum_exp(&all) - (g.len() as f64).ln();
+        let log_bf = log_m - all[zero];
+        let lse = log_sum_exp(&all);
+        let w: Vec<f64> = all.iter().map(|l| (l - lse).exp()).collect();
+        let mean: f64 = g.iter().zip(&w).map(|(s, w)| s * w).sum();
+        let quantile = |p: f64| {
+            let mut acc = 0.0;
+            for (k, &wk) in w.iter().enumerate() {
+                if acc + wk >= p {
+                    let t = if wk > 0.0 { (p - acc) / wk } else { 0.0 };
+                    let lo = if k == 0 { g[0] } else { 0.5 * (g[k - 1] + g[k]) };
+                    let hi = if k + 1 == g.len() { g[k] } else { 0.5 * (g[k] + g[k + 1]) };
+                    return lo + t * (hi - lo);
+                }
+                acc += wk;
+            }
+            g[g.len() - 1]
+        };
+        let interval = [quantile(0.05), quantile(0.95)];
+        let excludes_zero = interval[0] > step || interval[1] < -step;
+        let mut score = 0.0;
+        for (rest, _) in &folds {
+            let lr: Vec<f64> = g.iter().map(|&s| loglik(frame, sur, catalog, Some(e), s, rest)).collect();
+            let lr_lse = log_sum_exp(&lr);
+            let terms: Vec<f64> = lr.iter().zip(&all).map(|(r, a)| (r - lr_lse) + (a - r)).collect();
+            score += log_sum_exp(&terms);
+        }
+        // Signatures over the design conditions and the measured responses.
+        let sig = |m: &Vec<Vec<f64>>| -> Vec<f64> {
+            m.iter().flat_map(|row| frame.index.iter().zip(&scale).map(move |(&r, sc)| row[r] / sc)).collect()
+        };
+        let ge = sig(&sur.effects[e].signature);
+        let gp: Vec<Vec<f64>> = sur.sensitivities.iter().map(sig).collect();
+        let (mut closest, mut corr) = (None, 0.0f64);
+        for (b, v) in gp.iter().enumerate() {
+            let c = cosine(&ge, v).abs();
+            if c > corr {
+                corr = c;
+                closest = Some(catalog.baseline[b].parameter.clone());
+            }
+        }
+        let (absorbed, residual) = project(&ge, &gp);
+        let norm = ge.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let identifiable = norm > 0.0 && absorbed < settings.confound;
+        let nr = frame.index.len();
+        let separating_experiment = if norm == 0.0 {
+            "the effect changes none of the measured responses: measure another response".to_owned()
+        } else {
+            let per: Vec<f64> = (0..sur.conditions.len())
+                .map(|c| residual[c * nr..(c + 1) * nr].iter().map(|v| v * v).sum::<f64>().sqrt())
+                .collect();
+            let best = (0..per.len()).max_by(|&a, &b| per[a].total_cmp(&per[b])).unwrap_or(0);
+            let largest = per[best] / norm;
+            let at: Vec<String> = catalog
+                .conditions
+                .iter()
+                .zip(&sur.conditions[best])
+                .map(|(c, v)| format!("{} = {v}", c.name))
+                .collect();
+            if largest < 0.05 {
+                "no condition within the catalog's ranges separates it from recalibrating the baseline: measure another response".to_owned()
+            } else {
+                format!("measure at {} (where it differs most from a recalibration)", at.join(", "))
+            }
+        };
+        let supported = score - base_score >= settings.min_score_gain && log_bf >= settings.min_log_bf && excludes_zero;
+        candidates.push(Candidate {
+            effect: effect.name.clone(),
+            through: catalog.through(effect),
+            score,
+            score_gain: score - base_score,
+            log_bayes_factor: log_bf,
+            strength: mean,
+            interval,
+            excludes_zero,
+            identifiable,
+            closest_parameter: closest,
+            correlation: corr,
+            absorbed,
+            separating_experiment,
+            supported,
+            posterior: g.iter().copied().zip(w.iter().copied()).collect(),
+        });
+    }
+    candidates.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.effect.cmp(&b.effect)));
+    let supported: Vec<&Candidate> = candidates.iter().filter(|c| c.supported).collect();
+    let (verdict, effect, explanation) = match supported.as_slice() {
+        [] if baseline_p >= 0.01 => (
+            "none",
+            None,
+            format!("no effect needed: the baseline passes the chi-square test (p = {baseline_p:.3}) and no candidate is supported"),
+        ),
+        [] => (
+            "undecidable",
+            None,
+            format!("the baseline misses the data (chi-square p = {baseline_p:.2e}) but no catalog effect is supported"),
+        ),
+        [top, rest @ ..] => {
+            let rival = rest
+                .iter()
+                .find(|c| top.score - c.score < 1.0 && top.log_bayes_factor - c.log_bayes_factor < 3f64.ln());
+            if !top.identifiable {
+                (
+                    "confounded",
+                    Some(top.effect.clone()),
+                    format!(
+                        "{} explains the data best but recalibrating {} absorbs it (signature cosine {:.3}); {}",
+                        top.effect,
+                        top.closest_parameter.as_deref().unwrap_or("the baseline"),
+                        top.absorbed,
+                        top.separating_experiment
+                    ),
+                )
+            } else if let Some(r) = rival {
+                (
+                    "undecidable",
+                    None,
+                    format!("{} and {} explain the data about equally well", top.effect, r.effect),
+                )
+            } else {
+                ("identified", Some(top.effect.clone()), format!("{} is supported", top.effect))
+            }
+        }
+    };
+    Which {
+        verdict: verdict.to_owned(),
+        effect,
+        explanation,
+        baseline_score: base_score,
+        baseline_p,
+        candidates,
+        settings: settings.clone(),
+    }
+}
+
+/// The cosine between `v` and its least-squares projection on the span of `basis`, and the
+/// residual v − projection.
+fn project(v: &[f64], basis: &[Vec<f64>]) -> (f64, Vec<f64>) {
+    if basis.is_empty() {
+        return (0.0, v.to_vec());
+    }
+    let n = v.len();
+    let a = nalgebra::DMatrix::from_fn(n, basis.len(), |r, c| basis[c][r]);
+    let b = nalgebra::DVector::from_column_slice(v);
+    let svd = a.clone().svd(true, true);
+    let x = svd.solve(&b, 1e-12).unwrap_or_else(|_| nalgebra::DVector::zeros(basis.len()));
+    let p = &a * x;
+    let residual: Vec<f64> = (0..n).map(|i| v[i] - p[i]).collect();
+    (cosine(v, p.as_slice()).abs(), residual)
+}
