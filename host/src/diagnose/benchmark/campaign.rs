@@ -1,6 +1,6 @@
 //! The campaign generator of the blind benchmark, a code path apart from the diagnosis: it
-//! draws the hidden truth (nothing, one catalog effect at a strength drawn from its prior away
-//! from zero, or a rescaling of a calibrated baseline parameter by ±10–30 %), runs the real
+//! draws the hidden truth (nothing, one catalog effect at a strength drawn uniformly from its
+//! prior (at least 2 % of its width away from zero), or a rescaling of a calibrated baseline parameter by ±10–30 %), runs the real
 //! simulator at every condition of the campaign grid (each condition's `levels` over its
 //! range), adds a site offset per site and response (normal, half the noise) and measurement
 //! noise (normal, the response's `noise`), and writes `measured.csv` (three sites, every
