@@ -9,9 +9,9 @@
 //! tangential history, gravity, dt = 1e-5 s, in a square open-top box with plane walls, the bed
 //! settled at rest first (at a coarser step, once, cached in `--cache`), timed over S steps after
 //! a warm-up of max(100, S/10) steps. `--mesh` adds a disc tool (diameter 0.2 m, 6 mm thick,
-//! axis along y, cutting 0.08 m deep, starting a quarter of the box side in; the spheres its
-//! volume overlaps are taken out of the bed for both codes) moved through the bed at 1 m/s
-//! along x.
+//! axis along y, an STL triangle mesh of 256 faces that both codes read, cutting 0.08 m deep,
+//! starting a quarter of the box side in; the spheres its volume overlaps are taken out of the
+//! bed for both codes) moved through the bed at 1 m/s along x.
 //!
 //! The last line printed is one JSON object: `particle_steps_per_s` (particles × steps / wall
 //! time of the timed steps), `contacts_per_particle` (touching particle–particle plus
@@ -48,6 +48,8 @@ const DISC_HALF_THICKNESS: f64 = 0.003;
 const DISC_RISE: f64 = 0.02;
 const DISC_START: f64 = 0.25;
 const DISC_SPEED: f64 = 1.0;
+/// Sides of the disc's STL mesh (4 triangles each: rim pair and two cap fans).
+const DISC_SEGMENTS: usize = 64;
 
 struct Args {
     particles: usize,
@@ -247,9 +249,13 @@ fn run_ours(a: &Args, bed: &[[f64; 3]], c: [f64; 3]) -> Result<Ours, String> {
         b.add_particle(ParticleSpec::at_rest(*p, RADIUS, soil));
     }
     if a.mesh {
-        let shape = ToolShape::Cylinder { radius: DISC_RADIUS, half_length: DISC_HALF_THICKNESS };
-        let pos = c;
-        let tool = Tool::new("disc", shape, wall, pos, [1.0, 0.0, 0.0, 0.0]).map_err(|e| e.to_string())?;
+        // The same STL file the LIGGGHTS twin reads.
+        let stl = a.cache.join("disc.stl");
+        std::fs::create_dir_all(&a.cache).map_err(|e| format!("{}: {e}", a.cache.display()))?;
+        std::fs::write(&stl, disc_stl(DISC_RADIUS, DISC_HALF_THICKNESS, DISC_SEGMENTS))
+            .map_err(|e| format!("{}: {e}", stl.display()))?;
+        let shape = ToolShape::Mesh { file: "disc.stl".into(), scale: 1.0 };
+        let tool = Tool::new_in(&a.cache, "disc", shape, wall, c, [1.0, 0.0, 0.0, 0.0]).map_err(|e| e.to_string())?;
         b.add_tool(tool);
     }
     let mut w = b.build().map_err(|e| e.to_string())?;
@@ -309,7 +315,7 @@ fn write_liggghts(dir: &Path, a: &Args, bed: &[[f64; 3]], c: [f64; 3]) -> Result
     let mut mesh = String::new();
     if a.mesh {
         let stl = dir.join("disc.stl");
-        std::fs::write(&stl, disc_stl(DISC_RADIUS, DISC_HALF_THICKNESS, 64))
+        std::fs::write(&stl, disc_stl(DISC_RADIUS, DISC_HALF_THICKNESS, DISC_SEGMENTS))
             .map_err(|e| format!("{}: {e}", stl.display()))?;
         let _ = write!(
             mesh,
