@@ -192,6 +192,18 @@ pub fn model_descriptions(system: &System, fmus: &[Fmu]) -> BTreeMap<String, fmu
 /// initializes, steps and terminates. `Err` only when nothing could be started (invalid system,
 /// FMU that does not open); a failure after that is in the returned run (`complete = false`).
 pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterError> {
+    let e = &system.experiment;
+    let bar = options.progress.then(|| crate::progress::RunProgress::on_terminal(&system.name, e.start, e.stop));
+    run_system_with(system, options, bar.flatten().map(|p| Box::new(p) as Box<dyn StepObserver>))
+}
+
+/// [`run_system`] with `observer` told about every accepted step (instead of the progress bar
+/// `options.progress` asks for).
+pub fn run_system_with(
+    system: &System,
+    options: &RunOptions,
+    observer: Option<Box<dyn StepObserver>>,
+) -> Result<Run, MasterError> {
     let t0 = Instant::now();
     system.validate()?;
     let fmus = open_fmus(system)?;
@@ -253,10 +265,7 @@ pub fn run_system(system: &System, options: &RunOptions) -> Result<Run, MasterEr
     let (wires, recorded) = wiring(system, &fmus);
     let mut world = World::new(members, &wires, &recorded);
     world.journal = isolate::Journal::from_env();
-    if options.progress {
-        world.observer = crate::progress::RunProgress::on_terminal(&system.name, plan.start, plan.stop)
-            .map(|p| Box::new(p) as Box<dyn StepObserver>);
-    }
+    world.observer = observer;
     let linear = system.experiment.extrapolation == Extrapolation::Linear
         || system.experiment.algorithm == AlgorithmKind::Iterative;
     if let Some(stats) = run.coupling.as_mut().filter(|_| linear) {
