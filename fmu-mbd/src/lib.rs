@@ -1,6 +1,7 @@
 //! Multibody dynamics of the toolkit: rigid bodies in absolute coordinates, joints, drivers and
 //! couplers (gears, rack and pinion, chains, non-circular gears) as algebraic constraints,
-//! spring-dampers (linear or tabulated), torsion springs, bushings and loads, initial assembly,
+//! Adams' velocity-form gear, spring-dampers (linear or tabulated), torsion springs, bushings,
+//! road contacts with table, harmonic and ISO 8608 profiles (`road`) and loads, initial assembly,
 //! rank analysis and a Lie-group generalized-α index-3 integrator with block-sparse Newton
 //! matrices; the [`fmu`] module maps it onto the FMI 2.0 co-simulation interface of `fmu-core`.
 //!

@@ -90,6 +90,22 @@
 //! #   cv = "ground.pitch": the common-velocity marker on the carrier (the body of marker i of
 //! #   both joints) at the pitch point, z along the common velocity; the ratio follows from its
 //! #   position (no ratio, pitch_diameters, mesh, pitch_radius, offsets); see `coupler`
+//! [[road]]                           # ground excitation: vertical contact under a wheel
+//! name = "terrain"
+//! at = "arm.pivot"                   # the wheel marker (centre or contact point), moving body
+//! stiffness = 2e5                    # [N/m] vertical contact (tyre, soil) stiffness
+//! damping = 500.0                    # [N s/m], default 0
+//! free_height = 0.3                  # [m] height of `at` above the road at zero force (e.g. the
+//!                                    #   wheel radius); default: touching at the given poses
+//! lift_off = true                    # default: no tension, F = max(0, k δ + c δ̇)
+//! travel = "arm"                     # distance s = offset + displacement of this marker along
+//!                                    #   `direction`; or speed = 1.5 [m/s]: s = offset + speed t
+//! direction = [1.0, 0.0, 0.0]        # horizontal unit travel direction, default x
+//! offset = 0.0                       # [m] distance at the start
+//! profile = { type = "iso8608", class = "C", seed = 1, band = [0.011, 2.83], length = 1000.0 }
+//! # profile = { type = "table", points = [[0.0, 0.0], [0.5, 0.01], [1.0, 0.0]] }  # [m] → [m], cubic
+//! # profile = { type = "harmonic", amplitude = 0.01, wavelength = 2.0, phase = 0.0 }  # [m], [m], [rad]
+//! # (band [cycles/m] and length [m], the period, are optional; see `road`)
 //! [[force]]
 //! name = "push"
 //! at = "arm"                         # marker where the force acts (on a moving body)

@@ -142,8 +142,13 @@ fn mass_on_a_harmonic_road_follows_the_base_excitation_steady_state() {
     let w = std::f64::consts::TAU * v / lambda;
     let h = Complex::new(k, c * w) / Complex::new(k - m * w * w, c * w);
     let z_eq = 0.3 - m * g / k;
-    for cart in [false, true] {
-        let text = guided_mass(&format!("{HARMONIC}lift_off = false\n"), cart);
+    // Travel by speed, by a driven cart, and by speed with the energy-consistent option (whose
+    // balance counts the work the moving profile does through the contact).
+    for (cart, consistent) in [(false, false), (true, false), (false, true)] {
+        let mut text = guided_mass(&format!("{HARMONIC}lift_off = false\n"), cart);
+        if consistent {
+            text.push_str("\n[solver]\nenergy_consistent = true\n");
+        }
         let mut sys = System::new(Model::from_toml_str(&text).unwrap()).unwrap();
         let (wheel, road) = (sys.body_index("wheel").unwrap(), sys.road_index("road").unwrap());
         let mut err: f64 = 0.0;
@@ -160,8 +165,9 @@ fn mass_on_a_harmonic_road_follows_the_base_excitation_steady_state() {
             }
         }
         eprintln!(
-            "harmonic road (travel by {}): |H| = {:.4}, amplitude {amp:.4e} m vs {:.4e} m, max |z − z_ss| = {err:.2e} m",
+            "harmonic road (travel by {}{}): |H| = {:.4}, amplitude {amp:.4e} m vs {:.4e} m, max |z − z_ss| = {err:.2e} m",
             if cart { "cart" } else { "speed" },
+            if consistent { ", energy-consistent" } else { "" },
             h.norm(),
             h.norm() * a
         );
