@@ -134,3 +134,20 @@ fn velocity_gear_errors_name_the_field() {
         assert!(e.contains("coupler 'mesh'") && e.contains(field) && e.contains(words), "{coupler}: {e}");
     }
 }
+
+/// Losses: with an efficiency of 0.9 on the driven side the velocity form needs the same input
+/// torque as the displacement form, r T_L / η, in forward power flow.
+#[test]
+fn velocity_gear_efficiency_matches_the_position_form() {
+    let extra = "driver = { speed = 2.0 }\n[[force]]\nname = \"load\"\nat = \"g2\"\ntorque = [0.0, 0.0, 3.0]";
+    let mut efforts = Vec::new();
+    for form in [POSITION, VELOCITY] {
+        let text = pair(2.0, &format!("{form}efficiency = 0.9\n"), extra);
+        let mut sys = System::new(Model::from_toml_str(&text).unwrap()).unwrap();
+        sys.advance(2.0).unwrap();
+        efforts.push(sys.driver_effort(0).unwrap());
+    }
+    eprintln!("lossy gear: driver torque {:.9} (position form) {:.9} (velocity form) N m", efforts[0], efforts[1]);
+    assert!((efforts[0] - 1.5 / 0.9).abs() < 1e-6, "position form {}", efforts[0]);
+    assert!((efforts[1] - efforts[0]).abs() < 1e-9, "velocity form {} vs {}", efforts[1], efforts[0]);
+}

@@ -285,3 +285,21 @@ fn fmu_unit_has_the_road_variables() {
     assert_eq!(sys.model().param("road.class").unwrap(), 4.0);
     assert!((height - sys.model().roads[0].profile.eval(0.2).0).abs() < 1e-15);
 }
+
+/// A run over an ISO road, saved and restored (with a changed class restored back), continues
+/// bit-identically.
+#[test]
+fn iso_road_state_restores_bit_identically() {
+    let iso = "name = \"road\"\nat = \"wheel\"\nstiffness = 4e4\ndamping = 200.0\nfree_height = 0.3\nprofile = { type = \"iso8608\", class = \"D\", seed = 11, length = 100.0 }\n";
+    let mut sys = System::new(Model::from_toml_str(&guided_mass(iso, false)).unwrap()).unwrap();
+    sys.advance(0.3).unwrap();
+    let saved = sys.save_state().unwrap();
+    sys.advance(0.2).unwrap();
+    let a = sys.body_pose(0).0;
+    sys.set_param("road.class", 6.0).unwrap();
+    sys.restore_state(&saved).unwrap();
+    assert_eq!(sys.model().param("road.class").unwrap(), 4.0);
+    sys.advance(0.2).unwrap();
+    let b = sys.body_pose(0).0;
+    assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
+}
