@@ -9,12 +9,15 @@
 //!   uniform acceleration);
 //! - STEP: f = h0 + (h1 − h0) Δ² (3 − 2Δ) (cubic, slope zero at both ends);
 //! - STEP5: f = h0 + (h1 − h0) Δ³ (10 − 15Δ + 6Δ²) (quintic, slope and curvature zero at both ends);
-//! - table: a [`Curve`] through (t_k, f_k), linear or cubic, held or extended linearly outside.
+//! - table: a [`Curve`] through (t_k, f_k), linear or cubic, held or extended linearly outside;
+//! - road: f = h(s0 + v t), a road profile (see `road`) passed at speed v (position drivers: the
+//!   base motion of a shaker rig).
 //!
 //! The legacy driver of the model format (`driver = { speed, ramp }`) is a velocity driver with
 //! f = STEP5(t, t0, 0, t1, 1) (or f = 1 without a ramp) and scale = speed.
 
 use crate::curve::Curve;
+use crate::road::Profile;
 
 /// Adams STEP5(x, x0, h0, x1, h1) = h0 + (h1 − h0) Δ³ (10 − 15Δ + 6Δ²), Δ = (x − x0)/(x1 − x0)
 /// clamped to [0, 1].
@@ -82,6 +85,16 @@ pub enum MotionFn {
     },
     /// A table of (t [s], f).
     Table(Curve),
+    /// A road profile passed at constant speed: f = h(offset + speed · t) [m] (position drivers
+    /// only: a shaker-rig base motion).
+    Road {
+        /// The profile h(s).
+        profile: Profile,
+        /// Travel speed [m/s].
+        speed: f64,
+        /// Travel distance at t = 0 [m].
+        offset: f64,
+    },
 }
 
 impl MotionFn {
@@ -102,6 +115,10 @@ impl MotionFn {
                 }
             }
             Self::Table(c) => c.eval(t),
+            Self::Road { profile, speed, offset } => {
+                let (h, d, dd) = profile.eval2(offset + speed * t);
+                (h, d * speed, dd * speed * speed)
+            }
         }
     }
 
@@ -121,6 +138,25 @@ impl MotionFn {
                 }
             }
             Self::Table(c) => c.integral(t),
+            // Not used (road drivers prescribe positions): Simpson's rule over [0, t].
+            Self::Road { .. } => {
+                let n = 256;
+                let w = t / n as f64;
+                (0..=n)
+                    .map(|k| {
+                        let c = if k == 0 || k == n {
+                            1.0
+                        } else if k % 2 == 1 {
+                            4.0
+                        } else {
+                            2.0
+                        };
+                        c * self.eval(k as f64 * w).0
+                    })
+                    .sum::<f64>()
+                    * w
+                    / 3.0
+            }
         }
     }
 }

@@ -43,6 +43,9 @@
 //! # driver = { type = "step5", of = "position", t = [0.0, 1.0], value = [0.0, 0.5] }  # Adams STEP5
 //! # driver = { type = "table", of = "velocity", points = [[0.0, 0.0], [0.6, 0.0], [0.7, 1.25]],
 //! #            interpolation = "linear", extrapolation = "hold" }   # or "cubic"; or "linear"
+//! # driver = { type = "road", of = "position", speed = 5.0, offset = 0.0,
+//! #            profile = { type = "harmonic", amplitude = 0.01, wavelength = 0.6 } }  # h(offset + speed t)
+//! #            (a shaker-rig base motion on a prismatic; profiles as for [[road]])
 //! # velocity drivers take `initial` too; their FMU parameter is NAME.scale (multiplier, 1)
 //! [[spring_damper]]
 //! name = "spring"
@@ -300,6 +303,9 @@ struct RawMotionDriver {
     interpolation: Option<String>,
     extrapolation: Option<String>,
     initial: Option<f64>,
+    speed: Option<f64>,
+    offset: Option<f64>,
+    profile: Option<toml::Table>,
 }
 
 #[derive(Deserialize)]
@@ -684,14 +690,32 @@ fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
             .map_err(|e| MbdError::entry(de, "points", e))?;
             MotionFn::Table(c)
         }
+        "road" => {
+            refuse("t", rd.t.is_some())?;
+            refuse("value", rd.value.is_some())?;
+            refuse("points", rd.points.is_some())?;
+            if of != Prescribed::Position {
+                return Err(MbdError::entry(de, "of", "a road driver prescribes the position"));
+            }
+            let speed = finite(de, "speed", rd.speed.ok_or_else(|| MbdError::entry(de, "speed", "missing [m/s]"))?)?;
+            let offset = finite(de, "offset", rd.offset.unwrap_or(0.0))?;
+            let profile =
+                parse_profile(de, rd.profile.as_ref().ok_or_else(|| MbdError::entry(de, "profile", "missing"))?)?;
+            MotionFn::Road { profile, speed, offset }
+        }
         o => {
             return Err(MbdError::entry(
                 de,
                 "type",
-                format!("unknown driver type '{o}'; expected constant, ramp, step, step5 or table"),
+                format!("unknown driver type '{o}'; expected constant, ramp, step, step5, table or road"),
             ))
         }
     };
+    if rd.kind != "road" {
+        refuse("speed", rd.speed.is_some())?;
+        refuse("offset", rd.offset.is_some())?;
+        refuse("profile", rd.profile.is_some())?;
+    }
     if rd.kind != "table" {
         refuse("interpolation", rd.interpolation.is_some())?;
         refuse("extrapolation", rd.extrapolation.is_some())?;

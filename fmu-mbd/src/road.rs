@@ -204,15 +204,19 @@ impl Profile {
 
     /// Height h(s) [m] and slope dh/ds [-] at travel distance s [m].
     pub fn eval(&self, s: f64) -> (f64, f64) {
+        let (h, d, _) = self.eval2(s);
+        (h, d)
+    }
+
+    /// Height h(s) [m], slope [-] and curvature d²h/ds² [1/m] (piecewise linear between the
+    /// grid points of an ISO profile).
+    pub fn eval2(&self, s: f64) -> (f64, f64, f64) {
         match &self.kind {
-            ProfileKind::Table(c) => {
-                let (h, d, _) = c.eval(s);
-                (h, d)
-            }
+            ProfileKind::Table(c) => c.eval(s),
             ProfileKind::Harmonic { amplitude, wavelength, phase } => {
                 let k = TAU / wavelength;
                 let (sn, cs) = (k * s + phase).sin_cos();
-                (amplitude * sn, amplitude * k * cs)
+                (amplitude * sn, amplitude * k * cs, -amplitude * k * k * sn)
             }
             ProfileKind::Iso { spec, ds, h, dh } => {
                 let n = h.len();
@@ -232,7 +236,8 @@ impl Profile {
                     + (3.0 * t2 - 4.0 * t + 1.0) * m0
                     + (-6.0 * t2 + 6.0 * t) * h1
                     + (3.0 * t2 - 2.0 * t) * m1;
-                (v, d / ds)
+                let dd = (12.0 * t - 6.0) * h0 + (6.0 * t - 4.0) * m0 + (6.0 - 12.0 * t) * h1 + (6.0 * t - 2.0) * m1;
+                (v, d / ds, dd / (ds * ds))
             }
         }
     }

@@ -303,3 +303,60 @@ fn iso_road_state_restores_bit_identically() {
     let b = sys.body_pose(0).0;
     assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits));
 }
+
+/// The prescribed-motion form (a shaker rig): a base driven vertically by a road driver,
+/// z_b = h(v t), carries the 10 kg mass on a spring-damper; the mass follows the same
+/// base-excitation steady state as over the road contact.
+#[test]
+fn road_driver_shakes_the_base_like_the_analytic_steady_state() {
+    let (m, k, c, a, v, lambda, g): (f64, f64, f64, f64, f64, f64, f64) = (10.0, 4e4, 200.0, 0.005, 5.0, 0.6, 9.81);
+    let w = std::f64::consts::TAU * v / lambda;
+    let h = Complex::new(k, c * w) / Complex::new(k - m * w * w, c * w);
+    let text = r#"
+gravity = [0.0, 0.0, -9.81]
+[[body]]
+name = "base"
+mass = 1.0
+inertia = [0.01, 0.01, 0.01]
+[[body]]
+name = "wheel"
+mass = 10.0
+inertia = [0.1, 0.1, 0.1]
+position = [0.0, 0.0, 0.3]
+[[joint]]
+name = "rig"
+type = "prismatic"
+i = "ground"
+j = "base"
+driver = { type = "road", of = "position", speed = 5.0, profile = { type = "harmonic", amplitude = 0.005, wavelength = 0.6 } }
+[[joint]]
+name = "guide"
+type = "prismatic"
+i = "ground"
+j = "wheel"
+[[spring_damper]]
+name = "suspension"
+i = "base"
+j = "wheel"
+stiffness = 4e4
+damping = 200.0
+free_length = 0.3
+"#;
+    let mut sys = System::new(Model::from_toml_str(text).unwrap()).unwrap();
+    let z_eq = 0.3 - m * g / k;
+    let mut err: f64 = 0.0;
+    for step in 1..=2000 {
+        sys.advance(1e-3).unwrap();
+        let t = sys.time();
+        assert!((sys.joint_coordinate(0) - a * (w * t).sin()).abs() < 1e-9, "base off its profile at {t}");
+        if step > 1500 {
+            let ss = z_eq + (h * Complex::from_polar(a, w * t)).im;
+            err = err.max((sys.body_pose(1).0[2] - ss).abs());
+        }
+    }
+    eprintln!("road driver (shaker rig): max |z − z_ss| = {err:.2e} m of amplitude {:.4e} m", h.norm() * a);
+    assert!(err < 0.01 * h.norm() * a, "steady state off by {err} m");
+    let bad = text.replace("of = \"position\", speed", "of = \"velocity\", speed");
+    let e = Model::from_toml_str(&bad).unwrap_err().to_string();
+    assert!(e.contains("joint 'rig'") && e.contains("prescribes the position"), "{e}");
+}
