@@ -43,6 +43,9 @@
 //! # driver = { type = "step5", of = "position", t = [0.0, 1.0], value = [0.0, 0.5] }  # Adams STEP5
 //! # driver = { type = "table", of = "velocity", points = [[0.0, 0.0], [0.6, 0.0], [0.7, 1.25]],
 //! #            interpolation = "linear", extrapolation = "hold" }   # or "cubic"; or "linear"
+//! # driver = { type = "road", of = "position", speed = 5.0, offset = 0.0,
+//! #            profile = { type = "harmonic", amplitude = 0.01, wavelength = 0.6 } }  # h(offset + speed t)
+//! #            (a shaker-rig base motion on a prismatic; profiles as for [[road]])
 //! # velocity drivers take `initial` too; their FMU parameter is NAME.scale (multiplier, 1)
 //! [[spring_damper]]
 //! name = "spring"
@@ -90,6 +93,22 @@
 //! #   cv = "ground.pitch": the common-velocity marker on the carrier (the body of marker i of
 //! #   both joints) at the pitch point, z along the common velocity; the ratio follows from its
 //! #   position (no ratio, pitch_diameters, mesh, pitch_radius, offsets); see `coupler`
+//! [[road]]                           # ground excitation: vertical contact under a wheel
+//! name = "terrain"
+//! at = "arm.pivot"                   # the wheel marker (centre or contact point), moving body
+//! stiffness = 2e5                    # [N/m] vertical contact (tyre, soil) stiffness
+//! damping = 500.0                    # [N s/m], default 0
+//! free_height = 0.3                  # [m] height of `at` above the road at zero force (e.g. the
+//!                                    #   wheel radius); default: touching at the given poses
+//! lift_off = true                    # default: no tension, F = max(0, k δ + c δ̇)
+//! travel = "arm"                     # distance s = offset + displacement of this marker along
+//!                                    #   `direction`; or speed = 1.5 [m/s]: s = offset + speed t
+//! direction = [1.0, 0.0, 0.0]        # horizontal unit travel direction, default x
+//! offset = 0.0                       # [m] distance at the start
+//! profile = { type = "iso8608", class = "C", seed = 1, band = [0.011, 2.83], length = 1000.0 }
+//! # profile = { type = "table", points = [[0.0, 0.0], [0.5, 0.01], [1.0, 0.0]] }  # [m] → [m], cubic
+//! # profile = { type = "harmonic", amplitude = 0.01, wavelength = 2.0, phase = 0.0 }  # [m], [m], [rad]
+//! # (band [cycles/m] and length [m], the period, are optional; see `road`)
 //! [[force]]
 //! name = "push"
 //! at = "arm"                         # marker where the force acts (on a moving body)
@@ -284,6 +303,9 @@ struct RawMotionDriver {
     interpolation: Option<String>,
     extrapolation: Option<String>,
     initial: Option<f64>,
+    speed: Option<f64>,
+    offset: Option<f64>,
+    profile: Option<toml::Table>,
 }
 
 #[derive(Deserialize)]
@@ -668,14 +690,32 @@ fn parse_motion_driver(de: &str, t: &toml::Table) -> Result<Driver, MbdError> {
             .map_err(|e| MbdError::entry(de, "points", e))?;
             MotionFn::Table(c)
         }
+        "road" => {
+            refuse("t", rd.t.is_some())?;
+            refuse("value", rd.value.is_some())?;
+            refuse("points", rd.points.is_some())?;
+            if of != Prescribed::Position {
+                return Err(MbdError::entry(de, "of", "a road driver prescribes the position"));
+            }
+            let speed = finite(de, "speed", rd.speed.ok_or_else(|| MbdError::entry(de, "speed", "missing [m/s]"))?)?;
+            let offset = finite(de, "offset", rd.offset.unwrap_or(0.0))?;
+            let profile =
+                parse_profile(de, rd.profile.as_ref().ok_or_else(|| MbdError::entry(de, "profile", "missing"))?)?;
+            MotionFn::Road { profile, speed, offset }
+        }
         o => {
             return Err(MbdError::entry(
                 de,
                 "type",
-                format!("unknown driver type '{o}'; expected constant, ramp, step, step5 or table"),
+                format!("unknown driver type '{o}'; expected constant, ramp, step, step5, table or road"),
             ))
         }
     };
+    if rd.kind != "road" {
+        refuse("speed", rd.speed.is_some())?;
+        refuse("offset", rd.offset.is_some())?;
+        refuse("profile", rd.profile.is_some())?;
+    }
     if rd.kind != "table" {
         refuse("interpolation", rd.interpolation.is_some())?;
         refuse("extrapolation", rd.extrapolation.is_some())?;
