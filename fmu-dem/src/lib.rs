@@ -4,7 +4,9 @@
 //! cohesion, CDT or EPSD rolling resistance; soil properties interpolated in moisture;
 //! a uniform cell grid with a Verlet skin for neighbour search, planar walls and a box container,
 //! kinematic tool bodies (boxes and cylinders) whose contact loads are returned time-averaged
-//! over an advance, and semi-implicit Euler time integration.
+//! over an advance, and semi-implicit Euler time integration; Bonding V2 bonds (`bond.rs`) and
+//! seed 001's straw layer of bonded sphere chains (`straw.rs`); measurements (`measure/`: box
+//! zones, tracked particles, penetrometer and CVSC, surface line, tool force series, CSV).
 //!
 //! The state lives in [`World`]; the step pipeline (`step.rs`: neighbours → contact forces →
 //! accumulation → integration) holds only scratch buffers. All parallel work (rayon) writes into

@@ -154,6 +154,94 @@
 //! # Ok::<(), fmu_dem::DemError>(())
 //! ```
 
+//! ## Straw, bonds and measurements
+//!
+//! `[straw]` lays seed 001's straw mulch (bonded 5 × 5-sphere chains, `straw.rs`) on the
+//! settled bed, as a mass per area; it needs `[bonds]`, the Bonding V2 parameters of the bonds
+//! between straw elements (`bond.rs`), which also bonds listed particle-id `pairs` at
+//! `formation_time`. `[measure]` configures the recorder (`measure/recorder.rs`): box zones,
+//! tracked particles, a penetrometer and a surface line; scalars are FMU outputs and
+//! `results_dir` receives CSV files at the end of the run. The FMU lays the straw after the bed
+//! settles (`World::lay_scenario_straw`).
+//!
+//! ```
+//! # use fmu_dem::{Scenario, World};
+//! # let base = r#"
+//! # [soil]
+//! # density = 2500.0
+//! # youngs_modulus = 5.0e6
+//! # poisson = 0.3
+//! # [tool]
+//! # density = 7850.0
+//! # youngs_modulus = 2.0e11
+//! # poisson = 0.3
+//! # [wall]
+//! # density = 7850.0
+//! # youngs_modulus = 2.0e11
+//! # poisson = 0.3
+//! # [soil_soil]
+//! # restitution = 0.5
+//! # friction = 0.5
+//! # [soil_tool]
+//! # restitution = 0.5
+//! # friction = 0.4
+//! # [soil_wall]
+//! # restitution = 0.5
+//! # friction = 0.3
+//! # [container]
+//! # size = [0.12, 0.12, 0.2]
+//! # [bed]
+//! # radius = 0.005
+//! # count = 100
+//! # [simulation]
+//! # dt = 1.0e-5
+//! # "#;
+//! let toml = format!("{base}{}", r#"
+//! [straw]                       # seed 001, Section 2.3.1 and Table 2
+//! material = { density = 153.0, youngs_modulus = 2.8e6, poisson = 0.4 }
+//! straw_straw = { restitution = 0.21, friction = 0.19, rolling_friction = 0.09 }
+//! straw_soil = { restitution = 0.6, friction = 0.55, rolling_friction = 0.2 }
+//! straw_tool = { restitution = 0.3, friction = 0.3, rolling_friction = 0.01 }
+//! mass_per_area = 0.6           # kg/m2
+//! seed = 3
+//! settle_time = 0.01           # s, after laying
+//! ## sphere_radius = 0.0025, sphere_spacing = 0.003, spheres_per_element = 5, elements = 5,
+//! ## element_stiffness_factor = 10.0, drop_gap = 0.0, region = [x0, y0, x1, y1], settle_time = 0.1
+//! [bonds]
+//! normal_stiffness = 1.2e7      # N/m3
+//! tangential_stiffness = 1.0e7  # N/m3
+//! critical_normal_stress = 4.3e7  # Pa
+//! critical_shear_stress = 1.26e7  # Pa
+//! radius_factor = 1.0
+//! [measure]
+//! results_dir = "results"
+//! [[measure.zones]]
+//! name = "furrow"
+//! min = [0.04, 0.0, 0.0]
+//! max = [0.08, 0.12, 0.05]
+//! material = "soil"
+//! [[measure.tracked]]
+//! name = "seed1"
+//! position = [0.06, 0.06, 0.02]
+//! [measure.penetrometer]
+//! points = [[0.03, 0.06], [0.09, 0.06]]
+//! base_diameter = 0.02          # m
+//! max_depth = 0.03              # m
+//! cvsc_depth = 0.02             # m (seed 002: 0.05)
+//! speed = 0.1                   # m/s
+//! [measure.surface_line]
+//! start = [0.01, 0.06]
+//! end = [0.11, 0.06]
+//! points = 11
+//! "#);
+//! let s = Scenario::from_toml_str(&toml)?;
+//! let mut w = World::new(&s)?;
+//! w.settle(0.05)?;
+//! let laid = w.lay_scenario_straw(&s)?.expect("a straw layer");
+//! assert_eq!(laid.bonds, laid.straws * 24);
+//! # Ok::<(), fmu_dem::DemError>(())
+//! ```
+
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};

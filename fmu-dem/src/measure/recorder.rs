@@ -1,8 +1,8 @@
 //! Measurement configuration (`[measure]` in the scenario) and the recorder that samples a
 //! running world after each step: zones (mass, count; mean and CV over zones), tracked
 //! particles, the penetrometer (once, at its time), the soil surface along a line, the peak
-//! particle speed, and per-tool force series with peak and mean of |F| (step-averaged force;
-//! seed 004's paddle forces). Scalars become FMU outputs (names from [`output_names`]); every
+//! particle speed, intact and broken bond counts, and per-tool force and torque series with peak
+//! and mean of |F| and |T| (step-averaged; seed 004's paddle forces). Scalars become FMU outputs (names from [`output_names`]); every
 //! series and curve goes to CSV files in `results_dir` at the end of a run.
 
 use std::fmt::Write as _;
@@ -140,8 +140,11 @@ pub type OutputName = (String, Option<&'static str>, String);
 /// [`Recorder::values`].
 #[must_use]
 pub fn output_names(spec: &MeasureSpec, tools: &[String]) -> Vec<OutputName> {
-    let mut v: Vec<OutputName> =
-        vec![("dem.max_speed_peak".into(), Some("m/s"), "Largest particle speed since the start of the run".into())];
+    let mut v: Vec<OutputName> = vec![
+        ("dem.max_speed_peak".into(), Some("m/s"), "Largest particle speed since the start of the run".into()),
+        ("bonds.intact".into(), None, "Intact bonds (straw, listed pairs)".into()),
+        ("bonds.broken".into(), None, "Bonds broken so far".into()),
+    ];
     for z in &spec.zones {
         v.push((format!("zone.{}.mass", z.name), Some("kg"), format!("Particle mass in zone {}", z.name)));
         v.push((format!("zone.{}.count", z.name), None, format!("Particles in zone {}", z.name)));
@@ -182,6 +185,8 @@ pub fn output_names(spec: &MeasureSpec, tools: &[String]) -> Vec<OutputName> {
     for t in tools {
         v.push((format!("{t}.force_peak"), Some("N"), format!("Tool {t}: largest step-averaged |F| so far")));
         v.push((format!("{t}.force_mean"), Some("N"), format!("Tool {t}: mean step-averaged |F| so far")));
+        v.push((format!("{t}.torque_peak"), Some("N.m"), format!("Tool {t}: largest step-averaged |T| so far")));
+        v.push((format!("{t}.torque_mean"), Some("N.m"), format!("Tool {t}: mean step-averaged |T| so far")));
     }
     v
 }
@@ -279,8 +284,18 @@ impl Recorder {
     /// Peak and mean of |F| of tool `k` over the samples [N].
     #[must_use]
     pub fn force_peak_mean(&self, k: usize) -> (f64, f64) {
+        self.peak_mean(k, 1)
+    }
+
+    /// Peak and mean of |T| of tool `k` over the samples [N·m].
+    #[must_use]
+    pub fn torque_peak_mean(&self, k: usize) -> (f64, f64) {
+        self.peak_mean(k, 4)
+    }
+
+    fn peak_mean(&self, k: usize, c: usize) -> (f64, f64) {
         let s = &self.series[k];
-        let mag = |r: &[f64; 7]| (r[1] * r[1] + r[2] * r[2] + r[3] * r[3]).sqrt();
+        let mag = |r: &[f64; 7]| (r[c] * r[c] + r[c + 1] * r[c + 1] + r[c + 2] * r[c + 2]).sqrt();
         let peak = s.iter().map(mag).fold(0.0, f64::max);
         let mean = if s.is_empty() { 0.0 } else { s.iter().map(mag).sum::<f64>() / s.len() as f64 };
         (peak, mean)
@@ -289,7 +304,8 @@ impl Recorder {
     /// The scalar outputs now, in the order of [`output_names`].
     #[must_use]
     pub fn values(&self, world: &World) -> Vec<f64> {
-        let mut v = vec![self.peak_speed];
+        let b = world.bonds();
+        let mut v = vec![self.peak_speed, b.intact_count() as f64, b.broken_count() as f64];
         let zones = self.zones(world);
         for &(m, n) in &zones {
             v.push(m);
@@ -313,8 +329,8 @@ impl Recorder {
         }
         for k in 0..self.series.len() {
             let (p, m) = self.force_peak_mean(k);
-            v.push(p);
-            v.push(m);
+            let (tp, tm) = self.torque_peak_mean(k);
+            v.extend([p, m, tp, tm]);
         }
         v
     }

@@ -251,3 +251,30 @@ fn straw_layer_of_seed_001_mass_per_area_and_determinism() {
     assert_eq!(intact, rep.bonds, "no straw bond breaks while the layer settles");
     assert!(bits1 == bits2, "straw layer differs between 1 and 2 threads");
 }
+
+#[test]
+fn straw_bonds_save_restore_bit_identically_and_fmu_lays_the_straw() {
+    let toml = straw_toml("fmu").replace("settle_time = 1.5", "settle_time = 0.05");
+    let s = Scenario::from_toml_str(&toml).unwrap();
+    let mut w = World::new(&s).unwrap();
+    w.settle(0.02).unwrap();
+    w.lay_scenario_straw(&s).unwrap().unwrap();
+    w.advance(0.005).unwrap();
+    let mut r = World::restore_state(&w.save_state().unwrap()).unwrap();
+    w.advance(0.005).unwrap();
+    r.advance(0.005).unwrap();
+    assert!(state_bits(&w) == state_bits(&r), "restored straw world diverged");
+    assert_eq!(w.bonds(), r.bonds());
+    // The FMU lays the straw at initialization and reports the bonds.
+    use fmu_core::Unit;
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("scenario.toml"), &toml).unwrap();
+    let mut u = fmu_dem::fmu::DemUnit::load(dir.path()).unwrap();
+    u.setup(0.0, None).unwrap();
+    u.initialize().unwrap();
+    let vr = u.variables().by_name("bonds.intact").unwrap().vr;
+    let n = u.get_real(vr).unwrap();
+    assert_eq!(n, (s.bonds.as_ref().map(|_| 29 * 24)).unwrap() as f64, "{n} intact bonds");
+    let count = u.variables().by_name("dem.particle_count").unwrap().vr;
+    assert_eq!(u.get_real(count).unwrap(), 150.0 + 29.0 * 25.0);
+}

@@ -55,8 +55,21 @@ fn run_until_separated(mut w: World, dt: f64, overlap: impl Fn(&World) -> f64) -
     panic!("the impact did not end");
 }
 
-/// Sphere of radius `r` hitting the plane z = 0 with velocity (vt, 0, −vn) and spin (0, wy, 0).
-fn sphere_wall(mat: Material, r: f64, e: f64, mu: f64, vn: f64, vt: f64, wy: f64, tension: bool) -> Rebound {
+/// A sphere of radius `r` hitting the plane z = 0 with velocity (vt, 0, −vn) and spin (0, wy, 0).
+#[derive(Clone, Copy)]
+struct WallImpact {
+    mat: Material,
+    r: f64,
+    e: f64,
+    mu: f64,
+    vn: f64,
+    vt: f64,
+    wy: f64,
+    tension: bool,
+}
+
+fn wall_impact(c: WallImpact) -> Rebound {
+    let WallImpact { mat, r, e, mu, vn, vt, wy, tension } = c;
     let mut b = WorldBuilder::new();
     let id = b.add_material("ball", mat).unwrap();
     let wall = b.add_material("wall", mat).unwrap();
@@ -81,8 +94,12 @@ fn check_3(mat: Material, label: &str) {
     println!("Chung-Ooi 3 {label}: e_in -> e_out (tension allowed | no tension)");
     let mut prev = 0.0;
     for e_in in [0.2, 0.4, 0.6, 0.8, 1.0] {
-        let a = sphere_wall(mat, 0.0025, e_in, 0.0, 3.9, 0.0, 0.0, true).vel[2] / 3.9;
-        let b = sphere_wall(mat, 0.0025, e_in, 0.0, 3.9, 0.0, 0.0, false).vel[2] / 3.9;
+        let a = wall_impact(WallImpact { mat, r: 0.0025, e: e_in, mu: 0.0, vn: 3.9, vt: 0.0, wy: 0.0, tension: true })
+            .vel[2]
+            / 3.9;
+        let b = wall_impact(WallImpact { mat, r: 0.0025, e: e_in, mu: 0.0, vn: 3.9, vt: 0.0, wy: 0.0, tension: false })
+            .vel[2]
+            / 3.9;
         println!("  {e_in:.1} -> {a:.4} | {b:.4}");
         // With the attractive damping allowed the Tsuji dashpot reproduces e within a few %;
         // cutting tension dissipates less (e_out >= e_in); e = 1 is exact both ways.
@@ -91,7 +108,9 @@ fn check_3(mat: Material, label: &str) {
         assert!(a > prev);
         prev = a;
     }
-    let a = sphere_wall(mat, 0.0025, 1.0, 0.0, 3.9, 0.0, 0.0, false).vel[2] / 3.9;
+    let a = wall_impact(WallImpact { mat, r: 0.0025, e: 1.0, mu: 0.0, vn: 3.9, vt: 0.0, wy: 0.0, tension: false }).vel
+        [2]
+        / 3.9;
     assert!(rel(a, 1.0) < 0.002);
 }
 
@@ -107,7 +126,7 @@ fn oblique(mat: Material, r: f64, e: f64, mu: f64, cases: &[(f64, f64)], label: 
     println!("{label}: Vt/(mu Vn) | Vt'/Vt | R w'/(mu (1+e) Vn) | e_n");
     let mut min_et = f64::INFINITY;
     for &(vn, vt) in cases {
-        let reb = sphere_wall(mat, r, e, mu, vn, vt, 0.0, true);
+        let reb = wall_impact(WallImpact { mat, r, e, mu, vn, vt, wy: 0.0, tension: true });
         let psi = vt / (mu * vn);
         let et = reb.vel[0] / vt;
         let spin = r * reb.omega[1] / (mu * (1.0 + e) * vn);
@@ -157,7 +176,7 @@ fn test6_spinning_sphere_on_a_wall() {
         let dw = 2.5 * limit / r; // 3.0 rad/s
         for w0 in [0.175, 1.0, 2.0, 4.0, 8.0, 12.0, 16.0, 21.0] {
             // Spin −w0 about y: the contact point slides along +x at R w0.
-            let reb = sphere_wall(mat, r, e, mu, vn, 0.0, -w0, true);
+            let reb = wall_impact(WallImpact { mat, r, e, mu, vn, vt: 0.0, wy: -w0, tension: true });
             println!("  {w0:6.3} | {:8.5} | {:8.4}", reb.vel[0], reb.omega[1]);
             assert!(-reb.vel[0] <= limit * 1.05);
             if r * w0 > 2.0 * 3.5 * limit {
@@ -171,18 +190,20 @@ fn test6_spinning_sphere_on_a_wall() {
     }
 }
 
-/// Two spheres along x, 1 at −x moving +vn, 2 at +x moving −vn, spins about z.
-fn two_spheres(
-    mat1: Material,
-    r1: f64,
-    mat2: Material,
-    r2: f64,
+/// Two spheres along x: 1 at −x with velocity (vn[0], vt[0]), 2 at +x with (vn[1], vt[1]),
+/// spins wz about z.
+struct PairImpact {
+    mat: [Material; 2],
+    r: [f64; 2],
     vn: [f64; 2],
     vt: [f64; 2],
     wz: [f64; 2],
     e: f64,
     mu: f64,
-) -> [Rebound; 2] {
+}
+
+fn two_spheres(c: PairImpact) -> [Rebound; 2] {
+    let PairImpact { mat: [mat1, mat2], r: [r1, r2], vn, vt, wz, e, mu } = c;
     let mut b = WorldBuilder::new();
     let a = b.add_material("a", mat1).unwrap();
     let c = b.add_material("b", mat2).unwrap();
@@ -225,7 +246,8 @@ fn test7_two_identical_spheres_with_spin() {
         let dw = 2.5 * dvt / r;
         for w0 in [0.5, 2.0, 4.0, 8.0, 12.0, 16.0, 21.0] {
             // Both spin +z: surfaces slide at 2 R w0 relative (sphere 1's contact point +y).
-            let [a, b] = two_spheres(mat, r, mat, r, [vn, -vn], [0.0; 2], [w0, w0], e, mu);
+            let [a, b] =
+                two_spheres(PairImpact { mat: [mat; 2], r: [r; 2], vn: [vn, -vn], vt: [0.0; 2], wz: [w0, w0], e, mu });
             println!("  {w0:5.2} | {:8.5} | {:8.4}", a.vel[1], a.omega[2]);
             // Momentum conserved; symmetric rebound.
             assert!((m * (a.vel[0] + b.vel[0])).abs() < 1e-12 * m && (a.vel[1] + b.vel[1]).abs() < 1e-12);
@@ -249,7 +271,15 @@ fn test8_sphere_against_a_near_rigid_larger_sphere() {
         for ratio in [0.1, 0.5, 1.0, 2.0, 3.0, 4.0, 6.0] {
             let vs = ratio * vn;
             // Sphere 2 (5 R1, 1000 ρ) at rest; sphere 1 approaches with (vn, vs).
-            let [a, b] = two_spheres(mat, r1, heavy, 5.0 * r1, [vn, 0.0], [vs, 0.0], [0.0; 2], e, mu);
+            let [a, b] = two_spheres(PairImpact {
+                mat: [mat, heavy],
+                r: [r1, 5.0 * r1],
+                vn: [vn, 0.0],
+                vt: [vs, 0.0],
+                wz: [0.0; 2],
+                e,
+                mu,
+            });
             // Normal and tangential parts along the contact normal at separation (the small
             // sphere has moved along the big one's curved surface).
             let n = {

@@ -75,7 +75,8 @@ fn tracked_particle_displacement_and_depth_after_a_push() {
         w.advance(1e-5).unwrap();
     }
     let vals = rec.values(&w);
-    // Outputs: peak speed, x, y, z, dx, dy, dz, depth (no tools).
+    // Outputs: peak speed, bonds intact, broken, x, y, z, dx, dy, dz, depth (no tools).
+    let vals = &vals[2..];
     let t = n as f64 * 1e-5;
     for k in 0..3 {
         assert!((vals[4 + k] - v[k] * t).abs() < 1e-12, "axis {k}: {} vs {}", vals[4 + k], v[k] * t);
@@ -170,6 +171,8 @@ points = 9
     assert!(u.get_real(vr(&u, "tracked.seed.depth")).unwrap() >= 0.0);
     assert!(u.get_real(vr(&u, "dem.max_speed_peak")).unwrap() >= u.get_real(vr(&u, "dem.max_speed")).unwrap());
     assert!(u.get_real(vr(&u, "plate.force_peak")).unwrap() >= u.get_real(vr(&u, "plate.force_mean")).unwrap());
+    assert!(u.get_real(vr(&u, "roller.torque_peak")).unwrap() >= u.get_real(vr(&u, "roller.torque_mean")).unwrap());
+    assert_eq!(u.get_real(vr(&u, "bonds.intact")).unwrap(), 0.0);
     for f in ["summary.csv", "zones.csv", "tracked.csv", "surface.csv", "tool_plate.csv", "tool_roller.csv"] {
         let text = std::fs::read_to_string(results.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
         assert!(text.lines().count() >= 2, "{f}");
