@@ -258,8 +258,9 @@ pub fn update_bond(bond: &mut Bond, a: &EndState, b: &EndState, dt: f64, time: f
     BondLoads { force_b: f, torque_a: (c - a.pos).cross(&(-f)) - m, torque_b: (c - b.pos).cross(&f) + m, broke: false }
 }
 
-/// All bonds of a world, sorted by (a, b) id (anchors last for a given a).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+/// All bonds of a world, sorted by (a, b) id (anchors last for a given a). Equality compares
+/// the bonds, counters and scheduled pairs, not the caches.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct BondSet {
     bonds: Vec<Bond>,
     /// Bonds broken so far.
@@ -268,8 +269,25 @@ pub struct BondSet {
     dropped: u64,
     /// Listed pairs waiting for their formation time: (time [s], a id, b id, params).
     pending: Vec<(f64, u32, u32, BondParams)>,
+    /// Highest bond frequency so far [rad/s] (see `check_time_step`).
+    #[serde(default)]
+    max_omega: f64,
     #[serde(skip)]
     scratch: Vec<(usize, usize, BondLoads)>,
+    /// Storage indices of the bond ends (cache, see `resolve`).
+    #[serde(skip)]
+    idx: Vec<(usize, usize)>,
+    /// Sorted bonded index pairs (cache) and the (bond count, broken count) it was built for.
+    #[serde(skip)]
+    masked: Vec<[u32; 2]>,
+    #[serde(skip)]
+    masked_for: Option<(usize, u64)>,
+}
+
+impl PartialEq for BondSet {
+    fn eq(&self, o: &Self) -> bool {
+        self.bonds == o.bonds && self.broken == o.broken && self.dropped == o.dropped && self.pending == o.pending
+    }
 }
 
 impl BondSet {
@@ -321,7 +339,11 @@ impl BondSet {
         let ia = p.id.binary_search(&a).map_err(|_| DemError::config(field(), format!("no particle with id {a}")))?;
         let ib = p.id.binary_search(&b).map_err(|_| DemError::config(field(), format!("no particle with id {b}")))?;
         let axis = (p.pos[ib] - p.pos[ia]).try_normalize(0.0).unwrap_or(Vec3::x());
-        self.insert(Bond::new(a, BondEnd::Particle(b), params, axis), field)
+        self.insert(Bond::new(a, BondEnd::Particle(b), params, axis), field)?;
+        let m = p.mass[ia] * p.mass[ib] / (p.mass[ia] + p.mass[ib]);
+        let i = p.inertia[ia] * p.inertia[ib] / (p.inertia[ia] + p.inertia[ib]);
+        self.note_omega(&params, p.radius[ia].min(p.radius[ib]), m, i);
+        Ok(())
     }
 
     /// Clamp particle `a` (id) to a fixed virtual sphere of its radius centred at `anchor` [m].
@@ -333,7 +355,35 @@ impl BondSet {
         }
         let ia = p.id.binary_search(&a).map_err(|_| DemError::config(field(), format!("no particle with id {a}")))?;
         let axis = (Vec3::from(anchor) - p.pos[ia]).try_normalize(0.0).unwrap_or(Vec3::x());
-        self.insert(Bond::new(a, BondEnd::Anchor(anchor), params, axis), field)
+        self.insert(Bond::new(a, BondEnd::Anchor(anchor), params, axis), field)?;
+        self.note_omega(&params, p.radius[ia], p.mass[ia], p.inertia[ia]);
+        Ok(())
+    }
+
+    /// Record the highest bond frequency ω = √(k/m*) over the axial, shear, twisting and
+    /// bending springs of a bond on spheres of smaller radius `r`, reduced mass `m` [kg] and
+    /// reduced inertia `i` [kg·m²].
+    fn note_omega(&mut self, params: &BondParams, r: f64, m: f64, i: f64) {
+        let [ka, ks, kt, kb] = params.stiffnesses(params.bond_radius(r, r));
+        let w2 = (ka / m).max(ks / m).max(kt / i).max(kb / i);
+        self.max_omega = self.max_omega.max(w2.sqrt());
+    }
+
+    /// Refuse a time step `dt` [s] with dt·ω > 0.5 for the stiffest bond (about 12 steps per
+    /// period; semi-implicit Euler turns unstable at dt·ω = 2).
+    pub fn check_time_step(&self, dt: f64) -> Result<(), DemError> {
+        if dt * self.max_omega > 0.5 {
+            return Err(DemError::config(
+                "bonds",
+                format!(
+                    "time step dt = {dt:.4e} s is too large for the stiffest bond (ω = {:.4e} rad/s): \
+                     dt must be <= 0.5/ω = {:.4e} s (lower the bond stiffness or dt)",
+                    self.max_omega,
+                    0.5 / self.max_omega
+                ),
+            ));
+        }
+        Ok(())
     }
 
     fn insert(&mut self, bond: Bond, field: impl Fn() -> String) -> Result<(), DemError> {
@@ -357,7 +407,7 @@ impl BondSet {
     }
 
     /// Form every scheduled bond due at `time` [s] (called before each step).
-    pub(crate) fn form_due(&mut self, p: &Particles, time: f64) -> Result<(), DemError> {
+    pub(crate) fn form_due(&mut self, p: &Particles, time: f64, dt: f64) -> Result<(), DemError> {
         if self.pending.iter().all(|x| x.0 > time) {
             return Ok(());
         }
@@ -366,29 +416,43 @@ impl BondSet {
         for (_, a, b, params) in due {
             self.add(p, a, b, params)?;
         }
-        Ok(())
+        self.check_time_step(dt)
     }
 
-    /// Storage index of each bond's ends; drops bonds whose particle is gone.
-    fn resolve(&mut self, p: &Particles) -> Vec<(usize, Option<usize>)> {
-        let mut out = Vec::with_capacity(self.bonds.len());
+    /// Storage index of each bond's ends (`usize::MAX` for an anchor), cached in `idx` and
+    /// checked against the ids each step (storage indices only change when particles are added
+    /// or removed); bonds whose particle is gone are dropped.
+    fn resolve(&mut self, p: &Particles) {
+        let valid = self.idx.len() == self.bonds.len()
+            && self.bonds.iter().zip(&self.idx).all(|(b, &(ia, ib))| {
+                p.id.get(ia) == Some(&b.a)
+                    && match b.b {
+                        BondEnd::Particle(id) => p.id.get(ib) == Some(&id),
+                        BondEnd::Anchor(_) => ib == usize::MAX,
+                    }
+            });
+        if valid {
+            return;
+        }
+        let mut idx = Vec::with_capacity(self.bonds.len());
         let before = self.bonds.len();
         self.bonds.retain(|b| {
             let ia = p.id.binary_search(&b.a).ok();
             let ib = match b.b {
-                BondEnd::Particle(id) => p.id.binary_search(&id).ok().map(Some),
-                BondEnd::Anchor(_) => Some(None),
+                BondEnd::Particle(id) => p.id.binary_search(&id).ok(),
+                BondEnd::Anchor(_) => Some(usize::MAX),
             };
             match (ia, ib) {
                 (Some(ia), Some(ib)) => {
-                    out.push((ia, ib));
+                    idx.push((ia, ib));
                     true
                 }
                 _ => false,
             }
         });
         self.dropped += (before - self.bonds.len()) as u64;
-        out
+        self.idx = idx;
+        self.masked_for = None;
     }
 
     /// Zero the contact output and tangential history of every candidate pair (storage indices,
@@ -397,21 +461,26 @@ impl BondSet {
         if self.bonds.is_empty() {
             return;
         }
-        let idx = self.resolve(p);
-        let mut bonded: Vec<[u32; 2]> = self
-            .bonds
-            .iter()
-            .zip(&idx)
-            .filter(|(b, _)| b.intact())
-            .filter_map(|(_, &(ia, ib))| ib.map(|ib| [ia as u32, ib as u32]))
-            .collect();
-        bonded.sort_unstable();
+        self.resolve(p);
+        // The sorted list of bonded index pairs changes only with the indices or a breakage.
+        let key = (self.bonds.len(), self.broken);
+        if self.masked_for != Some(key) {
+            self.masked = self
+                .bonds
+                .iter()
+                .zip(&self.idx)
+                .filter(|(b, &(_, ib))| b.intact() && ib != usize::MAX)
+                .map(|(_, &(ia, ib))| [ia as u32, ib as u32])
+                .collect();
+            self.masked.sort_unstable();
+            self.masked_for = Some(key);
+        }
         let mut k = 0;
-        for pair in bonded {
-            while k < pairs.len() && pairs[k] < pair {
+        for pair in &self.masked {
+            while k < pairs.len() && pairs[k] < *pair {
                 k += 1;
             }
-            if k < pairs.len() && pairs[k] == pair {
+            if k < pairs.len() && pairs[k] == *pair {
                 mask(k);
             }
         }
@@ -423,22 +492,22 @@ impl BondSet {
         if self.bonds.is_empty() {
             return;
         }
-        let idx = self.resolve(p);
+        self.resolve(p);
+        let idx = &self.idx;
         let end = |i: usize| EndState { pos: p.pos[i], vel: p.vel[i], omega: p.omega[i], radius: p.radius[i] };
         let mut scratch = std::mem::take(&mut self.scratch);
         scratch.clear();
         scratch.resize(self.bonds.len(), (0, usize::MAX, BondLoads::default()));
-        self.bonds.par_iter_mut().zip(&idx).zip(scratch.par_iter_mut()).with_min_len(256).for_each(
+        self.bonds.par_iter_mut().zip(idx).zip(scratch.par_iter_mut()).with_min_len(256).for_each(
             |((bond, &(ia, ib)), slot)| {
                 let a = end(ia);
-                let b = match (ib, bond.b) {
-                    (Some(ib), _) => end(ib),
-                    (None, BondEnd::Anchor(x)) => {
+                let b = match bond.b {
+                    BondEnd::Particle(_) => end(ib),
+                    BondEnd::Anchor(x) => {
                         EndState { pos: Vec3::from(x), vel: Vec3::zeros(), omega: Vec3::zeros(), radius: a.radius }
                     }
-                    (None, BondEnd::Particle(_)) => unreachable!("resolved above"),
                 };
-                *slot = (ia, ib.unwrap_or(usize::MAX), update_bond(bond, &a, &b, dt, time));
+                *slot = (ia, ib, update_bond(bond, &a, &b, dt, time));
             },
         );
         for &(ia, ib, l) in &scratch {

@@ -388,6 +388,7 @@ impl WorldBuilder {
                 crate::bond::BondEnd::Anchor(x) => w.bonds.add_anchor(&w.particles, a, x, params)?,
             }
         }
+        w.bonds.check_time_step(w.config.dt)?;
         // Particles starting outside the domain are removed (and counted) right away.
         let gone = w.particles.remove_outside(&w.config.domain);
         w.removed += gone as u64;

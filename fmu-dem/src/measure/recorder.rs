@@ -169,6 +169,11 @@ pub fn output_names(spec: &MeasureSpec, tools: &[String]) -> Vec<OutputName> {
             Some("m"),
             format!("Tracked particle {}: depth below the local surface", t.name),
         ));
+        v.push((
+            format!("tracked.{}.depth_change", t.name),
+            Some("m"),
+            format!("Tracked particle {}: depth now minus depth at the start", t.name),
+        ));
     }
     if spec.penetrometer.is_some() {
         v.push((
@@ -321,6 +326,7 @@ impl Recorder {
             v.extend(now.pos);
             v.extend(now.disp);
             v.push(now.depth);
+            v.push(now.depth - t.initial_depth);
         }
         if self.spec.penetrometer.is_some() {
             let (m, cv) = self.penetration.as_ref().map_or((0.0, 0.0), |p| (p.mean, p.cvsc));

@@ -278,3 +278,35 @@ fn straw_bonds_save_restore_bit_identically_and_fmu_lays_the_straw() {
     let count = u.variables().by_name("dem.particle_count").unwrap().vr;
     assert_eq!(u.get_real(count).unwrap(), 150.0 + 29.0 * 25.0);
 }
+
+#[test]
+fn listed_pairs_bond_at_their_formation_time_and_straw_needs_bonds() {
+    let toml = format!(
+        "{}\n[bonds]\nnormal_stiffness = 1.0e6\ntangential_stiffness = 1.0e6\ncritical_normal_stress = 1.0e9\ncritical_shear_stress = 1.0e9\nformation_time = 0.01\npairs = [[0, 1], [2, 3]]\n",
+        small_bed_toml(20)
+    );
+    let s = Scenario::from_toml_str(&toml).unwrap();
+    let mut w = World::new(&s).unwrap();
+    assert_eq!(w.bonds().len(), 0);
+    w.advance(0.005).unwrap();
+    assert_eq!(w.bonds().len(), 0, "formed too early");
+    w.advance(0.01).unwrap();
+    assert_eq!(w.bonds().len(), 2);
+    assert!(w.bonds().bonds().iter().all(|b| b.intact()));
+    // At creation (formation_time 0) they exist right away.
+    let s0 = Scenario::from_toml_str(&toml.replace("formation_time = 0.01", "formation_time = 0.0")).unwrap();
+    assert_eq!(World::new(&s0).unwrap().bonds().len(), 2);
+    // Unknown ids and a straw layer without [bonds] are refused, naming the entry.
+    let bad = toml.replace("[2, 3]", "[2, 999]").replace("formation_time = 0.01", "formation_time = 0.0");
+    let e = World::new(&Scenario::from_toml_str(&bad).unwrap()).unwrap_err().to_string();
+    assert!(e.contains("bonds.pair [2, 999]") && e.contains("999"), "{e}");
+    // A bond too stiff for the time step is refused with the limit.
+    let stiff_toml = toml
+        .replace("normal_stiffness = 1.0e6", "normal_stiffness = 1.0e11")
+        .replace("formation_time = 0.01", "formation_time = 0.0");
+    let e = World::new(&Scenario::from_toml_str(&stiff_toml).unwrap()).unwrap_err().to_string();
+    assert!(e.contains("stiffest bond") && e.contains("0.5/ω"), "{e}");
+    let straw_only = straw_toml("").split("[bonds]").next().unwrap().to_string();
+    let e = Scenario::from_toml_str(&straw_only).unwrap_err().to_string();
+    assert!(e.contains("straw") && e.contains("[bonds]"), "{e}");
+}

@@ -75,6 +75,7 @@ fn tracked_particle_displacement_and_depth_after_a_push() {
         w.advance(1e-5).unwrap();
     }
     let vals = rec.values(&w);
+    assert_eq!(vals.len(), fmu_dem::measure::recorder::output_names(&spec, &[]).len());
     // Outputs: peak speed, bonds intact, broken, x, y, z, dx, dy, dz, depth (no tools).
     let vals = &vals[2..];
     let t = n as f64 * 1e-5;
@@ -83,6 +84,7 @@ fn tracked_particle_displacement_and_depth_after_a_push() {
         assert!((vals[1 + k] - v[k] * t).abs() < 1e-12);
     }
     assert!((vals[7] - (0.03 + r)).abs() < 1e-12, "depth {}", vals[7]);
+    assert!(vals[8].abs() < 1e-12, "depth change {}", vals[8]);
 }
 
 fn settled_bed(density: f64) -> World {
@@ -170,7 +172,8 @@ points = 9
     assert_eq!(u.get_real(vr(&u, "zones.mass_cv")).unwrap(), cv);
     assert!(u.get_real(vr(&u, "tracked.seed.depth")).unwrap() >= 0.0);
     assert!(u.get_real(vr(&u, "dem.max_speed_peak")).unwrap() >= u.get_real(vr(&u, "dem.max_speed")).unwrap());
-    assert!(u.get_real(vr(&u, "plate.force_peak")).unwrap() >= u.get_real(vr(&u, "plate.force_mean")).unwrap());
+    let (fp, fm) = (u.get_real(vr(&u, "plate.force_peak")).unwrap(), u.get_real(vr(&u, "plate.force_mean")).unwrap());
+    assert!(fp >= fm, "plate |F| peak {fp} mean {fm}");
     assert!(u.get_real(vr(&u, "roller.torque_peak")).unwrap() >= u.get_real(vr(&u, "roller.torque_mean")).unwrap());
     assert_eq!(u.get_real(vr(&u, "bonds.intact")).unwrap(), 0.0);
     for f in ["summary.csv", "zones.csv", "tracked.csv", "surface.csv", "tool_plate.csv", "tool_roller.csv"] {
