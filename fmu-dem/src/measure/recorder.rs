@@ -1,6 +1,6 @@
 //! Measurement configuration (`[measure]` in the scenario) and the recorder that samples a
 //! running world after each step: zones (mass, count; mean and CV over zones), tracked
-//! particles, the penetrometer (once, at its time), the soil surface along a line, the peak
+//! particles, the penetrometer (once, at its time), the soil surface on a line and a grid, the peak
 //! particle speed, intact and broken bond counts, and per-tool force and torque series with peak
 //! and mean of |F| and |T| (step-averaged; seed 004's paddle forces). Scalars become FMU outputs (names from [`output_names`]); every
 //! series and curve goes to CSV files in `results_dir` at the end of a run.
@@ -57,6 +57,19 @@ pub struct SurfaceLineSpec {
     pub column: Option<f64>,
 }
 
+/// Surface heights on a grid `[measure.surface_grid]`: cell centres of an nx × ny grid over
+/// `region`, each the highest particle top within half the larger cell edge.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceGridSpec {
+    /// `[xmin, ymin, xmax, ymax]` [m].
+    pub region: [f64; 4],
+    /// Cells along x.
+    pub nx: u32,
+    /// Cells along y.
+    pub ny: u32,
+}
+
 /// The `[measure]` table.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -76,6 +89,9 @@ pub struct MeasureSpec {
     /// Surface profile line.
     #[serde(default)]
     pub surface_line: Option<SurfaceLineSpec>,
+    /// Surface height grid.
+    #[serde(default)]
+    pub surface_grid: Option<SurfaceGridSpec>,
 }
 
 fn name_ok(n: &str) -> bool {
@@ -127,6 +143,15 @@ impl MeasureSpec {
                 if !(c.is_finite() && c > 0.0) {
                     return Err(DemError::param("measure.surface_line.column", c, "must be finite and > 0 m"));
                 }
+            }
+        }
+        if let Some(g) = &self.surface_grid {
+            let r = g.region;
+            if g.nx == 0 || g.ny == 0 || !r.iter().all(|v| v.is_finite()) || r[2] <= r[0] || r[3] <= r[1] {
+                return Err(DemError::config(
+                    "measure.surface_grid",
+                    "needs a finite region [xmin, ymin, xmax, ymax] with max > min and nx, ny >= 1",
+                ));
             }
         }
         Ok(())
@@ -356,6 +381,25 @@ impl Recorder {
             .collect()
     }
 
+    /// Surface heights at the cell centres of the configured grid: (x, y, z) [m], row by row
+    /// (x fastest); z is NaN where no particle is.
+    #[must_use]
+    pub fn surface_grid(&self, world: &World) -> Vec<[f64; 3]> {
+        let Some(g) = &self.spec.surface_grid else { return Vec::new() };
+        let r = g.region;
+        let (dx, dy) = ((r[2] - r[0]) / f64::from(g.nx), (r[3] - r[1]) / f64::from(g.ny));
+        let col = 0.5 * dx.max(dy);
+        let p = world.particles();
+        let mut out = Vec::with_capacity((g.nx * g.ny) as usize);
+        for j in 0..g.ny {
+            for i in 0..g.nx {
+                let xy = [r[0] + (f64::from(i) + 0.5) * dx, r[1] + (f64::from(j) + 0.5) * dy];
+                out.push([xy[0], xy[1], tracked::local_surface_at(p, xy, col).unwrap_or(f64::NAN)]);
+            }
+        }
+        out
+    }
+
     /// Whether the CSV files were written.
     #[must_use]
     pub fn written(&self) -> bool {
@@ -364,7 +408,7 @@ impl Recorder {
 
     /// Write the CSV files into `results_dir` (if configured; a relative folder is taken from
     /// `base`): `summary.csv` (every scalar output), `zones.csv`, `tracked.csv`,
-    /// `penetrometer.csv` (depth, resistance in kPa per point), `surface.csv`, and
+    /// `penetrometer.csv` (depth, resistance in kPa per point), `surface.csv`, `surface_grid.csv`, and
     /// `tool_NAME.csv` (time, force, torque). Returns the folder.
     pub fn write_csv(&mut self, world: &World, base: &Path) -> Result<Option<PathBuf>, DemError> {
         let Some(dir) = &self.spec.results_dir else { return Ok(None) };
@@ -425,6 +469,14 @@ impl Recorder {
                 let _ = writeln!(s, "{},{},{}", p[0], p[1], p[2]);
             }
             files.push(("surface.csv".into(), s));
+        }
+        let grid = self.surface_grid(world);
+        if !grid.is_empty() {
+            let mut s = String::from("x,y,z\n");
+            for p in grid {
+                let _ = writeln!(s, "{},{},{}", p[0], p[1], p[2]);
+            }
+            files.push(("surface_grid.csv".into(), s));
         }
         for (k, name) in tools.iter().enumerate() {
             let mut s = String::from("time,fx,fy,fz,tx,ty,tz\n");

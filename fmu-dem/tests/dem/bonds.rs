@@ -226,6 +226,11 @@ fn straw_layer_of_seed_001_mass_per_area_and_determinism() {
                 }
             }
             let straw_mass: f64 = p.masses()[n_bed..].iter().sum();
+            // A zone over everything, straw only, weighs the straw (same summation order).
+            let straw_id = w.materials().find("straw").unwrap().0;
+            let all = fmu_dem::Aabb::everything();
+            let (zm, zn) = fmu_dem::measure::zones::zone_mass_count(p, &all, Some(straw_id));
+            assert_eq!((zm, zn), (straw_mass, p.len() - n_bed));
             w.advance(0.02).unwrap();
             (rep, straw_mass, state_bits(&w), w.bonds().intact_count())
         })

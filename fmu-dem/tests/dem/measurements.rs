@@ -151,6 +151,10 @@ position = [0.05, 0.05, 0.01]
 start = [0.01, 0.05]
 end = [0.09, 0.05]
 points = 9
+[measure.surface_grid]
+region = [0.0, 0.0, 0.1, 0.1]
+nx = 4
+ny = 3
 "#,
         small_bed_toml(150),
         results.display()
@@ -183,6 +187,13 @@ points = 9
     let summary = std::fs::read_to_string(results.join("summary.csv")).unwrap();
     assert!(summary.contains(&format!("zone.left.mass,{left},kg")), "{summary}");
     assert_eq!(std::fs::read_to_string(results.join("tool_plate.csv")).unwrap().lines().count(), 3);
+    let grid = std::fs::read_to_string(results.join("surface_grid.csv")).unwrap();
+    assert_eq!(grid.lines().count(), 1 + 12);
+    // Every cell of the settled bed has a surface between the floor and the bed top.
+    for l in grid.lines().skip(1) {
+        let z: f64 = l.rsplit(',').next().unwrap().parse().unwrap();
+        assert!(z > 0.0 && z < 0.06, "{l}");
+    }
 }
 
 #[test]
