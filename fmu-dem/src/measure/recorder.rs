@@ -1,8 +1,8 @@
 //! Measurement configuration (`[measure]` in the scenario) and the recorder that samples a
 //! running world after each step: zones (mass, count; mean and CV over zones), tracked
-//! particles, the penetrometer (once, at its time), the soil surface along a line, the peak
-//! particle speed, and per-tool force series with peak and mean of |F| (step-averaged force;
-//! seed 004's paddle forces). Scalars become FMU outputs (names from [`output_names`]); every
+//! particles, the penetrometer (once, at its time), the soil surface on a line and a grid, the peak
+//! particle speed, intact and broken bond counts, and per-tool force and torque series with peak
+//! and mean of |F| and |T| (step-averaged; seed 004's paddle forces). Scalars become FMU outputs (names from [`output_names`]); every
 //! series and curve goes to CSV files in `results_dir` at the end of a run.
 
 use std::fmt::Write as _;
@@ -57,6 +57,19 @@ pub struct SurfaceLineSpec {
     pub column: Option<f64>,
 }
 
+/// Surface heights on a grid `[measure.surface_grid]`: cell centres of an nx × ny grid over
+/// `region`, each the highest particle top within half the larger cell edge.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceGridSpec {
+    /// `[xmin, ymin, xmax, ymax]` [m].
+    pub region: [f64; 4],
+    /// Cells along x.
+    pub nx: u32,
+    /// Cells along y.
+    pub ny: u32,
+}
+
 /// The `[measure]` table.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -76,6 +89,9 @@ pub struct MeasureSpec {
     /// Surface profile line.
     #[serde(default)]
     pub surface_line: Option<SurfaceLineSpec>,
+    /// Surface height grid.
+    #[serde(default)]
+    pub surface_grid: Option<SurfaceGridSpec>,
 }
 
 fn name_ok(n: &str) -> bool {
@@ -129,6 +145,15 @@ impl MeasureSpec {
                 }
             }
         }
+        if let Some(g) = &self.surface_grid {
+            let r = g.region;
+            if g.nx == 0 || g.ny == 0 || !r.iter().all(|v| v.is_finite()) || r[2] <= r[0] || r[3] <= r[1] {
+                return Err(DemError::config(
+                    "measure.surface_grid",
+                    "needs a finite region [xmin, ymin, xmax, ymax] with max > min and nx, ny >= 1",
+                ));
+            }
+        }
         Ok(())
     }
 }
@@ -140,8 +165,11 @@ pub type OutputName = (String, Option<&'static str>, String);
 /// [`Recorder::values`].
 #[must_use]
 pub fn output_names(spec: &MeasureSpec, tools: &[String]) -> Vec<OutputName> {
-    let mut v: Vec<OutputName> =
-        vec![("dem.max_speed_peak".into(), Some("m/s"), "Largest particle speed since the start of the run".into())];
+    let mut v: Vec<OutputName> = vec![
+        ("dem.max_speed_peak".into(), Some("m/s"), "Largest particle speed since the start of the run".into()),
+        ("bonds.intact".into(), None, "Intact bonds (straw, listed pairs)".into()),
+        ("bonds.broken".into(), None, "Bonds broken so far".into()),
+    ];
     for z in &spec.zones {
         v.push((format!("zone.{}.mass", z.name), Some("kg"), format!("Particle mass in zone {}", z.name)));
         v.push((format!("zone.{}.count", z.name), None, format!("Particles in zone {}", z.name)));
@@ -166,6 +194,11 @@ pub fn output_names(spec: &MeasureSpec, tools: &[String]) -> Vec<OutputName> {
             Some("m"),
             format!("Tracked particle {}: depth below the local surface", t.name),
         ));
+        v.push((
+            format!("tracked.{}.depth_change", t.name),
+            Some("m"),
+            format!("Tracked particle {}: depth now minus depth at the start", t.name),
+        ));
     }
     if spec.penetrometer.is_some() {
         v.push((
@@ -182,6 +215,8 @@ pub fn output_names(spec: &MeasureSpec, tools: &[String]) -> Vec<OutputName> {
     for t in tools {
         v.push((format!("{t}.force_peak"), Some("N"), format!("Tool {t}: largest step-averaged |F| so far")));
         v.push((format!("{t}.force_mean"), Some("N"), format!("Tool {t}: mean step-averaged |F| so far")));
+        v.push((format!("{t}.torque_peak"), Some("N.m"), format!("Tool {t}: largest step-averaged |T| so far")));
+        v.push((format!("{t}.torque_mean"), Some("N.m"), format!("Tool {t}: mean step-averaged |T| so far")));
     }
     v
 }
@@ -279,8 +314,18 @@ impl Recorder {
     /// Peak and mean of |F| of tool `k` over the samples [N].
     #[must_use]
     pub fn force_peak_mean(&self, k: usize) -> (f64, f64) {
+        self.peak_mean(k, 1)
+    }
+
+    /// Peak and mean of |T| of tool `k` over the samples [N·m].
+    #[must_use]
+    pub fn torque_peak_mean(&self, k: usize) -> (f64, f64) {
+        self.peak_mean(k, 4)
+    }
+
+    fn peak_mean(&self, k: usize, c: usize) -> (f64, f64) {
         let s = &self.series[k];
-        let mag = |r: &[f64; 7]| (r[1] * r[1] + r[2] * r[2] + r[3] * r[3]).sqrt();
+        let mag = |r: &[f64; 7]| (r[c] * r[c] + r[c + 1] * r[c + 1] + r[c + 2] * r[c + 2]).sqrt();
         let peak = s.iter().map(mag).fold(0.0, f64::max);
         let mean = if s.is_empty() { 0.0 } else { s.iter().map(mag).sum::<f64>() / s.len() as f64 };
         (peak, mean)
@@ -289,7 +334,8 @@ impl Recorder {
     /// The scalar outputs now, in the order of [`output_names`].
     #[must_use]
     pub fn values(&self, world: &World) -> Vec<f64> {
-        let mut v = vec![self.peak_speed];
+        let b = world.bonds();
+        let mut v = vec![self.peak_speed, b.intact_count() as f64, b.broken_count() as f64];
         let zones = self.zones(world);
         for &(m, n) in &zones {
             v.push(m);
@@ -305,6 +351,7 @@ impl Recorder {
             v.extend(now.pos);
             v.extend(now.disp);
             v.push(now.depth);
+            v.push(now.depth - t.initial_depth);
         }
         if self.spec.penetrometer.is_some() {
             let (m, cv) = self.penetration.as_ref().map_or((0.0, 0.0), |p| (p.mean, p.cvsc));
@@ -313,8 +360,8 @@ impl Recorder {
         }
         for k in 0..self.series.len() {
             let (p, m) = self.force_peak_mean(k);
-            v.push(p);
-            v.push(m);
+            let (tp, tm) = self.torque_peak_mean(k);
+            v.extend([p, m, tp, tm]);
         }
         v
     }
@@ -334,6 +381,25 @@ impl Recorder {
             .collect()
     }
 
+    /// Surface heights at the cell centres of the configured grid: (x, y, z) [m], row by row
+    /// (x fastest); z is NaN where no particle is.
+    #[must_use]
+    pub fn surface_grid(&self, world: &World) -> Vec<[f64; 3]> {
+        let Some(g) = &self.spec.surface_grid else { return Vec::new() };
+        let r = g.region;
+        let (dx, dy) = ((r[2] - r[0]) / f64::from(g.nx), (r[3] - r[1]) / f64::from(g.ny));
+        let col = 0.5 * dx.max(dy);
+        let p = world.particles();
+        let mut out = Vec::with_capacity((g.nx * g.ny) as usize);
+        for j in 0..g.ny {
+            for i in 0..g.nx {
+                let xy = [r[0] + (f64::from(i) + 0.5) * dx, r[1] + (f64::from(j) + 0.5) * dy];
+                out.push([xy[0], xy[1], tracked::local_surface_at(p, xy, col).unwrap_or(f64::NAN)]);
+            }
+        }
+        out
+    }
+
     /// Whether the CSV files were written.
     #[must_use]
     pub fn written(&self) -> bool {
@@ -342,7 +408,7 @@ impl Recorder {
 
     /// Write the CSV files into `results_dir` (if configured; a relative folder is taken from
     /// `base`): `summary.csv` (every scalar output), `zones.csv`, `tracked.csv`,
-    /// `penetrometer.csv` (depth, resistance in kPa per point), `surface.csv`, and
+    /// `penetrometer.csv` (depth, resistance in kPa per point), `surface.csv`, `surface_grid.csv`, and
     /// `tool_NAME.csv` (time, force, torque). Returns the folder.
     pub fn write_csv(&mut self, world: &World, base: &Path) -> Result<Option<PathBuf>, DemError> {
         let Some(dir) = &self.spec.results_dir else { return Ok(None) };
@@ -403,6 +469,14 @@ impl Recorder {
                 let _ = writeln!(s, "{},{},{}", p[0], p[1], p[2]);
             }
             files.push(("surface.csv".into(), s));
+        }
+        let grid = self.surface_grid(world);
+        if !grid.is_empty() {
+            let mut s = String::from("x,y,z\n");
+            for p in grid {
+                let _ = writeln!(s, "{},{},{}", p[0], p[1], p[2]);
+            }
+            files.push(("surface_grid.csv".into(), s));
         }
         for (k, name) in tools.iter().enumerate() {
             let mut s = String::from("time,fx,fy,fz,tx,ty,tz\n");

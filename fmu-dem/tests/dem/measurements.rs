@@ -75,13 +75,16 @@ fn tracked_particle_displacement_and_depth_after_a_push() {
         w.advance(1e-5).unwrap();
     }
     let vals = rec.values(&w);
-    // Outputs: peak speed, x, y, z, dx, dy, dz, depth (no tools).
+    assert_eq!(vals.len(), fmu_dem::measure::recorder::output_names(&spec, &[]).len());
+    // Outputs: peak speed, bonds intact, broken, x, y, z, dx, dy, dz, depth (no tools).
+    let vals = &vals[2..];
     let t = n as f64 * 1e-5;
     for k in 0..3 {
         assert!((vals[4 + k] - v[k] * t).abs() < 1e-12, "axis {k}: {} vs {}", vals[4 + k], v[k] * t);
         assert!((vals[1 + k] - v[k] * t).abs() < 1e-12);
     }
     assert!((vals[7] - (0.03 + r)).abs() < 1e-12, "depth {}", vals[7]);
+    assert!(vals[8].abs() < 1e-12, "depth change {}", vals[8]);
 }
 
 fn settled_bed(density: f64) -> World {
@@ -148,6 +151,10 @@ position = [0.05, 0.05, 0.01]
 start = [0.01, 0.05]
 end = [0.09, 0.05]
 points = 9
+[measure.surface_grid]
+region = [0.0, 0.0, 0.1, 0.1]
+nx = 4
+ny = 3
 "#,
         small_bed_toml(150),
         results.display()
@@ -169,7 +176,10 @@ points = 9
     assert_eq!(u.get_real(vr(&u, "zones.mass_cv")).unwrap(), cv);
     assert!(u.get_real(vr(&u, "tracked.seed.depth")).unwrap() >= 0.0);
     assert!(u.get_real(vr(&u, "dem.max_speed_peak")).unwrap() >= u.get_real(vr(&u, "dem.max_speed")).unwrap());
-    assert!(u.get_real(vr(&u, "plate.force_peak")).unwrap() >= u.get_real(vr(&u, "plate.force_mean")).unwrap());
+    let (fp, fm) = (u.get_real(vr(&u, "plate.force_peak")).unwrap(), u.get_real(vr(&u, "plate.force_mean")).unwrap());
+    assert!(fp >= fm, "plate |F| peak {fp} mean {fm}");
+    assert!(u.get_real(vr(&u, "roller.torque_peak")).unwrap() >= u.get_real(vr(&u, "roller.torque_mean")).unwrap());
+    assert_eq!(u.get_real(vr(&u, "bonds.intact")).unwrap(), 0.0);
     for f in ["summary.csv", "zones.csv", "tracked.csv", "surface.csv", "tool_plate.csv", "tool_roller.csv"] {
         let text = std::fs::read_to_string(results.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
         assert!(text.lines().count() >= 2, "{f}");
@@ -177,6 +187,13 @@ points = 9
     let summary = std::fs::read_to_string(results.join("summary.csv")).unwrap();
     assert!(summary.contains(&format!("zone.left.mass,{left},kg")), "{summary}");
     assert_eq!(std::fs::read_to_string(results.join("tool_plate.csv")).unwrap().lines().count(), 3);
+    let grid = std::fs::read_to_string(results.join("surface_grid.csv")).unwrap();
+    assert_eq!(grid.lines().count(), 1 + 12);
+    // Every cell of the settled bed has a surface between the floor and the bed top.
+    for l in grid.lines().skip(1) {
+        let z: f64 = l.rsplit(',').next().unwrap().parse().unwrap();
+        assert!(z > 0.0 && z < 0.06, "{l}");
+    }
 }
 
 #[test]
