@@ -106,7 +106,7 @@ pub fn how_far(
 ) -> HowFar {
     let held = frame.heldout_trials();
     let nr = frame.names.len();
-    let effect = chosen.and_then(|c| catalog.effect_index(&c.effect));
+    let effect = chosen.map(|c| c.model);
     let posterior: Vec<(f64, f64)> = chosen.map(|c| c.posterior.clone()).unwrap_or_else(|| vec![(0.0, 1.0)]);
     let mut points = Vec::new();
     // Per held-out trial: squared standardized errors before/after summed over responses.

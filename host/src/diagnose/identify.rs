@@ -12,6 +12,12 @@
 //! recalibrating those parameters absorbs it; the design condition where the residual of the
 //! projection is largest is suggested as the separating experiment.
 //!
+//! Each calibrated baseline parameter is a candidate too ("recalibration"): its move δ on a
+//! grid over ±30 % of its value (±10 steps for a zero value), its change linear in δ from the
+//! runs at its step (`surrogate::RecalibrationFit`). When a recalibration is the best
+//! supported candidate, or one scores within 1 of the best effect, the verdict is
+//! "confounded": no effect can be told from recalibrating the baseline on these data.
+//!
 //! Verdict: a candidate is supported when its score beats the baseline's by at least
 //! `min_score_gain`, ln BF ≥ `min_log_bf` and its interval excludes zero (the interval's end
 //! nearest 0 more than one grid step from it). None supported: "none" when the baseline passes
@@ -77,9 +83,14 @@ pub struct Candidate {
     pub separating_experiment: String,
     /// Whether it is supported (score, Bayes factor, interval).
     pub supported: bool,
+    /// "effect", or "recalibration" (a move of a calibrated baseline parameter, no new effect).
+    pub kind: String,
     /// The posterior over the grid: (strength, weight).
     #[serde(skip)]
     pub posterior: Vec<(f64, f64)>,
+    /// The model index: an effect (catalog order), then the calibrated parameters.
+    #[serde(skip)]
+    pub(crate) model: usize,
 }
 
 /// The WHICH answer.
@@ -123,6 +134,12 @@ pub(crate) fn predict(
 ) -> (f64, f64) {
     let base = (frame.s[i][j], frame.var(i, j));
     let Some(e) = effect else { return base };
+    if e >= catalog.effects.len() {
+        let b = e - catalog.effects.len();
+        let fit = &surrogates.recalibrations[b][frame.index[j]];
+        let u = fit.cv_rmse * s / fit.step;
+        return (base.0 + fit.predict(&frame.conditions[i], s), base.1 + u * u);
+    }
     let fit = &surrogates.effects[e].fits[frame.index[j]];
     let top = catalog.effects[e].prior[0].abs().max(catalog.effects[e].prior[1].abs());
     let u = fit.cv_rmse * s.abs() / top;
@@ -183,9 +200,12 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
         .map(|j| super::stats::median(&frame.u_d.iter().map(|u| u[j]).collect::<Vec<_>>()))
         .collect();
     let mut candidates = Vec::new();
-    for (e, effect) in catalog.effects.iter().enumerate() {
-        let g = grid(effect.prior, settings.grid);
-        let step = (effect.prior[1] - effect.prior[0]) / (g.len() - 1) as f64;
+    let ne = catalog.effects.len();
+    for e in 0..ne + catalog.baseline.len() {
+        let recal = e >= ne;
+        let prior = if recal { recalibration_prior(&catalog.baseline[e - ne]) } else { catalog.effects[e].prior };
+        let g = grid(prior, settings.grid);
+        let step = (prior[1] - prior[0]) / (g.len() - 1) as f64;
         let all: Vec<f64> = g.iter().map(|&s| loglik(frame, sur, catalog, Some(e), s, &cal)).collect();
         let zero = g.iter().position(|&s| s == 0.0).expect("0 is on the grid");
         let log_m = log_sum_exp(&all) - (g.len() as f64).ln();
@@ -215,6 +235,31 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
             let terms: Vec<f64> = lr.iter().zip(&all).map(|(r, a)| (r - lr_lse) + (a - r)).collect();
             score += log_sum_exp(&terms);
         }
+        let supported = score - base_score >= settings.min_score_gain && log_bf >= settings.min_log_bf && excludes_zero;
+        if recal {
+            let b = &catalog.baseline[e - ne];
+            candidates.push(Candidate {
+                effect: format!("recalibrate {}", b.parameter),
+                through: Vec::new(),
+                score,
+                score_gain: score - base_score,
+                log_bayes_factor: log_bf,
+                strength: mean,
+                interval,
+                excludes_zero,
+                identifiable: true,
+                closest_parameter: Some(b.parameter.clone()),
+                correlation: 1.0,
+                absorbed: 1.0,
+                separating_experiment: String::new(),
+                supported,
+                kind: "recalibration".into(),
+                posterior: g.iter().copied().zip(w.iter().copied()).collect(),
+                model: e,
+            });
+            continue;
+        }
+        let effect = &catalog.effects[e];
         // Signatures over the design conditions and the measured responses.
         let sig = |m: &Vec<Vec<f64>>| -> Vec<f64> {
             m.iter().flat_map(|row| frame.index.iter().zip(&scale).map(move |(&r, sc)| row[r] / sc)).collect()
@@ -269,7 +314,9 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
             absorbed,
             separating_experiment,
             supported,
+            kind: "effect".into(),
             posterior: g.iter().copied().zip(w.iter().copied()).collect(),
+            model: e,
         });
     }
     candidates.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.effect.cmp(&b.effect)));
@@ -286,10 +333,26 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
             format!("the baseline misses the data (chi-square p = {baseline_p:.2e}) but no catalog effect is supported"),
         ),
         [top, rest @ ..] => {
-            let rival = rest
-                .iter()
-                .find(|c| top.score - c.score < 1.0 && top.log_bayes_factor - c.log_bayes_factor < 3f64.ln());
-            if !top.identifiable {
+            let rival = rest.iter().find(|c| {
+                c.kind == "effect" && top.score - c.score < 1.0 && top.log_bayes_factor - c.log_bayes_factor < 3f64.ln()
+            });
+            let recalibration = rest.iter().find(|c| c.kind == "recalibration" && top.score - c.score < 1.0);
+            if top.kind == "recalibration" {
+                (
+                    "confounded",
+                    Some(top.effect.clone()),
+                    format!(
+                        "{} explains the data at least as well as any catalog effect: no unmodelled effect can be told from a recalibration here",
+                        top.effect
+                    ),
+                )
+            } else if let Some(r) = recalibration {
+                (
+                    "confounded",
+                    Some(top.effect.clone()),
+                    format!("{} explains the data best but {} does about as well (score {:.2} vs {:.2})", top.effect, r.effect, top.score, r.score),
+                )
+            } else if !top.identifiable {
                 (
                     "confounded",
                     Some(top.effect.clone()),
@@ -321,6 +384,13 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
         candidates,
         settings: settings.clone(),
     }
+}
+
+/// The prior range of a recalibration move: ±30 % of the calibrated value, or ±10 steps when
+/// the value is 0.
+pub fn recalibration_prior(b: &super::catalog::Baseline) -> [f64; 2] {
+    let half = if b.value != 0.0 { 0.3 * b.value.abs() } else { 10.0 * b.step.abs() };
+    [-half, half]
 }
 
 /// The cosine between `v` and its least-squares projection on the span of `basis`, and the

@@ -40,6 +40,31 @@ pub struct EffectSurrogate {
     pub signature: Vec<Vec<f64>>,
 }
 
+/// The change of one response when a calibrated parameter moves: linear in the move δ,
+/// δ/step · f(c), f fitted (quadratic) over the design conditions to the runs at `step`.
+#[derive(Clone, Debug)]
+pub struct RecalibrationFit {
+    /// The fit of the change at one step, or `None` when it is zero (or constant) everywhere.
+    pub surface: Option<ResponseSurface>,
+    /// The constant change when the fit is `None`.
+    pub constant: f64,
+    /// The leave-one-out RMS error of the fit, at one step.
+    pub cv_rmse: f64,
+    /// The parameter's step.
+    pub step: f64,
+}
+
+impl RecalibrationFit {
+    /// The change at conditions `c` for a move `delta` of the parameter.
+    pub fn predict(&self, c: &[f64], delta: f64) -> f64 {
+        let at_step = match &self.surface {
+            Some(f) => f.predict(c).unwrap_or(f64::NAN),
+            None => self.constant,
+        };
+        delta / self.step * at_step
+    }
+}
+
 /// The surrogates of a catalog.
 #[derive(Clone, Debug)]
 pub struct Surrogates {
@@ -54,6 +79,8 @@ pub struct Surrogates {
     /// Per calibrated parameter: the change of each response at each design condition point
     /// when the parameter moves by its step.
     pub sensitivities: Vec<Vec<Vec<f64>>>,
+    /// Per calibrated parameter, per response: the recalibration surrogate.
+    pub recalibrations: Vec<Vec<RecalibrationFit>>,
     /// Simulator points evaluated for the design.
     pub points: usize,
 }
@@ -210,6 +237,37 @@ impl Surrogates {
             at += nc;
             sensitivities.push(s);
         }
+        let fit_over = |y: Vec<f64>, name: &str| -> (Option<ResponseSurface>, f64) {
+            let n = y.len() as f64;
+            let mean = y.iter().sum::<f64>() / n;
+            match Dataset::new(catalog.condition_names(), conditions.clone(), name.to_owned(), y.clone())
+                .and_then(|d| ResponseSurface::fit_order(&d, &factors, ModelOrder::Quadratic, SumOfSquares::Partial))
+            {
+                Ok(f) => {
+                    let cv = match f.statistics().press {
+                        Some(p) => (p / n).sqrt(),
+                        None => (f.residuals().iter().map(|v| v * v).sum::<f64>() / n).sqrt(),
+                    };
+                    (Some(f), cv)
+                }
+                Err(_) => (None, (y.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt()),
+            }
+        };
+        let recalibrations = catalog
+            .baseline
+            .iter()
+            .zip(&sensitivities)
+            .map(|(b, sens)| {
+                (0..nr)
+                    .map(|r| {
+                        let y: Vec<f64> = sens.iter().map(|row| row[r]).collect();
+                        let constant = y.iter().sum::<f64>() / y.len() as f64;
+                        let (surface, cv_rmse) = fit_over(y, &catalog.responses[r].name);
+                        RecalibrationFit { surface, constant, cv_rmse, step: b.step }
+                    })
+                    .collect()
+            })
+            .collect();
         let baseline_fits = (0..nr)
             .map(|r| {
                 let y: Vec<f64> = baseline.iter().map(|v| v[r]).collect();
@@ -220,7 +278,7 @@ impl Surrogates {
                     .ok()
             })
             .collect();
-        Ok(Self { conditions, baseline, baseline_fits, effects, sensitivities, points: points.len() })
+        Ok(Self { conditions, baseline, baseline_fits, effects, sensitivities, recalibrations, points: points.len() })
     }
 
     /// The gradient of the baseline response `r` with respect to each condition at `c`

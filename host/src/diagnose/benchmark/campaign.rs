@@ -1,6 +1,6 @@
 //! The campaign generator of the blind benchmark, a code path apart from the diagnosis: it
 //! draws the hidden truth (nothing, one catalog effect at a strength drawn uniformly from its
-//! prior (at least 2 % of its width away from zero), or a rescaling of a calibrated baseline parameter by ±10–30 %), runs the real
+//! prior (at least 2 % of its width away from zero), or a rescaling of a calibrated baseline parameter of non-zero value by ±10–30 %), runs the real
 //! simulator at every condition of the campaign grid (each condition's `levels` over its
 //! range), adds a site offset per site and response (normal, half the noise) and measurement
 //! noise (normal, the response's `noise`), and writes `measured.csv` (three sites, every
@@ -82,8 +82,9 @@ pub fn generate(sim: &dyn Simulator, k: usize, seed: u64, dir: &Path) -> Result<
         hidden.strengths[case - 1] = s;
         truth.effect = Some(e.name.clone());
         truth.strength = s;
-    } else if case == cases - 1 && !catalog.baseline.is_empty() {
-        let b = rng.below(catalog.baseline.len());
+    } else if case == cases - 1 && catalog.baseline.iter().any(|b| b.value != 0.0) {
+        let nonzero: Vec<usize> = (0..catalog.baseline.len()).filter(|&b| catalog.baseline[b].value != 0.0).collect();
+        let b = nonzero[rng.below(nonzero.len())];
         let f = rng.uniform(0.1, 0.3) * if rng.next_u64() & 1 == 1 { 1.0 } else { -1.0 };
         hidden.baseline[b] = catalog.baseline[b].value * f;
         truth.rescaled = Some(catalog.baseline[b].parameter.clone());
