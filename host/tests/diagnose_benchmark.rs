@@ -25,7 +25,7 @@ fn the_blind_benchmark_meets_its_targets_on_a_small_set() {
     let cache = dir.path().join("cache");
     let sim = FmuSimulator::new(catalog, &cache, 2, &PackOptions { quiet: true, ..PackOptions::default() }).unwrap();
     let out = dir.path().join("bench");
-    let b = benchmark::run(&sim, 7, 1, &out, &Options::default()).unwrap();
+    let b = benchmark::run(&sim, 7, 1, 1.0, &out, &Options::default()).unwrap();
     println!("{}", std::fs::read_to_string(out.join("benchmark.md")).unwrap());
     println!("{} simulations", sim.runs());
     for c in &b.campaigns {

@@ -35,6 +35,9 @@ pub struct DiagnoseArgs {
     /// Campaigns of the benchmark.
     #[arg(long, default_value_t = 14)]
     pub campaigns: usize,
+    /// Multiplier of every response's benchmark noise (spreads the signal-to-noise ratios).
+    #[arg(long = "noise-scale", default_value_t = 1.0)]
+    pub noise_scale: f64,
     /// Seed of the tests, the bootstrap and the campaigns.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -59,7 +62,13 @@ pub fn run(a: DiagnoseArgs) -> Result<ExitCode, DiagnoseError> {
                 "--benchmark makes its own measurements and held-out sets: leave out --measured and --holdout".into(),
             ));
         }
-        let b = benchmark::run(&sim, a.campaigns, a.seed, &a.out, &options)?;
+        if !(a.noise_scale > 0.0 && a.noise_scale.is_finite()) {
+            return Err(DiagnoseError::Arguments(format!(
+                "--noise-scale {} must be a finite number > 0",
+                a.noise_scale
+            )));
+        }
+        let b = benchmark::run(&sim, a.campaigns, a.seed, a.noise_scale, &a.out, &options)?;
         let s = &b.summary;
         println!(
             "benchmark: {} campaigns; top-1 (SNR>=1.5) {:.0} % of {}, false claims {:.0} % of {}, confounded flagged {:.0} % of {}, median reduction {:.3}, PI coverage {:.1} %, localization {:.0} % of {}; {} simulations; {}",

@@ -57,7 +57,14 @@ impl Campaign {
 }
 
 /// Makes campaign `k` (from 0) into `dir`.
-pub fn generate(sim: &dyn Simulator, k: usize, seed: u64, dir: &Path) -> Result<Campaign, DiagnoseError> {
+/// `noise_scale` multiplies every response's `noise` (and so the site offsets).
+pub fn generate(
+    sim: &dyn Simulator,
+    k: usize,
+    seed: u64,
+    noise_scale: f64,
+    dir: &Path,
+) -> Result<Campaign, DiagnoseError> {
     let catalog = sim.catalog();
     let mut rng = Rng::new(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
     let cases = catalog.effects.len() + 2;
@@ -112,7 +119,7 @@ pub fn generate(sim: &dyn Simulator, k: usize, seed: u64, dir: &Path) -> Result<
     }
     let values = sim.evaluate(&points)?;
     let responses: Vec<(usize, f64)> =
-        catalog.responses.iter().enumerate().filter_map(|(r, x)| x.noise.map(|n| (r, n))).collect();
+        catalog.responses.iter().enumerate().filter_map(|(r, x)| x.noise.map(|n| (r, n * noise_scale))).collect();
     if responses.is_empty() {
         return Err(DiagnoseError::Catalog {
             path: catalog.path.clone(),

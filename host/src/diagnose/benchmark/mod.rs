@@ -81,6 +81,8 @@ pub struct Summary {
 pub struct Benchmark {
     /// The seed.
     pub seed: u64,
+    /// The multiplier of every response's noise.
+    pub noise_scale: f64,
     /// The summary.
     pub summary: Summary,
     /// Each campaign.
@@ -93,6 +95,7 @@ pub fn run(
     sim: &dyn Simulator,
     campaigns: usize,
     seed: u64,
+    noise_scale: f64,
     out: &Path,
     options: &Options,
 ) -> Result<Benchmark, DiagnoseError> {
@@ -101,7 +104,7 @@ pub fn run(
     for k in 0..campaigns {
         let dir = out.join("campaigns").join(format!("{:03}", k + 1));
         std::fs::create_dir_all(&dir).map_err(io(&dir))?;
-        let c: Campaign = campaign::generate(sim, k, seed, &dir)?;
+        let c: Campaign = campaign::generate(sim, k, seed, noise_scale, &dir)?;
         // The diagnosis sees only the CSV and the held-out expression.
         let measured = Measured::read(&c.csv, catalog)?;
         let mut opts = options.clone();
@@ -156,7 +159,7 @@ pub fn run(
         });
     }
     let summary = summarize(&scores, catalog);
-    let b = Benchmark { seed, summary, campaigns: scores };
+    let b = Benchmark { seed, noise_scale, summary, campaigns: scores };
     let jp = out.join("benchmark.json");
     std::fs::write(&jp, serde_json::to_string_pretty(&b).expect("serializes") + "\n").map_err(io(&jp))?;
     let mp = out.join("benchmark.md");
@@ -212,7 +215,11 @@ fn markdown(b: &Benchmark) -> String {
     let s = &b.summary;
     let mut t = String::new();
     let pct = |(r, n): (f64, usize)| if n == 0 { "- (0)".to_owned() } else { format!("{:.0} % ({n})", 100.0 * r) };
-    let _ = writeln!(t, "# Blind benchmark of the gap diagnosis\n\n{} campaigns, seed {}.\n", s.campaigns, b.seed);
+    let _ = writeln!(
+        t,
+        "# Blind benchmark of the gap diagnosis\n\n{} campaigns, seed {}, noise x {}.\n",
+        s.campaigns, b.seed, b.noise_scale
+    );
     let _ = writeln!(t, "| figure | measured | target |\n|---|---|---|");
     let _ = writeln!(t, "| top-1, held-out SNR >= 1.5 | {} | >= 90 % |", pct(s.top1_snr_high));
     let _ = writeln!(t, "| top-1, held-out SNR < 1.5 | {} | - |", pct(s.top1_snr_low));
