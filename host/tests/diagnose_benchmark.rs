@@ -90,4 +90,16 @@ fn the_blind_benchmark_meets_its_targets_on_a_small_set() {
     if b.campaigns[1].snr >= 1.5 {
         assert_eq!(j["which"]["effect"], t["effect"]);
     }
+
+    // A catalog naming a parameter the model does not have is refused, naming it.
+    let text = std::fs::read_to_string(machine().join("effects.toml"))
+        .unwrap()
+        .replace("mbd.residue.force.x", "mbd.residue.forse.x");
+    let bad = Catalog::from_toml(&text, &machine().join("effects.toml")).unwrap();
+    let e =
+        FmuSimulator::new(bad, &dir.path().join("cache2"), 1, &PackOptions { quiet: true, ..PackOptions::default() })
+            .err()
+            .expect("an unknown parameter")
+            .to_string();
+    assert!(e.contains("effects.toml") && e.contains("'mbd.residue.forse.x'") && e.contains("residue.force.x"), "{e}");
 }
