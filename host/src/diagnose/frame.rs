@@ -3,8 +3,8 @@
 //! uncertainty of ASME V&V 20-2009: u_num (the change of S when the step parameter is refined,
 //! `[numerical]`), u_input (the conditions' standard uncertainties through the baseline's
 //! gradient, first order) and u_D (the measurement's), plus the between-group (site) variance
-//! τ² of each response, estimated by moments from the baseline residuals after removing each
-//! condition's mean (so a missing effect, the same at a condition for every group, does not
+//! τ² of each response, estimated by moments from the calibration trials' baseline residuals
+//! after removing each condition's mean (so a missing effect, the same at a condition for every group, does not
 //! enter it).
 
 use super::catalog::Point;
@@ -91,6 +91,7 @@ impl Frame {
             trials.iter().map(|t| group_names.iter().position(|g| *g == t.group).unwrap_or(0)).collect();
         let d: Vec<Vec<f64>> = trials.iter().map(|t| t.values.clone()).collect();
         let u_d: Vec<Vec<f64>> = trials.iter().map(|t| t.std.clone()).collect();
+        let heldout: Vec<bool> = trials.iter().map(|t| holdout.is_some_and(|h| h.holds(t))).collect();
         let mut tau2 = vec![0.0; nr];
         let gcount = group_names.len();
         if gcount > 1 {
@@ -101,11 +102,13 @@ impl Frame {
                 let mut within = 0.0;
                 let mut within_n = 0usize;
                 for members in &cgroups {
+                    // Calibration trials only: nothing held out enters the calibration.
+                    let members: Vec<usize> = members.iter().copied().filter(|&i| !heldout[i]).collect();
                     if members.len() < 2 {
                         continue;
                     }
                     let m = members.iter().map(|&i| d[i][j] - s[i][j]).sum::<f64>() / members.len() as f64;
-                    for &i in members {
+                    for &i in &members {
                         sum[group[i]] += d[i][j] - s[i][j] - m;
                         cnt[group[i]] += 1;
                         within += u_d[i][j].powi(2);
@@ -122,7 +125,6 @@ impl Frame {
                 }
             }
         }
-        let heldout: Vec<bool> = trials.iter().map(|t| holdout.is_some_and(|h| h.holds(t))).collect();
         Ok(Self {
             names: measured.responses.clone(),
             index,
