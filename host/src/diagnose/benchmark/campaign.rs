@@ -1,6 +1,6 @@
 //! The campaign generator of the blind benchmark, a code path apart from the diagnosis: it
 //! draws the hidden truth (nothing, one catalog effect at a strength drawn uniformly from its
-//! prior (at least 2 % of its width away from zero), or a rescaling of a calibrated baseline parameter by ±10–30 %), runs the real
+//! prior (at least 2 % of its width away from zero), or a rescaling of a calibrated baseline parameter of non-zero value by ±10–30 %), runs the real
 //! simulator at every condition of the campaign grid (each condition's `levels` over its
 //! range), adds a site offset per site and response (normal, half the noise) and measurement
 //! noise (normal, the response's `noise`), and writes `measured.csv` (three sites, every
@@ -57,7 +57,14 @@ impl Campaign {
 }
 
 /// Makes campaign `k` (from 0) into `dir`.
-pub fn generate(sim: &dyn Simulator, k: usize, seed: u64, dir: &Path) -> Result<Campaign, DiagnoseError> {
+/// `noise_scale` multiplies every response's `noise` (and so the site offsets).
+pub fn generate(
+    sim: &dyn Simulator,
+    k: usize,
+    seed: u64,
+    noise_scale: f64,
+    dir: &Path,
+) -> Result<Campaign, DiagnoseError> {
     let catalog = sim.catalog();
     let mut rng = Rng::new(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (k as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
     let cases = catalog.effects.len() + 2;
@@ -82,8 +89,9 @@ pub fn generate(sim: &dyn Simulator, k: usize, seed: u64, dir: &Path) -> Result<
         hidden.strengths[case - 1] = s;
         truth.effect = Some(e.name.clone());
         truth.strength = s;
-    } else if case == cases - 1 && !catalog.baseline.is_empty() {
-        let b = rng.below(catalog.baseline.len());
+    } else if case == cases - 1 && catalog.baseline.iter().any(|b| b.value != 0.0) {
+        let nonzero: Vec<usize> = (0..catalog.baseline.len()).filter(|&b| catalog.baseline[b].value != 0.0).collect();
+        let b = nonzero[rng.below(nonzero.len())];
         let f = rng.uniform(0.1, 0.3) * if rng.next_u64() & 1 == 1 { 1.0 } else { -1.0 };
         hidden.baseline[b] = catalog.baseline[b].value * f;
         truth.rescaled = Some(catalog.baseline[b].parameter.clone());
@@ -111,7 +119,7 @@ pub fn generate(sim: &dyn Simulator, k: usize, seed: u64, dir: &Path) -> Result<
     }
     let values = sim.evaluate(&points)?;
     let responses: Vec<(usize, f64)> =
-        catalog.responses.iter().enumerate().filter_map(|(r, x)| x.noise.map(|n| (r, n))).collect();
+        catalog.responses.iter().enumerate().filter_map(|(r, x)| x.noise.map(|n| (r, n * noise_scale))).collect();
     if responses.is_empty() {
         return Err(DiagnoseError::Catalog {
             path: catalog.path.clone(),
