@@ -39,6 +39,7 @@ pub mod measure;
 pub mod moisture;
 pub mod neighbour;
 pub mod particles;
+pub mod repose;
 pub mod rng;
 pub mod scenario;
 pub mod scenario_particles;

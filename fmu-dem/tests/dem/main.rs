@@ -5,6 +5,7 @@
 //! moisture table.
 
 mod bed_and_tools;
+mod bulk;
 mod chung_ooi;
 mod clumps;
 mod common;
