@@ -3,7 +3,7 @@
 //! kg/s], with random (uniform on SO(3), Shoemake 1992) or fixed orientation and an initial
 //! velocity. Insertion is non-overlapping: each particle gets up to `max_attempts` random
 //! positions, tested against the particles already near the region and those just placed (a
-//! hashed cell grid); those that find no place are counted as failed and reported. Factories
+//! hashed cell grid) and against the walls and tools; those that find no place are counted as failed and reported. Factories
 //! act at step boundaries every `interval` [s], placing what the rate asks for by the end of the
 //! interval. All draws come from the factory's own seeded generator, in order: deterministic.
 
@@ -261,7 +261,11 @@ pub struct FactoryReport {
 /// A factory in a world.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FactoryState {
+    /// Kept as TOML text in saved states: its tagged enums need a self-describing format.
+    #[serde(with = "spec_as_toml")]
     spec: FactorySpec,
+    material: MaterialId,
+    #[serde(with = "size_as_toml")]
     size: SizeSpec,
     shape: Option<u32>,
     rng: SplitMix64,
@@ -296,6 +300,7 @@ impl FactoryState {
             radius_mean *= sh.spheres.iter().map(|x| x.radius).sum::<f64>() / sh.spheres.len() as f64;
         }
         Ok(Self {
+            material: spec.material,
             radius_min,
             radius_mean,
             size: spec.size_spec(),
@@ -309,7 +314,7 @@ impl FactoryState {
 
     /// Rayleigh time of the smallest sphere this factory can create [s].
     pub(crate) fn rayleigh_time(&self, materials: &MaterialTable) -> f64 {
-        materials.material(self.spec.material).rayleigh_time(self.radius_min)
+        materials.material(self.material).rayleigh_time(self.radius_min)
     }
 
     /// Mean sphere radius (for the default skin) [m].
@@ -321,6 +326,35 @@ impl FactoryState {
     #[must_use]
     pub fn report(&self) -> &FactoryReport {
         &self.report
+    }
+}
+
+mod spec_as_toml {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(v: &super::FactorySpec, s: S) -> Result<S::Ok, S::Error> {
+        toml::to_string(v).map_err(serde::ser::Error::custom)?.serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<super::FactorySpec, D::Error> {
+        toml::from_str(&String::deserialize(d)?).map_err(serde::de::Error::custom)
+    }
+}
+
+mod size_as_toml {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    #[derive(Serialize, Deserialize)]
+    struct Wrap {
+        size: super::SizeSpec,
+    }
+
+    pub fn serialize<S: Serializer>(v: &super::SizeSpec, s: S) -> Result<S::Ok, S::Error> {
+        toml::to_string(&Wrap { size: v.clone() }).map_err(serde::ser::Error::custom)?.serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<super::SizeSpec, D::Error> {
+        toml::from_str::<Wrap>(&String::deserialize(d)?).map(|w| w.size).map_err(serde::de::Error::custom)
     }
 }
 
@@ -445,21 +479,19 @@ impl World {
                         format!("too small for a body of bounding radius {r} m"),
                     ));
                 };
-                if members.iter().all(|(o, rm)| obs.free(&(c + o), *rm)) {
+                let clear = |x: &Vec3, rm: f64| {
+                    obs.free(x, rm)
+                        && !self.walls.iter().any(|w| w.contact(x, rm).is_some())
+                        && !self.tools.iter().any(|t| t.contact(x, rm).is_some())
+                };
+                if members.iter().all(|(o, rm)| clear(&(c + o), *rm)) {
                     let mass = match st.shape {
                         None => {
-                            let sp = ParticleSpec {
-                                pos: c.into(),
-                                vel,
-                                omega: [0.0; 3],
-                                radius: s,
-                                material: st.spec.material,
-                            };
+                            let sp =
+                                ParticleSpec { pos: c.into(), vel, omega: [0.0; 3], radius: s, material: st.material };
                             self.insert_particle(&sp)
                                 .map_err(|e| DemError::config(format!("factories.{}", st.spec.name), e.to_string()))?;
-                            self.materials.material(st.spec.material).density * 4.0 / 3.0
-                                * std::f64::consts::PI
-                                * s.powi(3)
+                            self.materials.material(st.material).density * 4.0 / 3.0 * std::f64::consts::PI * s.powi(3)
                         }
                         Some(si) => {
                             let pl = ClumpPlacement {

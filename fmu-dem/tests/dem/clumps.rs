@@ -221,3 +221,59 @@ fn clump_dropped_on_a_plane_comes_to_rest_without_gaining_energy() {
     let axis3 = s.quat * Vector3::z();
     assert!(axis3.z.abs() > 0.99, "{axis3:?}");
 }
+
+/// The small bed plus soybean clumps poured by a factory during the run.
+fn bed_with_clump_factory() -> String {
+    crate::common::small_bed_toml(200)
+        + r#"
+[[shapes]]
+name = "soy"
+library = "soybean_5"
+[[factories]]
+name = "seeds"
+region = { kind = "box", min = [0.01, 0.01, 0.1], max = [0.09, 0.09, 0.16] }
+shape = "soy"
+size = { kind = "normal", mean = 1.0, std_dev = 0.05 }
+count = 40
+rate = 800.0
+velocity = [0.0, 0.0, -0.5]
+"#
+}
+
+#[test]
+fn clumps_from_a_factory_are_thread_count_independent_and_restore_bit_identically() {
+    let toml = bed_with_clump_factory();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let mut w = fmu_dem::World::new(&fmu_dem::Scenario::from_toml_str(&toml).unwrap()).unwrap();
+            w.advance(0.06).unwrap();
+            w
+        })
+    };
+    let mut a = run(1);
+    let b = run(2);
+    assert!(a.clumps().len() > 20, "{}", a.clumps().len());
+    assert_eq!(crate::common::state_bits(&a), crate::common::state_bits(&b));
+    let saved = a.save_state().unwrap();
+    let mut c = fmu_dem::World::restore_state(&saved).unwrap();
+    a.advance(0.03).unwrap();
+    c.advance(0.03).unwrap();
+    assert_eq!(crate::common::state_bits(&a), crate::common::state_bits(&c));
+    assert_eq!(a.clumps().len(), 40);
+    // Unknown keys and bad references are refused, naming the entry.
+    let bad = |extra: &str, what: &str| {
+        let e = fmu_dem::Scenario::from_toml_str(&(crate::common::small_bed_toml(10) + extra)).unwrap_err().to_string();
+        assert!(e.contains(what), "{e}");
+    };
+    bad("[[shapes]]\nname = \"x\"\nlibrary = \"banana\"\n", "shapes.x.library");
+    bad("[[shapes]]\nname = \"x\"\nlibrary = \"soil_1\"\ncolour = 3\n", "colour");
+    bad(
+        "[[factories]]\nname = \"f\"\nregion = { kind = \"box\", min = [0.0, 0.0, 0.0], max = [0.1, 0.1, 0.1] }\nshape = \"nope\"\nsize = { kind = \"fixed\", value = 1.0 }\ncount = 3\n",
+        "factories.f.shape",
+    );
+    bad(
+        "[[factories]]\nname = \"f\"\nregion = { kind = \"box\", min = [0.0, 0.0, 0.0], max = [0.1, 0.1, 0.1] }\nsize = { kind = \"fixed\", value = 0.004 }\ncount = 3\nmass = 1.0\n",
+        "factories.f.count",
+    );
+}
