@@ -11,6 +11,14 @@
 //! per-contact or per-particle slots and every sum runs in a fixed sequential order, so results
 //! are bit-identical whatever the thread count.
 //!
+//! Particles beyond single spheres: rigid multi-sphere clumps with mass properties integrated
+//! over the union of their spheres and a symplectic rigid-body rotation (`clump.rs`, shape
+//! library of the papers), size distributions with a coarse-graining factor (`size_dist.rs`),
+//! particle factories inserting during the run (`factory.rs`), saved checksummed beds
+//! (`bed_file.rs`, `examples/build_bed.rs`), furrows cut or ridges built (`furrow.rs`), the
+//! scenario sections `[[shapes]]`, `[[factories]]`, `[[furrows]]`, `[bed] file`
+//! (`scenario_particles.rs`) and the angle-of-repose plate test (`repose.rs`).
+//!
 //! Entry points: [`Scenario`] (TOML configuration), [`World::new`], [`World::settle`],
 //! [`World::set_tool_motion`], [`World::advance`], [`World::tool_force`].
 #![warn(missing_docs)]
