@@ -520,14 +520,14 @@ impl ClumpSet {
                 free_rotation(q, l, &inertia, dt);
             });
         let mut out = crate::integrate::IntegrateOutcome::default();
-        for c in 0..n {
+        for (c, &end) in ends.iter().enumerate() {
             let sh = &self.shapes[self.shape[c] as usize];
             let s = self.scale[c];
             let inertia = sh.principal * s.powi(5);
             let q = self.quat[c];
             let omega = q * (q.inverse() * self.ang_mom[c]).component_div(&inertia);
             let (x, v) = (self.pos[c], self.vel[c]);
-            for (k, i) in (self.first[c] as usize..ends[c]).enumerate() {
+            for (k, i) in (self.first[c] as usize..end).enumerate() {
                 let r = q * (sh.body_offsets[k] * s);
                 p.pos[i] = x + r;
                 p.vel[i] = v + omega.cross(&r);

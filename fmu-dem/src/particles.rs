@@ -1,6 +1,6 @@
 //! The particle store as structure-of-arrays: id, position, velocity, angular velocity, radius,
 //! mass, moment of inertia (solid sphere I = 2/5 m r²), material and the clump a sphere belongs
-//! to ([`NO_CLUMP`] for a free sphere; see `clump.rs`), plus stable removal.
+//! to (`NO_CLUMP` for a free sphere; see `clump.rs`), plus stable removal.
 
 use serde::{Deserialize, Serialize};
 
@@ -172,8 +172,8 @@ impl Particles {
     pub(crate) fn retain(&mut self, keep: &[bool]) -> usize {
         let n = self.len();
         let mut w = 0;
-        for r in 0..n {
-            if keep[r] {
+        for (r, &k) in keep.iter().enumerate().take(n) {
+            if k {
                 if w != r {
                     self.id[w] = self.id[r];
                     self.pos[w] = self.pos[r];
