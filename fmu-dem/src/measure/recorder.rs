@@ -305,7 +305,7 @@ impl Recorder {
             .zones
             .iter()
             .map(|z| match Self::material(world, &z.material) {
-                Some(m) => zone_mass_count(world.particles(), &Aabb::new(z.min, z.max), m),
+                Some(m) => zone_mass_count(world, &Aabb::new(z.min, z.max), m),
                 None => (0.0, 0),
             })
             .collect()

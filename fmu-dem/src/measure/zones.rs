@@ -1,19 +1,32 @@
 //! Box zones: particle mass and count with centre inside an axis-aligned box, and the mean and
 //! coefficient of variation over zones, CV = S / M̄ × 100 % with the sample standard deviation
 //! S = √(Σ (Mi − M̄)² / (N − 1)) (seed 001, soil-covering mass over measurement sections).
+//! A rigid clump is one particle: it counts once, with its mass, where its centre of mass lies
+//! (as EDEM's mass sensors count multi-sphere particles).
 
 use crate::domain::Aabb;
-use crate::particles::Particles;
+use crate::particles::NO_CLUMP;
+use crate::world::World;
 
-/// Mass [kg] and count of the particles whose centre lies in `zone` (boundary included), of
-/// material `material` only if given. Summed in storage order.
+/// Mass [kg] and count of the particles (free spheres and clumps) whose centre lies in `zone`
+/// (boundary included), of material `material` only if given. Summed in storage order, free
+/// spheres first, then clumps.
 #[must_use]
-pub fn zone_mass_count(p: &Particles, zone: &Aabb, material: Option<u16>) -> (f64, usize) {
+pub fn zone_mass_count(w: &World, zone: &Aabb, material: Option<u16>) -> (f64, usize) {
+    let p = w.particles();
     let mut m = 0.0;
     let mut n = 0;
     for i in 0..p.len() {
-        if material.is_none_or(|k| p.material[i] == k) && zone.contains(&p.pos[i]) {
+        if p.clump[i] == NO_CLUMP && material.is_none_or(|k| p.material[i] == k) && zone.contains(&p.pos[i]) {
             m += p.mass[i];
+            n += 1;
+        }
+    }
+    let c = w.clumps();
+    for k in 0..c.len() {
+        let first = c.first[k] as usize;
+        if material.is_none_or(|mat| p.material[first] == mat) && zone.contains(&c.pos[k]) {
+            m += c.mass_of(k);
             n += 1;
         }
     }

@@ -6,6 +6,7 @@
 
 mod bed_and_tools;
 mod bonds;
+mod bulk;
 mod chung_ooi;
 mod chung_ooi_oblique;
 mod clumps;

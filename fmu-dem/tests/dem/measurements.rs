@@ -44,11 +44,11 @@ fn zone_mass_and_count_of_hand_placed_particles_and_cv() {
     let w = loose(&specs, [0.0; 3]);
     let m = 2000.0 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
     let zone = |k: usize| Aabb::new([0.1 * k as f64, 0.0, 0.0], [0.1 * (k + 1) as f64, 0.1, 0.1]);
-    let got: Vec<(f64, usize)> = (0..3).map(|k| zone_mass_count(w.particles(), &zone(k), None)).collect();
+    let got: Vec<(f64, usize)> = (0..3).map(|k| zone_mass_count(&w, &zone(k), None)).collect();
     assert_eq!(got[0], (m + m, 2));
     assert_eq!(got[1], (m + m + m, 3));
     assert_eq!(got[2], (m + m + m, 3));
-    assert_eq!(zone_mass_count(w.particles(), &Aabb::new([0.5, 0.0, 0.0], [0.6, 0.1, 0.1]), None), (0.0, 0));
+    assert_eq!(zone_mass_count(&w, &Aabb::new([0.5, 0.0, 0.0], [0.6, 0.1, 0.1]), None), (0.0, 0));
     // CV of (2m, 3m, 3m): mean 8m/3, S = √((4/9 + 1/9 + 1/9)/2) m = m/√3.
     let (mean, cv) = mean_cv(&got.iter().map(|g| g.0).collect::<Vec<_>>());
     assert!((mean - 8.0 * m / 3.0).abs() < 1e-15);
@@ -206,4 +206,38 @@ fn bad_measure_entries_are_named() {
     assert!(e.contains("measure.penetrometer.speed"), "{e}");
     let e = bad("[measure]\nzone = []");
     assert!(e.contains("zone"), "{e}");
+}
+
+#[test]
+fn zone_counts_a_clump_once_with_its_mass_at_its_centre() {
+    // Two disjoint spheres of radius 4 mm, 20 mm apart, as one clump with its centre at
+    // x = 0.05: a zone over x < 0.05 + 1 mm holds the whole clump (one particle, both spheres'
+    // mass), though its second sphere lies outside; a zone over the second sphere only holds
+    // nothing. A free sphere beside it counts as itself.
+    let r = 0.004;
+    let mut b = WorldBuilder::new();
+    let m = b.add_material("soil", Material { density: 2000.0, youngs_modulus: 1e7, poisson: 0.3 }).unwrap();
+    b.set_interaction(m, m, InteractionPair { restitution: 0.5, friction: 0.5, rolling_friction: 0.0 }).unwrap();
+    let spheres = [
+        fmu_dem::ShapeSphere { offset: [-0.01, 0.0, 0.0], radius: r },
+        fmu_dem::ShapeSphere { offset: [0.01, 0.0, 0.0], radius: r },
+    ];
+    let sh = b.add_shape("pair", &spheres, m).unwrap();
+    b.add_clump(fmu_dem::ClumpPlacement {
+        shape: sh,
+        scale: 1.0,
+        pos: [0.05, 0.05, 0.05],
+        quat: [1.0, 0.0, 0.0, 0.0],
+        vel: [0.0; 3],
+        omega: [0.0; 3],
+    });
+    b.add_particle(ParticleSpec::at_rest([0.02, 0.05, 0.05], r, m));
+    b.time_step(TimeStep::Absolute(1e-5)).gravity([0.0; 3]);
+    let w = b.build().unwrap();
+    let ms = 2000.0 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let (mass, n) = zone_mass_count(&w, &Aabb::new([0.0; 3], [0.051, 0.1, 0.1]), None);
+    assert_eq!(n, 2, "free sphere + clump");
+    assert!((mass - 3.0 * ms).abs() < 1e-12 * ms, "mass {mass} vs {}", 3.0 * ms);
+    assert_eq!(zone_mass_count(&w, &Aabb::new([0.055, 0.0, 0.0], [0.1, 0.1, 0.1]), None), (0.0, 0));
+    assert_eq!(w.particle_count(), 3);
 }
