@@ -3,6 +3,10 @@
 //! `cargo bench -p fmu-dem --bench throughput` (env DEM_BENCH_N = particle count, default 5000;
 //! DEM_BENCH_SOIL_LAWS = extra `[soil_soil]` lines choosing contact laws, e.g.
 //! `cohesion = { kind = "jkr", surface_energy = 0.1 }`, to time the composed kernel).
+//! `-- --mesh` (or DEM_BENCH_MESH=1) also times the same bed with a covering-disc mesh tool
+//! (0.15 m diameter, 72 × 12 profile segments, 20° opening angle, settled with the bed, centre
+//! near its surface) moving through it at 1 m/s along x, against the same bed with the disc
+//! lifted out.
 
 use std::time::Instant;
 
@@ -10,6 +14,8 @@ use fmu_dem::{Scenario, World};
 
 fn scenario(n: usize) -> String {
     let laws = std::env::var("DEM_BENCH_SOIL_LAWS").unwrap_or_default();
+    // The disc settles with the bed, its centre near the expected surface (packing ~0.6).
+    let disc_z = (n as f64 * 4.0 / 3.0 * std::f64::consts::PI * 0.005f64.powi(3) / (0.6 * 0.3 * 0.2)).min(0.28);
     format!(
         r#"
 [soil]
@@ -44,6 +50,11 @@ settle_speed = 0.02
 spread = {{ kind = "uniform", half_width = 0.1 }}
 [simulation]
 dt = 5.0e-5
+
+[[tools]]
+name = "disc"
+shape = {{ type = "covering_disc", diameter = 0.15, sphere_radius = 0.3, thickness = 0.004, open_angle_deg = 20.0 }}
+position = [0.09, 0.1, {disc_z}]
 "#
     )
 }
@@ -72,9 +83,20 @@ fn main() {
         Ok(v) => v.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
         Err(_) => vec![1, max_threads],
     };
-    for threads in counts {
+    let mesh = std::env::args().any(|a| a == "--mesh") || std::env::var("DEM_BENCH_MESH").is_ok_and(|v| v == "1");
+    let cases: &[bool] = if mesh { &[false, true] } else { &[false] };
+    for (threads, &moving) in counts.iter().flat_map(|t| cases.iter().map(move |m| (*t, m))) {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         let mut w = World::restore_state(&state).unwrap();
+        let t = &w.tools()[0];
+        let (pos, quat) = (t.position(), t.quaternion());
+        if moving {
+            // From where it settled, 1 m/s forward.
+            w.set_tool_motion(0, pos, quat, [1.0, 0.0, 0.0], [0.0; 3]).unwrap();
+        } else {
+            // Lifted out of the bed: the spheres alone.
+            w.set_tool_motion(0, [pos[0], pos[1], 2.0], quat, [0.0; 3], [0.0; 3]).unwrap();
+        }
         let steps = 1000;
         let h = steps as f64 * w.dt();
         pool.install(|| w.advance(0.02 * h).unwrap()); // warm-up
@@ -82,11 +104,16 @@ fn main() {
         let r = pool.install(|| w.advance(h).unwrap());
         let secs = t.elapsed().as_secs_f64();
         let (pairs, bodies) = w.contact_count();
+        let label = if moving { "with the disc mesh moving at 1 m/s" } else { "spheres alone" };
         println!(
-            "{} particles, {} threads: {:.3e} particle-steps/s ({:.1} us/step), {} contacts + {} wall contacts, {} rebuilds in {} steps",
+            "{label}: {} particles, {} threads: {:.3e} particle-steps/s ({:.1} us/step), {} contacts + {} wall contacts, {} rebuilds in {} steps",
             w.particle_count(), threads, (w.particle_count() * r.substeps) as f64 / secs, 1e6 * secs / r.substeps as f64,
             pairs, bodies, r.rebuilds, r.substeps
         );
         println!("  stages: {}", w.stage_timings());
+        if moving {
+            let l = w.tool_force(0).unwrap();
+            println!("  disc force_avg {:?} N over the last {} steps", l.force_avg, r.substeps);
+        }
     }
 }

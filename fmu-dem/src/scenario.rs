@@ -449,6 +449,8 @@ enum Target {
     Gravity,
     Skin,
     RemovalMargin,
+    /// Parameter of a generated tool shape (tool index, parameter name).
+    Shape(usize, &'static str),
 }
 
 fn pair_sel(name: &str) -> Option<PairSel> {
@@ -1020,6 +1022,24 @@ impl Scenario {
             false,
             Target::RemovalMargin,
         );
+        // Generated tool shapes: `NAME.shape.PARAM` (ranges checked by the generator).
+        for (k, t) in self.tools.iter().enumerate() {
+            for (f, unit, integer) in t.shape.param_list() {
+                let range = match (integer, unit) {
+                    (true, _) => NONNEG,
+                    (false, "deg") => (f64::NEG_INFINITY, f64::INFINITY, false, false),
+                    _ => NONNEG,
+                };
+                d.push(Def {
+                    name: format!("{}.shape.{f}", t.name),
+                    unit,
+                    desc: format!("Tool `{}` generated shape: {f}", t.name),
+                    range,
+                    integer,
+                    target: Target::Shape(k, f),
+                });
+            }
+        }
         let hidden = self.moisture_overrides();
         d.retain(|x| !hidden.contains(&x.name));
         d
@@ -1085,6 +1105,7 @@ impl Scenario {
             Target::Gravity => self.simulation.gravity,
             Target::Skin => self.simulation.skin.unwrap_or(crate::world::DEFAULT_SKIN_FRACTION * self.bed.radius),
             Target::RemovalMargin => self.container.removal_margin,
+            Target::Shape(k, f) => self.tools[k].shape.param(f).unwrap_or(f64::NAN),
         }
     }
 
@@ -1153,6 +1174,9 @@ impl Scenario {
             Target::Gravity => self.simulation.gravity = v,
             Target::Skin => self.simulation.skin = Some(v),
             Target::RemovalMargin => self.container.removal_margin = v,
+            Target::Shape(k, f) => {
+                self.tools[k].shape.set_param(f, v);
+            }
         }
     }
 

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use crate::contact::sphere_mesh::{contacts_sphere_mesh, MAX_MESH_CONTACTS};
 use crate::contact::{contact_sphere_box, contact_sphere_cylinder, ContactGeometry};
 use crate::error::DemError;
-use crate::geometry::{CompactingWheel, CoveringDisc, PaddleWheel, PressRoller, TillerBlade};
+use crate::geometry::{CompactingWheel, CoveringDisc, Field, PaddleWheel, PressRoller, TillerBlade};
 use crate::material::MaterialId;
 use crate::mesh::{MeshBody, MeshError, TriMesh};
 use crate::Vec3;
@@ -80,9 +80,47 @@ impl ToolShape {
                 check("half_length", half_length)
             }
             ToolShape::Mesh { scale, .. } => check("scale", scale),
-            // Generators check their own parameters when building.
-            _ => Ok(()),
+            // Generators check their parameters while building (milliseconds).
+            _ => self.build_mesh(Path::new("")).map(|_| ()).map_err(|e| DemError::config(field, e.to_string())),
         }
+    }
+
+    fn fields(&mut self) -> Vec<(&'static str, &'static str, Field<'_>)> {
+        match self {
+            ToolShape::CoveringDisc(g) => g.fields(),
+            ToolShape::PressRoller(g) => g.fields(),
+            ToolShape::TillerBlade(g) => g.fields(),
+            ToolShape::PaddleWheel(g) => g.fields(),
+            ToolShape::CompactingWheel(g) => g.fields(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// Numeric parameters of a generated shape that a design sweep may set: (name, unit,
+    /// integer?), e.g. `("protrusion_height", "m", false)`; none for the other shapes.
+    #[must_use]
+    pub fn param_list(&self) -> Vec<(&'static str, &'static str, bool)> {
+        self.clone().fields().into_iter().map(|(n, u, f)| (n, u, matches!(f, Field::N(_)))).collect()
+    }
+
+    /// Value of the generator parameter `name`.
+    #[must_use]
+    pub fn param(&self, name: &str) -> Option<f64> {
+        self.clone().fields().into_iter().find(|(n, _, _)| *n == name).map(|(_, _, f)| match f {
+            Field::F(v) => *v,
+            Field::N(v) => *v as f64,
+        })
+    }
+
+    /// Set the generator parameter `name` (a count is rounded down; callers check it is an
+    /// integer); `false` if there is no such parameter.
+    pub fn set_param(&mut self, name: &str, value: f64) -> bool {
+        match self.fields().into_iter().find(|(n, _, _)| *n == name) {
+            Some((_, _, Field::F(v))) => *v = value,
+            Some((_, _, Field::N(v))) => *v = value.max(0.0) as usize,
+            None => return false,
+        }
+        true
     }
 
     /// The triangle mesh of a mesh shape (STL read relative to `base`, or generated); `None`

@@ -78,11 +78,10 @@ struct TriData {
 #[derive(Clone, Debug)]
 pub struct MeshShape {
     tris: Vec<TriData>,
-    /// Faces of edge k: `edge_tris[edge_start[k]..edge_start[k + 1]]`.
+    /// Number of faces around edge k: `edge_start[k + 1] − edge_start[k]`.
     edge_start: Vec<u32>,
-    edge_tris: Vec<u32>,
+    /// Number of faces around vertex k, likewise.
     vert_start: Vec<u32>,
-    vert_tris: Vec<u32>,
     bvh: Bvh,
     bounding_radius: f64,
 }
@@ -101,16 +100,16 @@ thread_local! {
     static HITS: RefCell<Vec<Hit>> = const { RefCell::new(Vec::new()) };
 }
 
-fn csr(n: usize, pairs: &mut [(u32, u32)]) -> (Vec<u32>, Vec<u32>) {
-    pairs.sort_unstable();
+/// Prefix sums of how often each of 0..n occurs in `items`.
+fn starts(n: usize, items: &[u32]) -> Vec<u32> {
     let mut start = vec![0u32; n + 1];
-    for &(k, _) in pairs.iter() {
+    for &k in items {
         start[k as usize + 1] += 1;
     }
     for k in 0..n {
         start[k + 1] += start[k];
     }
-    (start, pairs.iter().map(|&(_, t)| t).collect())
+    start
 }
 
 impl MeshShape {
@@ -118,8 +117,8 @@ impl MeshShape {
     #[must_use]
     pub fn new(m: &TriMesh) -> Self {
         let mut edge_id: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
-        let mut edge_pairs = Vec::new();
-        let mut vert_pairs = Vec::new();
+        let mut edge_items = Vec::new();
+        let mut vert_items = Vec::new();
         let mut tris = Vec::with_capacity(m.triangles.len());
         let mut boxes = Vec::with_capacity(m.triangles.len());
         for (t, tri) in m.triangles.iter().enumerate() {
@@ -133,20 +132,16 @@ impl MeshShape {
                 let key = (p.min(q), p.max(q));
                 let next = edge_id.len() as u32;
                 e[k] = *edge_id.entry(key).or_insert(next);
-                edge_pairs.push((e[k], t as u32));
-                vert_pairs.push((tri[k], t as u32));
+                edge_items.push(e[k]);
+                vert_items.push(tri[k]);
             }
             tris.push(TriData { a, e0, e1, n, d00, d01, d11, inv: 1.0 / (d00 * d11 - d01 * d01), v: *tri, e });
             boxes.push((a.inf(&b).inf(&c), a.sup(&b).sup(&c)));
         }
-        let (edge_start, edge_tris) = csr(edge_id.len(), &mut edge_pairs);
-        let (vert_start, vert_tris) = csr(m.vertices.len(), &mut vert_pairs);
         Self {
             tris,
-            edge_start,
-            edge_tris,
-            vert_start,
-            vert_tris,
+            edge_start: starts(edge_id.len(), &edge_items),
+            vert_start: starts(m.vertices.len(), &vert_items),
             bvh: Bvh::build(&boxes),
             bounding_radius: m.bounding_radius(),
         }
@@ -238,11 +233,23 @@ impl MeshShape {
         })
     }
 
-    fn reported(hits: &[Hit], tri: u32, f: Feature) -> bool {
-        hits.iter().any(|h| h.tri == tri && h.feature == f)
+    /// Is hit `k` a local minimum of the distance, reported first for its feature? A face
+    /// always; an edge or vertex if every face around it reported it (each triangle reports one
+    /// feature, so counting the reports suffices: O(hits) per hit).
+    fn keep(&self, hits: &[Hit], k: usize) -> bool {
+        let h = &hits[k];
+        let (s, t) = match h.feature {
+            Feature::Face(_) => return true,
+            Feature::Edge(e) => (self.edge_start[e as usize], self.edge_start[e as usize + 1]),
+            Feature::Vertex(v) => (self.vert_start[v as usize], self.vert_start[v as usize + 1]),
+        };
+        if hits[..k].iter().any(|o| o.feature == h.feature) {
+            return false;
+        }
+        hits[k..].iter().filter(|o| o.feature == h.feature).count() == (t - s) as usize
     }
 
-    fn select(&self, hits: &mut Vec<Hit>, out: &mut [MeshContact; MAX_MESH_CONTACTS]) -> usize {
+    fn select(&self, hits: &mut [Hit], out: &mut [MeshContact; MAX_MESH_CONTACTS]) -> usize {
         if hits.is_empty() {
             return 0;
         }
@@ -256,27 +263,6 @@ impl MeshShape {
         hits.sort_unstable_by(|a, b| {
             a.dist.total_cmp(&b.dist).then(rank(&a.feature).cmp(&rank(&b.feature))).then(a.tri.cmp(&b.tri))
         });
-        let keep: Vec<bool> = hits
-            .iter()
-            .enumerate()
-            .map(|(k, h)| {
-                // Local minimum of the distance?
-                let local_min = match h.feature {
-                    Feature::Face(_) => true,
-                    Feature::Edge(e) => {
-                        let (s, t) = (self.edge_start[e as usize] as usize, self.edge_start[e as usize + 1] as usize);
-                        self.edge_tris[s..t].iter().all(|&f| Self::reported(hits, f, h.feature))
-                    }
-                    Feature::Vertex(v) => {
-                        let (s, t) = (self.vert_start[v as usize] as usize, self.vert_start[v as usize + 1] as usize);
-                        self.vert_tris[s..t].iter().all(|&f| Self::reported(hits, f, h.feature))
-                    }
-                };
-                // First report of an edge or vertex only.
-                let first = matches!(h.feature, Feature::Face(_)) || !hits[..k].iter().any(|o| o.feature == h.feature);
-                local_min && first
-            })
-            .collect();
         let mut n = 0;
         let mut push = |h: &Hit, n: &mut usize| {
             if *n < MAX_MESH_CONTACTS && !out[..*n].iter().any(|o| 1.0 - o.geom.normal.dot(&h.n) < NORMAL_TOL) {
@@ -287,9 +273,9 @@ impl MeshShape {
                 *n += 1;
             }
         };
-        for (h, &k) in hits.iter().zip(&keep) {
-            if k {
-                push(h, &mut n);
+        for k in 0..hits.len() {
+            if self.keep(hits, k) {
+                push(&hits[k], &mut n);
             }
         }
         if n == 0 {

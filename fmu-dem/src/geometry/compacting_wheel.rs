@@ -8,7 +8,7 @@
 use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::{check, positive, revolve};
+use super::{check, positive, revolve, Field};
 use crate::mesh::{MeshError, TriMesh};
 use crate::Vec3;
 
@@ -62,6 +62,18 @@ impl CompactingWheel {
         let m = revolve(&[[0.0, -hw], [r, -hw], [r, hw], [0.0, hw]], self.segments, NAME)?;
         let rot = Rotation3::from_axis_angle(&Vector3::x_axis(), self.inclination_deg.to_radians());
         Ok(m.transformed(rot.matrix(), &Vec3::zeros()))
+    }
+}
+
+impl CompactingWheel {
+    /// The numeric parameters (name, unit, value) a design sweep may set.
+    pub(crate) fn fields(&mut self) -> Vec<(&'static str, &'static str, Field<'_>)> {
+        vec![
+            ("diameter", "m", Field::F(&mut self.diameter)),
+            ("width", "m", Field::F(&mut self.width)),
+            ("inclination_deg", "deg", Field::F(&mut self.inclination_deg)),
+            ("segments", "1", Field::N(&mut self.segments)),
+        ]
     }
 }
 

@@ -15,7 +15,7 @@ use std::f64::consts::PI;
 use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::{check, positive, revolve};
+use super::{check, positive, revolve, Field};
 use crate::mesh::{MeshError, TriMesh};
 use crate::Vec3;
 
@@ -128,6 +128,21 @@ impl CoveringDisc {
         let rot = Rotation3::from_axis_angle(&Vector3::z_axis(), self.open_angle_deg.to_radians())
             * Rotation3::from_axis_angle(&Vector3::x_axis(), self.tilt_deg.to_radians());
         Ok(m.transformed(rot.matrix(), &Vec3::zeros()))
+    }
+}
+
+impl CoveringDisc {
+    /// The numeric parameters (name, unit, value) a design sweep may set.
+    pub(crate) fn fields(&mut self) -> Vec<(&'static str, &'static str, Field<'_>)> {
+        vec![
+            ("diameter", "m", Field::F(&mut self.diameter)),
+            ("sphere_radius", "m", Field::F(&mut self.sphere_radius)),
+            ("thickness", "m", Field::F(&mut self.thickness)),
+            ("open_angle_deg", "deg", Field::F(&mut self.open_angle_deg)),
+            ("tilt_deg", "deg", Field::F(&mut self.tilt_deg)),
+            ("segments", "1", Field::N(&mut self.segments)),
+            ("rings", "1", Field::N(&mut self.rings)),
+        ]
     }
 }
 

@@ -27,18 +27,22 @@ use std::f64::consts::PI;
 
 use crate::mesh::{MeshError, TriMesh};
 
+/// A generator parameter, for reading and setting by name (sweeps).
+pub(crate) enum Field<'a> {
+    /// A real value.
+    F(&'a mut f64),
+    /// A count.
+    N(&'a mut usize),
+}
+
 /// Check a generator parameter: finite and within [lo, hi].
 pub(crate) fn check(generator: &'static str, field: &'static str, v: f64, lo: f64, hi: f64) -> Result<(), MeshError> {
     if v.is_finite() && v >= lo && v <= hi {
-        Ok(())
-    } else {
-        Err(MeshError::Parameter {
-            generator,
-            field,
-            value: v,
-            reason: format!("must be finite and within [{lo}, {hi}]"),
-        })
+        return Ok(());
     }
+    let reason =
+        if hi == f64::MAX { format!("must be finite and >= {lo}") } else { format!("must be within [{lo}, {hi}]") };
+    Err(MeshError::Parameter { generator, field, value: v, reason })
 }
 
 /// Check a strictly positive length [m].

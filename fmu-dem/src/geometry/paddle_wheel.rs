@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 use nalgebra::{Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::{check, extrude, positive, revolve};
+use super::{check, extrude, positive, revolve, Field};
 use crate::mesh::{MeshError, TriMesh};
 use crate::Vec3;
 
@@ -111,6 +111,21 @@ impl PaddleWheel {
             m.append(&paddle.clone().transformed(rot.matrix(), &Vec3::zeros()));
         }
         Ok(m)
+    }
+}
+
+impl PaddleWheel {
+    /// The numeric parameters (name, unit, value) a design sweep may set.
+    pub(crate) fn fields(&mut self) -> Vec<(&'static str, &'static str, Field<'_>)> {
+        vec![
+            ("diameter", "m", Field::F(&mut self.diameter)),
+            ("paddles", "1", Field::N(&mut self.paddles)),
+            ("hub_diameter", "m", Field::F(&mut self.hub_diameter)),
+            ("hub_width", "m", Field::F(&mut self.hub_width)),
+            ("paddle_width", "m", Field::F(&mut self.paddle_width)),
+            ("paddle_thickness", "m", Field::F(&mut self.paddle_thickness)),
+            ("segments", "1", Field::N(&mut self.segments)),
+        ]
     }
 }
 

@@ -11,7 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{check, positive, revolve};
+use super::{check, positive, revolve, Field};
 use crate::mesh::{MeshError, TriMesh};
 
 /// Parameters of a press grooving roller.
@@ -143,6 +143,22 @@ impl PressRoller {
     pub fn mesh(&self) -> Result<TriMesh, MeshError> {
         self.validate()?;
         revolve(&self.profile(), self.segments, NAME)
+    }
+}
+
+impl PressRoller {
+    /// The numeric parameters (name, unit, value) a design sweep may set.
+    pub(crate) fn fields(&mut self) -> Vec<(&'static str, &'static str, Field<'_>)> {
+        vec![
+            ("diameter", "m", Field::F(&mut self.diameter)),
+            ("width", "m", Field::F(&mut self.width)),
+            ("protrusion_height", "m", Field::F(&mut self.protrusion_height)),
+            ("protrusion_count", "1", Field::N(&mut self.protrusion_count)),
+            ("protrusion_spacing", "m", Field::F(&mut self.protrusion_spacing)),
+            ("protrusion_base_width", "m", Field::F(&mut self.protrusion_base_width)),
+            ("protrusion_top_width", "m", Field::F(&mut self.protrusion_top_width)),
+            ("segments", "1", Field::N(&mut self.segments)),
+        ]
     }
 }
 

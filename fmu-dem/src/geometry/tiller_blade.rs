@@ -11,7 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::{check, extrude, polygon_area, positive};
+use super::{check, extrude, polygon_area, positive, Field};
 use crate::mesh::{MeshError, TriMesh};
 
 /// Parameters of an L-blade.
@@ -131,6 +131,20 @@ impl TillerBlade {
         debug_assert!(pieces.iter().all(|p| polygon_area(p) > 0.0));
         let ht = 0.5 * self.thickness;
         extrude(&pieces, -ht, ht, [1, 2, 0], NAME)
+    }
+}
+
+impl TillerBlade {
+    /// The numeric parameters (name, unit, value) a design sweep may set.
+    pub(crate) fn fields(&mut self) -> Vec<(&'static str, &'static str, Field<'_>)> {
+        vec![
+            ("rotation_radius", "m", Field::F(&mut self.rotation_radius)),
+            ("working_width", "m", Field::F(&mut self.working_width)),
+            ("bend_deg", "deg", Field::F(&mut self.bend_deg)),
+            ("thickness", "m", Field::F(&mut self.thickness)),
+            ("strip_width", "m", Field::F(&mut self.strip_width)),
+            ("flange_radius", "m", Field::F(&mut self.flange_radius)),
+        ]
     }
 }
 

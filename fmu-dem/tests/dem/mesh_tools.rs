@@ -227,10 +227,10 @@ fn mesh_files_and_generator_parameters_are_checked() {
     let e =
         Scenario::from_toml_str(&toml(r#"{ type = "covering_disc", diameter = 0.3, concavity = 0.5 }"#)).unwrap_err();
     assert!(e.to_string().contains("concavity"), "{e}");
-    let s =
-        Scenario::from_toml_str(&toml(r#"{ type = "covering_disc", diameter = 0.3, sphere_radius = 0.1 }"#)).unwrap();
-    let e = World::new(&s).unwrap_err().to_string();
-    assert!(e.contains("covering_disc.sphere_radius") && e.contains("tools.disc.shape"), "{e}");
+    let e = Scenario::from_toml_str(&toml(r#"{ type = "covering_disc", diameter = 0.3, sphere_radius = 0.1 }"#))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("covering_disc.sphere_radius = 0.1") && e.contains("disc.shape"), "{e}");
     // Generated tools build and survive a state round trip.
     for shape in [
         r#"{ type = "covering_disc", open_angle_deg = 60.0 }"#,
@@ -245,4 +245,25 @@ fn mesh_files_and_generator_parameters_are_checked() {
         assert_eq!(back.tools()[2].mesh(), w.tools()[2].mesh(), "{shape}");
         assert_eq!(back.tools()[2].shape, w.tools()[2].shape);
     }
+}
+
+#[test]
+fn generator_parameters_are_sweepable() {
+    let toml = small_bed_toml(10)
+        + "\n[[tools]]\nname = \"press\"\nshape = { type = \"press_roller\" }\nposition = [0.05, 0.05, 0.15]\n";
+    let mut s = Scenario::from_toml_str(&toml).unwrap();
+    let info = s.param_names();
+    let h = info.iter().find(|p| p.name == "press.shape.protrusion_height").expect("listed");
+    assert_eq!((h.unit.as_str(), h.value), ("m", 0.029));
+    s.set_param("press.shape.protrusion_height", 0.035).unwrap();
+    assert_eq!(s.param("press.shape.protrusion_height").unwrap(), 0.035);
+    let w = World::new(&s).unwrap();
+    let m = w.tools()[2].mesh().unwrap();
+    let rmax = m.vertices.iter().map(|v| v[0].hypot(v[2])).fold(0.0, f64::max);
+    assert!((rmax - (0.15 + 0.035)).abs() < 1e-12, "{rmax}");
+    // Out of the generator's range: refused, naming it, and the scenario is unchanged.
+    let e = s.set_param("press.shape.protrusion_count", 9.0).unwrap_err().to_string();
+    assert!(e.contains("press.shape") && e.contains("width"), "{e}");
+    assert_eq!(s.param("press.shape.protrusion_count").unwrap(), 2.0);
+    assert!(s.set_param("press.shape.protrusion_count", 1.5).is_err());
 }
