@@ -3,8 +3,18 @@
 //! pair: Hertz–Mindlin (no slip) by default, EEPA or hysteretic-spring normal laws, JKR or linear
 //! cohesion, CDT or EPSD rolling resistance; soil properties interpolated in moisture;
 //! a uniform cell grid with a Verlet skin for neighbour search, planar walls and a box container,
-//! kinematic tool bodies (boxes and cylinders) whose contact loads are returned time-averaged
-//! over an advance, and semi-implicit Euler time integration.
+//! kinematic tool bodies (boxes, cylinders and triangle meshes: STL files or the paper tools'
+//! parameter generators of [`geometry`]) whose contact loads are returned time-averaged over an
+//! advance, and semi-implicit Euler time integration; VTK snapshots for ParaView ([`vtk`]).
+//!
+//! Mesh tools: `shape = { type = "mesh", file = "disc.stl", scale = 0.001 }` (binary or ASCII
+//! STL, relative to the scenario's folder, i.e. the FMU's `resources/`; [`stl`] refuses malformed
+//! files with the reason), or a generator, e.g. `shape = { type = "covering_disc", diameter =
+//! 0.36, sphere_radius = 0.5, open_angle_deg = 60.0 }`, `press_roller`, `tiller_blade`,
+//! `paddle_wheel`, `compacting_wheel`, whose numbers are scenario parameters
+//! (`NAME.shape.PARAM`). Sphere–mesh contact (`contact/sphere_mesh.rs`) finds the triangles near
+//! a sphere through a BVH ([`bvh`]), classifies the closest point as face, edge or vertex and
+//! keeps one contact per smooth surface, so the existing contact laws apply unchanged.
 //!
 //! The state lives in [`World`]; the step pipeline (`step.rs`: neighbours → contact forces →
 //! accumulation → integration) holds only scratch buffers. All parallel work (rayon) writes into

@@ -27,8 +27,10 @@ use super::ContactGeometry;
 
 /// Tolerance on barycentric coordinates and edge parameters for face/edge/vertex classification [1].
 pub(crate) const FEATURE_EPS: f64 = 1e-9;
-/// Two contacts whose unit normals n₁, n₂ have 1 − n₁·n₂ below this are the same contact [1].
-pub(crate) const NORMAL_TOL: f64 = 1e-6;
+/// Two contacts of one sphere whose unit normals n₁, n₂ have 1 − n₁·n₂ below this (angle under
+/// 2.6°) are one contact: the farther lies behind the nearer along almost the same ray (a thin
+/// shell's far side, a feature found twice by rounding) [1].
+pub(crate) const NORMAL_TOL: f64 = 1e-3;
 /// Most contacts one sphere keeps with one mesh (history slots per particle–mesh pair).
 pub(crate) const MAX_MESH_CONTACTS: usize = 4;
 
@@ -378,6 +380,20 @@ mod tests {
         let g = world(&m, Vec3::new(0.97, 0.5, 1.06), r);
         assert_eq!(g.len(), 1, "{g:?}");
         assert!((g[0].normal + Vec3::z()).norm() < 1e-15 && (g[0].overlap - 0.04).abs() < 1e-12);
+    }
+
+    #[test]
+    fn thin_plate_far_side_is_not_a_second_contact() {
+        // 100 × 100 × 2 mm plate; a sphere (r = 5 mm) 3 mm deep into the top face is within
+        // r of the bottom face too, along the same ray: one contact, from the top face.
+        let mut plate = crate::mesh::tests::cube();
+        for v in &mut plate.vertices {
+            *v = [v[0] * 0.1, v[1] * 0.1, v[2] * 0.002];
+        }
+        let m = MeshShape::new(&plate);
+        let g = world(&m, Vec3::new(0.05, 0.05, 0.004), 0.005);
+        assert_eq!(g.len(), 1, "{g:?}");
+        assert!((g[0].overlap - 0.003).abs() < 1e-15 && g[0].normal == -Vec3::z());
     }
 
     #[test]
