@@ -104,11 +104,12 @@ fn main() {
         let r = pool.install(|| w.advance(h).unwrap());
         let secs = t.elapsed().as_secs_f64();
         let (pairs, bodies) = w.contact_count();
+        let body_listings = w.neighbours().body_rebuilds();
         let label = if moving { "with the disc mesh moving at 1 m/s" } else { "spheres alone" };
         println!(
-            "{label}: {} particles, {} threads: {:.3e} particle-steps/s ({:.1} us/step), {} contacts + {} wall contacts, {} rebuilds in {} steps",
+            "{label}: {} particles, {} threads: {:.3e} particle-steps/s ({:.1} us/step), {} contacts + {} body contacts, {} rebuilds (+ {} particle-body listings) in {} steps",
             w.particle_count(), threads, (w.particle_count() * r.substeps) as f64 / secs, 1e6 * secs / r.substeps as f64,
-            pairs, bodies, r.rebuilds, r.substeps
+            pairs, bodies, r.rebuilds, body_listings, r.substeps
         );
         println!("  stages: {}", w.stage_timings());
         if moving {

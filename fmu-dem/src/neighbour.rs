@@ -6,6 +6,13 @@
 //! candidates only. Because non-touching candidates contribute nothing and accumulation follows
 //! key order, results do not depend on when the list is rebuilt (tested).
 //!
+//! When only a tool has moved enough (2·(largest particle displacement) + bound on the tool's
+//! surface displacement since the particle–body candidates were listed ≥ skin, while
+//! 2·(largest particle displacement) < skin), only the particle–body candidates are listed
+//! again, not the grid and the pairs: a particle has moved at most 2·(largest displacement)
+//! since that listing, so the same completeness argument holds; a tool moving through a large
+//! bed then costs O(N) cheap checks per listing instead of a full rebuild.
+//!
 //! A mesh tool may touch one particle in several places (a concave corner); each of those
 //! contacts is its own candidate with its own history, told apart by a slot number in the top
 //! [`SLOT_BITS`] bits of the body index ([`split_body`]), so keys stay (particle, body·slot).
@@ -50,7 +57,12 @@ pub struct NeighbourList {
     pub(crate) body_hist: ContactHistory,
     /// Particle positions at the last build [m].
     pub(crate) ref_pos: Vec<Vec3>,
+    /// Tool poses when the particle–body candidates were last listed.
     ref_tool: Vec<(Vec3, UnitQuaternion<f64>)>,
+    /// Were the particle–body candidates listed at the full build (else later, alone)?
+    bodies_at_build: bool,
+    /// Number of particle–body listings without a full rebuild.
+    pub(crate) body_rebuilds: u64,
     /// Largest particle displacement since the build [m].
     pub(crate) max_disp: f64,
     /// Skin distance [m].
@@ -130,19 +142,43 @@ impl NeighbourList {
         self.valid = false;
     }
 
-    /// Does the list have to be rebuilt before computing contacts?
-    pub(crate) fn needs_rebuild(&self, p: &Particles, tools: &[Tool]) -> bool {
-        if !self.valid || self.ref_pos.len() != p.len() || self.ref_tool.len() != tools.len() {
-            return true;
-        }
-        if 2.0 * self.max_disp >= self.skin {
-            return true;
-        }
-        tools.iter().zip(&self.ref_tool).any(|(t, (rp, rq))| self.max_disp + t.displacement_bound(rp, rq) >= self.skin)
+    /// Number of particle–body candidate listings done without a full rebuild.
+    #[must_use]
+    pub fn body_rebuilds(&self) -> u64 {
+        self.body_rebuilds
     }
 
-    /// Rebuild candidates from the current positions and carry the history over by key.
+    /// Must the whole list (grid, pairs, bodies) be rebuilt?
+    fn needs_full(&self, p: &Particles, tools: &[Tool]) -> bool {
+        !self.valid
+            || self.ref_pos.len() != p.len()
+            || self.ref_tool.len() != tools.len()
+            || 2.0 * self.max_disp >= self.skin
+    }
+
+    /// Must the particle–body candidates be listed again (tools moved)?
+    fn needs_bodies(&self, tools: &[Tool]) -> bool {
+        // Particle displacement since the bodies were listed: ≤ max_disp if at the build, else
+        // ≤ 2·max_disp.
+        let d = if self.bodies_at_build { self.max_disp } else { 2.0 * self.max_disp };
+        tools.iter().zip(&self.ref_tool).any(|(t, (rp, rq))| d + t.displacement_bound(rp, rq) >= self.skin)
+    }
+
+    /// Does the list have to be rebuilt (in whole or its particle–body part) before computing
+    /// contacts?
+    pub(crate) fn needs_rebuild(&self, p: &Particles, tools: &[Tool]) -> bool {
+        self.needs_full(p, tools) || self.needs_bodies(tools)
+    }
+
+    /// Rebuild candidates from the current positions and carry the history over by key: all of
+    /// them, or only the particle–body ones when only tools moved (see the module notes).
     pub(crate) fn rebuild(&mut self, p: &Particles, walls: &[Wall], tools: &[Tool]) {
+        if !self.needs_full(p, tools) {
+            self.list_bodies(p, walls, tools);
+            self.bodies_at_build = false;
+            self.body_rebuilds += 1;
+            return;
+        }
         let reach = self.skin + self.gap;
         let rmax = p.radius.iter().copied().fold(0.0, f64::max);
         self.grid.build(&p.pos, 2.0 * rmax + reach);
@@ -150,7 +186,18 @@ impl NeighbourList {
         self.keys.clear();
         self.keys.extend(self.pairs.iter().map(|&[i, j]| pair_key(p.id[i as usize], p.id[j as usize])));
         self.pair_hist.remap(&self.keys, &mut self.scratch);
+        self.list_bodies(p, walls, tools);
+        self.bodies_at_build = true;
+        self.ref_pos.clear();
+        self.ref_pos.extend_from_slice(&p.pos);
+        self.max_disp = 0.0;
+        self.valid = true;
+        self.rebuilds += 1;
+    }
 
+    /// List the particle–body candidates (walls, then tools) and remap their history.
+    fn list_bodies(&mut self, p: &Particles, walls: &[Wall], tools: &[Tool]) {
+        let reach = self.skin + self.gap;
         self.bodies.clear();
         let nw = walls.len();
         for i in 0..p.len() {
@@ -174,13 +221,7 @@ impl NeighbourList {
         self.keys.clear();
         self.keys.extend(self.bodies.iter().map(|&(i, b)| body_key(p.id[i as usize], b)));
         self.body_hist.remap(&self.keys, &mut self.scratch);
-
-        self.ref_pos.clear();
-        self.ref_pos.extend_from_slice(&p.pos);
         self.ref_tool.clear();
         self.ref_tool.extend(tools.iter().map(|t| (t.pos_vec(), t.quat_unit())));
-        self.max_disp = 0.0;
-        self.valid = true;
-        self.rebuilds += 1;
     }
 }

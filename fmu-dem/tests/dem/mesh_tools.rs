@@ -267,3 +267,43 @@ fn generator_parameters_are_sweepable() {
     assert_eq!(s.param("press.shape.protrusion_count").unwrap(), 2.0);
     assert!(s.set_param("press.shape.protrusion_count", 1.5).is_err());
 }
+
+#[test]
+fn mesh_results_do_not_depend_on_the_neighbour_schedule() {
+    // A paddle wheel (concave corners between paddles and hub: several contacts per particle)
+    // descending and spinning into a falling bed, with the list rebuilt every step (skin 0)
+    // or rarely (skin 3 mm, with particle-body relistings in between): the same bits.
+    let run = |skin: &str| {
+        let toml = small_bed_toml(300).replace("max_speed = 20.0", &format!("max_speed = 20.0\nskin = {skin}"))
+            + r#"
+[[tools]]
+name = "paddles"
+shape = { type = "paddle_wheel", diameter = 0.08, hub_diameter = 0.03, hub_width = 0.03, paddle_width = 0.03, paddle_thickness = 0.004, paddles = 6, segments = 24 }
+position = [0.05, 0.05, 0.1]
+"#;
+        let s = Scenario::from_toml_str(&toml).unwrap();
+        let mut w = World::new(&s).unwrap();
+        let k = w.tool_index("paddles").unwrap();
+        w.set_tool_motion(k, [0.05, 0.05, 0.1], [1.0, 0.0, 0.0, 0.0], [0.02, 0.0, -0.3], [0.0, 6.0, 0.0]).unwrap();
+        w.advance(0.12).unwrap();
+        let state: Vec<u64> = w
+            .particles()
+            .positions()
+            .iter()
+            .chain(w.particles().velocities())
+            .flat_map(|v| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
+            .collect();
+        let l = w.tool_force(k).unwrap();
+        (state, l, w.neighbours().rebuilds(), w.neighbours().body_rebuilds())
+    };
+    let a = run("0.0");
+    let b = run("0.003");
+    println!(
+        "rebuilds: skin 0 -> {} (+{}), skin 3 mm -> {} (+{}); paddle force {:?}",
+        a.2, a.3, b.2, b.3, b.1.force_avg
+    );
+    assert!(a.2 > 5 * b.2 && b.3 > 0);
+    assert!(b.1.force_avg.iter().any(|f| f.abs() > 0.0), "the wheel must touch the bed");
+    assert!(a.0 == b.0, "results depend on the neighbour-list schedule");
+    assert_eq!(a.1, b.1);
+}
