@@ -307,3 +307,36 @@ position = [0.05, 0.05, 0.1]
     assert!(a.0 == b.0, "results depend on the neighbour-list schedule");
     assert_eq!(a.1, b.1);
 }
+
+#[test]
+fn fmu_unit_reads_meshes_from_resources_and_reports_their_loads() {
+    use fmu_core::Unit;
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("meshes")).unwrap();
+    // A 40 mm cube, in mm.
+    write_stl(&dir.path().join("meshes"), "block.stl", &cube(40.0));
+    let toml = small_bed_toml(150)
+        + r#"
+[[tools]]
+name = "block"
+shape = { type = "mesh", file = "meshes/block.stl", scale = 0.001 }
+position = [0.03, 0.03, 0.15]
+
+[[tools]]
+name = "press"
+shape = { type = "press_roller", diameter = 0.04, width = 0.05, protrusion_count = 1, protrusion_base_width = 0.01, protrusion_top_width = 0.005, protrusion_height = 0.005 }
+position = [0.05, 0.05, 0.19]
+"#;
+    std::fs::write(dir.path().join("scenario.toml"), toml).unwrap();
+    let mut u = fmu_dem::fmu::DemUnit::load(dir.path()).unwrap();
+    let vr = |u: &fmu_dem::fmu::DemUnit, n: &str| u.variables().by_name(n).unwrap_or_else(|| panic!("{n}")).vr;
+    u.set_real(vr(&u, "press.shape.protrusion_height"), 0.006).unwrap();
+    u.setup(0.0, None).unwrap();
+    u.initialize().unwrap();
+    let surface = u.get_real(vr(&u, "bed.surface_z")).unwrap();
+    // The block's lower face (reference point at its corner) 3 mm into the bed, held.
+    u.set_real(vr(&u, "block.pos.z"), surface - 0.003).unwrap();
+    u.do_step(0.0, 0.01).unwrap();
+    let fz = u.get_real(vr(&u, "block.force.z")).unwrap();
+    assert!(fz > 0.0, "{fz}");
+}
