@@ -15,7 +15,7 @@
 //!
 //! A mesh tool may touch one particle in several places (a concave corner); each of those
 //! contacts is its own candidate with its own history, told apart by a slot number in the top
-//! [`SLOT_BITS`] bits of the body index ([`split_body`]), so keys stay (particle, body·slot).
+//! `SLOT_BITS` (2) bits of the body index ([`split_body`]), so keys stay (particle, body·slot).
 //!
 //! Contact laws that act across a gap (JKR, down to δc < 0) set `gap` [m]: candidates are then
 //! pairs closer than ri + rj + gap + skin and bodies within r + gap + skin, and the cells grow by

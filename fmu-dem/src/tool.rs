@@ -421,7 +421,7 @@ impl Tool {
     }
 
     /// Contact number `slot` of a sphere with the body: analytic shapes have one (slot 0); a
-    /// mesh has up to [`MAX_MESH_CONTACTS`] after deduplication (`contact/sphere_mesh.rs`),
+    /// mesh has up to `MAX_MESH_CONTACTS` (4) after deduplication (`contact/sphere_mesh.rs`),
     /// each with its own tangential history.
     #[inline]
     #[must_use]

@@ -220,7 +220,7 @@ impl MeshShape {
     }
 
     /// Deduplicated contacts of a sphere (centre `c` [m] in the body frame, radius `r` [m]),
-    /// written to `out` ordered by history slot; returns their number (≤ [`MAX_MESH_CONTACTS`]).
+    /// written to `out` ordered by history slot; returns their number (at most `MAX_MESH_CONTACTS`, 4).
     pub fn contacts(&self, c: &Vec3, r: f64, out: &mut [MeshContact; MAX_MESH_CONTACTS]) -> usize {
         HITS.with(|cell| {
             let mut hits = cell.borrow_mut();
