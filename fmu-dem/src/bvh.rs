@@ -82,6 +82,41 @@ impl Bvh {
         self.split(left + 1, lo + mid, hi, boxes);
     }
 
+    /// Call `f` for every triangle whose box comes closer than `r` [m] to the point `c` (the
+    /// boxes a sphere overlaps; tighter than its bounding box near box corners).
+    #[inline]
+    pub fn query_sphere(&self, c: &Vec3, r: f64, mut f: impl FnMut(u32)) {
+        let r2 = r * r;
+        let near = |a: &Vec3, b: &Vec3| {
+            let d = (a - c).sup(&(c - b)).sup(&Vec3::zeros());
+            d.norm_squared() < r2
+        };
+        if self.nodes.is_empty() {
+            return;
+        }
+        let mut stack = [0u32; 64];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let n = &self.nodes[stack[top] as usize];
+            if !near(&n.min, &n.max) {
+                continue;
+            }
+            if n.count > 0 {
+                for k in n.start as usize..(n.start + n.count) as usize {
+                    let (a, b) = &self.leaf_boxes[k];
+                    if near(a, b) {
+                        f(self.order[k]);
+                    }
+                }
+            } else {
+                stack[top] = n.start;
+                stack[top + 1] = n.start + 1;
+                top += 2;
+            }
+        }
+    }
+
     /// Call `f` for every triangle whose box overlaps the box [`lo`, `hi`].
     #[inline]
     pub fn query(&self, lo: &Vec3, hi: &Vec3, mut f: impl FnMut(u32)) {
@@ -138,5 +173,19 @@ mod tests {
             .collect();
         assert_eq!(hits, expect);
         assert_eq!(hits.len(), 6);
+        // Sphere query: r = 0.8 about (3.5, 3.5, 3) reaches the four boxes of the layer z ∈
+        // [2, 3] around it (0.71 away), not those of the layer above (1 away).
+        let (c, r) = (Vec3::new(3.5, 3.5, 3.0), 0.8);
+        let mut hits = Vec::new();
+        bvh.query_sphere(&c, r, |t| hits.push(t));
+        hits.sort_unstable();
+        let expect: Vec<u32> = (0..1000u32)
+            .filter(|&i| {
+                let (a, b) = boxes[i as usize];
+                (a - c).sup(&(c - b)).sup(&Vec3::zeros()).norm() < r
+            })
+            .collect();
+        assert_eq!(hits, expect);
+        assert_eq!(hits.len(), 4);
     }
 }

@@ -225,8 +225,7 @@ impl MeshShape {
         HITS.with(|cell| {
             let mut hits = cell.borrow_mut();
             hits.clear();
-            let ext = Vec3::repeat(r);
-            self.bvh.query(&(c - ext), &(c + ext), |t| {
+            self.bvh.query_sphere(c, r, |t| {
                 if let Some(h) = self.closest(t, c, r) {
                     hits.push(h);
                 }
