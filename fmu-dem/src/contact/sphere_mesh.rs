@@ -27,8 +27,10 @@ use super::ContactGeometry;
 
 /// Tolerance on barycentric coordinates and edge parameters for face/edge/vertex classification [1].
 pub(crate) const FEATURE_EPS: f64 = 1e-9;
-/// Two contacts whose unit normals n₁, n₂ have 1 − n₁·n₂ below this are the same contact [1].
-pub(crate) const NORMAL_TOL: f64 = 1e-6;
+/// Two contacts of one sphere whose unit normals n₁, n₂ have 1 − n₁·n₂ below this (angle under
+/// 2.6°) are one contact: the farther lies behind the nearer along almost the same ray (a thin
+/// shell's far side, a feature found twice by rounding) [1].
+pub(crate) const NORMAL_TOL: f64 = 1e-3;
 /// Most contacts one sphere keeps with one mesh (history slots per particle–mesh pair).
 pub(crate) const MAX_MESH_CONTACTS: usize = 4;
 
@@ -78,11 +80,10 @@ struct TriData {
 #[derive(Clone, Debug)]
 pub struct MeshShape {
     tris: Vec<TriData>,
-    /// Faces of edge k: `edge_tris[edge_start[k]..edge_start[k + 1]]`.
+    /// Number of faces around edge k: `edge_start[k + 1] − edge_start[k]`.
     edge_start: Vec<u32>,
-    edge_tris: Vec<u32>,
+    /// Number of faces around vertex k, likewise.
     vert_start: Vec<u32>,
-    vert_tris: Vec<u32>,
     bvh: Bvh,
     bounding_radius: f64,
 }
@@ -101,16 +102,16 @@ thread_local! {
     static HITS: RefCell<Vec<Hit>> = const { RefCell::new(Vec::new()) };
 }
 
-fn csr(n: usize, pairs: &mut [(u32, u32)]) -> (Vec<u32>, Vec<u32>) {
-    pairs.sort_unstable();
+/// Prefix sums of how often each of 0..n occurs in `items`.
+fn starts(n: usize, items: &[u32]) -> Vec<u32> {
     let mut start = vec![0u32; n + 1];
-    for &(k, _) in pairs.iter() {
+    for &k in items {
         start[k as usize + 1] += 1;
     }
     for k in 0..n {
         start[k + 1] += start[k];
     }
-    (start, pairs.iter().map(|&(_, t)| t).collect())
+    start
 }
 
 impl MeshShape {
@@ -118,8 +119,8 @@ impl MeshShape {
     #[must_use]
     pub fn new(m: &TriMesh) -> Self {
         let mut edge_id: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
-        let mut edge_pairs = Vec::new();
-        let mut vert_pairs = Vec::new();
+        let mut edge_items = Vec::new();
+        let mut vert_items = Vec::new();
         let mut tris = Vec::with_capacity(m.triangles.len());
         let mut boxes = Vec::with_capacity(m.triangles.len());
         for (t, tri) in m.triangles.iter().enumerate() {
@@ -133,20 +134,16 @@ impl MeshShape {
                 let key = (p.min(q), p.max(q));
                 let next = edge_id.len() as u32;
                 e[k] = *edge_id.entry(key).or_insert(next);
-                edge_pairs.push((e[k], t as u32));
-                vert_pairs.push((tri[k], t as u32));
+                edge_items.push(e[k]);
+                vert_items.push(tri[k]);
             }
             tris.push(TriData { a, e0, e1, n, d00, d01, d11, inv: 1.0 / (d00 * d11 - d01 * d01), v: *tri, e });
             boxes.push((a.inf(&b).inf(&c), a.sup(&b).sup(&c)));
         }
-        let (edge_start, edge_tris) = csr(edge_id.len(), &mut edge_pairs);
-        let (vert_start, vert_tris) = csr(m.vertices.len(), &mut vert_pairs);
         Self {
             tris,
-            edge_start,
-            edge_tris,
-            vert_start,
-            vert_tris,
+            edge_start: starts(edge_id.len(), &edge_items),
+            vert_start: starts(m.vertices.len(), &vert_items),
             bvh: Bvh::build(&boxes),
             bounding_radius: m.bounding_radius(),
         }
@@ -223,13 +220,12 @@ impl MeshShape {
     }
 
     /// Deduplicated contacts of a sphere (centre `c` [m] in the body frame, radius `r` [m]),
-    /// written to `out` ordered by history slot; returns their number (≤ [`MAX_MESH_CONTACTS`]).
+    /// written to `out` ordered by history slot; returns their number (at most `MAX_MESH_CONTACTS`, 4).
     pub fn contacts(&self, c: &Vec3, r: f64, out: &mut [MeshContact; MAX_MESH_CONTACTS]) -> usize {
         HITS.with(|cell| {
             let mut hits = cell.borrow_mut();
             hits.clear();
-            let ext = Vec3::repeat(r);
-            self.bvh.query(&(c - ext), &(c + ext), |t| {
+            self.bvh.query_sphere(c, r, |t| {
                 if let Some(h) = self.closest(t, c, r) {
                     hits.push(h);
                 }
@@ -238,11 +234,23 @@ impl MeshShape {
         })
     }
 
-    fn reported(hits: &[Hit], tri: u32, f: Feature) -> bool {
-        hits.iter().any(|h| h.tri == tri && h.feature == f)
+    /// Is hit `k` a local minimum of the distance, reported first for its feature? A face
+    /// always; an edge or vertex if every face around it reported it (each triangle reports one
+    /// feature, so counting the reports suffices: O(hits) per hit).
+    fn keep(&self, hits: &[Hit], k: usize) -> bool {
+        let h = &hits[k];
+        let (s, t) = match h.feature {
+            Feature::Face(_) => return true,
+            Feature::Edge(e) => (self.edge_start[e as usize], self.edge_start[e as usize + 1]),
+            Feature::Vertex(v) => (self.vert_start[v as usize], self.vert_start[v as usize + 1]),
+        };
+        if hits[..k].iter().any(|o| o.feature == h.feature) {
+            return false;
+        }
+        hits[k..].iter().filter(|o| o.feature == h.feature).count() == (t - s) as usize
     }
 
-    fn select(&self, hits: &mut Vec<Hit>, out: &mut [MeshContact; MAX_MESH_CONTACTS]) -> usize {
+    fn select(&self, hits: &mut [Hit], out: &mut [MeshContact; MAX_MESH_CONTACTS]) -> usize {
         if hits.is_empty() {
             return 0;
         }
@@ -256,27 +264,6 @@ impl MeshShape {
         hits.sort_unstable_by(|a, b| {
             a.dist.total_cmp(&b.dist).then(rank(&a.feature).cmp(&rank(&b.feature))).then(a.tri.cmp(&b.tri))
         });
-        let keep: Vec<bool> = hits
-            .iter()
-            .enumerate()
-            .map(|(k, h)| {
-                // Local minimum of the distance?
-                let local_min = match h.feature {
-                    Feature::Face(_) => true,
-                    Feature::Edge(e) => {
-                        let (s, t) = (self.edge_start[e as usize] as usize, self.edge_start[e as usize + 1] as usize);
-                        self.edge_tris[s..t].iter().all(|&f| Self::reported(hits, f, h.feature))
-                    }
-                    Feature::Vertex(v) => {
-                        let (s, t) = (self.vert_start[v as usize] as usize, self.vert_start[v as usize + 1] as usize);
-                        self.vert_tris[s..t].iter().all(|&f| Self::reported(hits, f, h.feature))
-                    }
-                };
-                // First report of an edge or vertex only.
-                let first = matches!(h.feature, Feature::Face(_)) || !hits[..k].iter().any(|o| o.feature == h.feature);
-                local_min && first
-            })
-            .collect();
         let mut n = 0;
         let mut push = |h: &Hit, n: &mut usize| {
             if *n < MAX_MESH_CONTACTS && !out[..*n].iter().any(|o| 1.0 - o.geom.normal.dot(&h.n) < NORMAL_TOL) {
@@ -287,9 +274,9 @@ impl MeshShape {
                 *n += 1;
             }
         };
-        for (h, &k) in hits.iter().zip(&keep) {
-            if k {
-                push(h, &mut n);
+        for k in 0..hits.len() {
+            if self.keep(hits, k) {
+                push(&hits[k], &mut n);
             }
         }
         if n == 0 {
@@ -392,6 +379,20 @@ mod tests {
         let g = world(&m, Vec3::new(0.97, 0.5, 1.06), r);
         assert_eq!(g.len(), 1, "{g:?}");
         assert!((g[0].normal + Vec3::z()).norm() < 1e-15 && (g[0].overlap - 0.04).abs() < 1e-12);
+    }
+
+    #[test]
+    fn thin_plate_far_side_is_not_a_second_contact() {
+        // 100 × 100 × 2 mm plate; a sphere (r = 5 mm) 3 mm deep into the top face is within
+        // r of the bottom face too, along the same ray: one contact, from the top face.
+        let mut plate = crate::mesh::tests::cube();
+        for v in &mut plate.vertices {
+            *v = [v[0] * 0.1, v[1] * 0.1, v[2] * 0.002];
+        }
+        let m = MeshShape::new(&plate);
+        let g = world(&m, Vec3::new(0.05, 0.05, 0.004), 0.005);
+        assert_eq!(g.len(), 1, "{g:?}");
+        assert!((g[0].overlap - 0.003).abs() < 1e-15 && g[0].normal == -Vec3::z());
     }
 
     #[test]

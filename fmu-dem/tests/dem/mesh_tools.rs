@@ -227,10 +227,10 @@ fn mesh_files_and_generator_parameters_are_checked() {
     let e =
         Scenario::from_toml_str(&toml(r#"{ type = "covering_disc", diameter = 0.3, concavity = 0.5 }"#)).unwrap_err();
     assert!(e.to_string().contains("concavity"), "{e}");
-    let s =
-        Scenario::from_toml_str(&toml(r#"{ type = "covering_disc", diameter = 0.3, sphere_radius = 0.1 }"#)).unwrap();
-    let e = World::new(&s).unwrap_err().to_string();
-    assert!(e.contains("covering_disc.sphere_radius") && e.contains("tools.disc.shape"), "{e}");
+    let e = Scenario::from_toml_str(&toml(r#"{ type = "covering_disc", diameter = 0.3, sphere_radius = 0.1 }"#))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("covering_disc.sphere_radius = 0.1") && e.contains("disc.shape"), "{e}");
     // Generated tools build and survive a state round trip.
     for shape in [
         r#"{ type = "covering_disc", open_angle_deg = 60.0 }"#,
@@ -245,4 +245,98 @@ fn mesh_files_and_generator_parameters_are_checked() {
         assert_eq!(back.tools()[2].mesh(), w.tools()[2].mesh(), "{shape}");
         assert_eq!(back.tools()[2].shape, w.tools()[2].shape);
     }
+}
+
+#[test]
+fn generator_parameters_are_sweepable() {
+    let toml = small_bed_toml(10)
+        + "\n[[tools]]\nname = \"press\"\nshape = { type = \"press_roller\" }\nposition = [0.05, 0.05, 0.15]\n";
+    let mut s = Scenario::from_toml_str(&toml).unwrap();
+    let info = s.param_names();
+    let h = info.iter().find(|p| p.name == "press.shape.protrusion_height").expect("listed");
+    assert_eq!((h.unit.as_str(), h.value), ("m", 0.029));
+    s.set_param("press.shape.protrusion_height", 0.035).unwrap();
+    assert_eq!(s.param("press.shape.protrusion_height").unwrap(), 0.035);
+    let w = World::new(&s).unwrap();
+    let m = w.tools()[2].mesh().unwrap();
+    let rmax = m.vertices.iter().map(|v| v[0].hypot(v[2])).fold(0.0, f64::max);
+    assert!((rmax - (0.15 + 0.035)).abs() < 1e-12, "{rmax}");
+    // Out of the generator's range: refused, naming it, and the scenario is unchanged.
+    let e = s.set_param("press.shape.protrusion_count", 9.0).unwrap_err().to_string();
+    assert!(e.contains("press.shape") && e.contains("width"), "{e}");
+    assert_eq!(s.param("press.shape.protrusion_count").unwrap(), 2.0);
+    assert!(s.set_param("press.shape.protrusion_count", 1.5).is_err());
+}
+
+#[test]
+fn mesh_results_do_not_depend_on_the_neighbour_schedule() {
+    // A paddle wheel (concave corners between paddles and hub: several contacts per particle)
+    // descending and spinning into a falling bed, with the list rebuilt every step (skin 0)
+    // or rarely (skin 3 mm, with particle-body relistings in between): the same bits.
+    let run = |skin: &str| {
+        let toml = small_bed_toml(300).replace("max_speed = 20.0", &format!("max_speed = 20.0\nskin = {skin}"))
+            + r#"
+[[tools]]
+name = "paddles"
+shape = { type = "paddle_wheel", diameter = 0.08, hub_diameter = 0.03, hub_width = 0.03, paddle_width = 0.03, paddle_thickness = 0.004, paddles = 6, segments = 24 }
+position = [0.05, 0.05, 0.1]
+"#;
+        let s = Scenario::from_toml_str(&toml).unwrap();
+        let mut w = World::new(&s).unwrap();
+        let k = w.tool_index("paddles").unwrap();
+        w.set_tool_motion(k, [0.05, 0.05, 0.1], [1.0, 0.0, 0.0, 0.0], [0.02, 0.0, -0.3], [0.0, 6.0, 0.0]).unwrap();
+        w.advance(0.12).unwrap();
+        let state: Vec<u64> = w
+            .particles()
+            .positions()
+            .iter()
+            .chain(w.particles().velocities())
+            .flat_map(|v| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>())
+            .collect();
+        let l = w.tool_force(k).unwrap();
+        (state, l, w.neighbours().rebuilds(), w.neighbours().body_rebuilds())
+    };
+    let a = run("0.0");
+    let b = run("0.003");
+    println!(
+        "rebuilds: skin 0 -> {} (+{}), skin 3 mm -> {} (+{}); paddle force {:?}",
+        a.2, a.3, b.2, b.3, b.1.force_avg
+    );
+    assert!(a.2 > 5 * b.2 && b.3 > 0);
+    assert!(b.1.force_avg.iter().any(|f| f.abs() > 0.0), "the wheel must touch the bed");
+    assert!(a.0 == b.0, "results depend on the neighbour-list schedule");
+    assert_eq!(a.1, b.1);
+}
+
+#[test]
+fn fmu_unit_reads_meshes_from_resources_and_reports_their_loads() {
+    use fmu_core::Unit;
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("meshes")).unwrap();
+    // A 40 mm cube, in mm.
+    write_stl(&dir.path().join("meshes"), "block.stl", &cube(40.0));
+    let toml = small_bed_toml(150)
+        + r#"
+[[tools]]
+name = "block"
+shape = { type = "mesh", file = "meshes/block.stl", scale = 0.001 }
+position = [0.03, 0.03, 0.15]
+
+[[tools]]
+name = "press"
+shape = { type = "press_roller", diameter = 0.04, width = 0.05, protrusion_count = 1, protrusion_base_width = 0.01, protrusion_top_width = 0.005, protrusion_height = 0.005 }
+position = [0.05, 0.05, 0.19]
+"#;
+    std::fs::write(dir.path().join("scenario.toml"), toml).unwrap();
+    let mut u = fmu_dem::fmu::DemUnit::load(dir.path()).unwrap();
+    let vr = |u: &fmu_dem::fmu::DemUnit, n: &str| u.variables().by_name(n).unwrap_or_else(|| panic!("{n}")).vr;
+    u.set_real(vr(&u, "press.shape.protrusion_height"), 0.006).unwrap();
+    u.setup(0.0, None).unwrap();
+    u.initialize().unwrap();
+    let surface = u.get_real(vr(&u, "bed.surface_z")).unwrap();
+    // The block's lower face (reference point at its corner) 3 mm into the bed, held.
+    u.set_real(vr(&u, "block.pos.z"), surface - 0.003).unwrap();
+    u.do_step(0.0, 0.01).unwrap();
+    let fz = u.get_real(vr(&u, "block.force.z")).unwrap();
+    assert!(fz > 0.0, "{fz}");
 }
