@@ -275,6 +275,13 @@ fn run_ours(a: &Args, bed: &[[f64; 3]], c: [f64; 3]) -> Result<Ours, String> {
     let rep = w.advance(a.steps as f64 * DT).map_err(|e| e.to_string())?;
     let wall_s = t.elapsed().as_secs_f64();
     let (_, peak) = rss();
+    eprintln!(
+        "ours: {} steps, {} full rebuilds, {} body-only listings; stages (warm-up included): {}",
+        rep.substeps,
+        w.neighbours().rebuilds(),
+        w.neighbours().body_rebuilds(),
+        w.stage_timings()
+    );
     let (pairs, bodies) = w.contact_count();
     let np = w.particle_count() as f64;
     Ok(Ours {
