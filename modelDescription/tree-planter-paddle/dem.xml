@@ -1,0 +1,263 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{e42e4355-641d-6ed3-2812-b8a70169f3f6}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Informative messages: initialization, settling, step statistics"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusError" description="Errors: refused calls, invalid values, failed steps"/>
+    <Category name="logStatusFatal" description="Fatal errors: internal faults"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="soil.moisture" valueReference="1" description="Soil moisture content; interpolates the [soil_moisture] table [%]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="tool.density" valueReference="2" description="Tool density [kg/m3]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="7850" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tool.youngs_modulus" valueReference="3" description="Tool Young's modulus [Pa]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="206000000000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tool.poisson" valueReference="4" description="Tool Poisson's ratio [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" min="0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wall.density" valueReference="5" description="Container wall density [kg/m3]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="7850" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wall.youngs_modulus" valueReference="6" description="Container wall Young's modulus [Pa]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="206000000000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wall.poisson" valueReference="7" description="Container wall Poisson's ratio [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" min="0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_wall.restitution" valueReference="8" description="Soil-wall coefficient of restitution [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.5" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_wall.friction" valueReference="9" description="Soil-wall static friction coefficient [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_wall.rolling_friction" valueReference="10" description="Soil-wall rolling friction coefficient (CDT) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.radius" valueReference="11" description="Nominal particle radius [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.01" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.spread" valueReference="12" description="Relative size spread (uniform half width or normal std dev; 0 = monodisperse) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1" min="0" max="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.count" valueReference="13" description="Number of particles (0 = use bed.fill_height) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="2147483647.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.fill_height" valueReference="14" description="Target settled bed height above the floor (0 = use bed.count) [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.12" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.seed" valueReference="15" description="Random seed of the bed [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2024" min="0" max="9007199254740992"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.settle_time" valueReference="16" description="Settling time limit [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.settle_speed" valueReference="17" description="Settled when the largest particle speed is below this [m/s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.02" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.lattice_gap" valueReference="18" description="Initial lattice gap relative to the largest diameter [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.dt" valueReference="19" description="Time step (0 = use dt_fraction_of_rayleigh) [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.00005" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.dt_fraction_of_rayleigh" valueReference="20" description="Time step as a fraction of the Rayleigh time (0 = use dt) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.max_speed" valueReference="21" description="Blow-up bound on particle speed [m/s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="20" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.gravity" valueReference="22" description="Gravitational acceleration (along -z) [m/s2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.skin" valueReference="23" description="Neighbour-list skin [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0025" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="container.removal_margin" valueReference="24" description="Particles farther outside the container are removed [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.3" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.pos.x" valueReference="25" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="-0.19"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.pos.y" valueReference="26" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.pos.z" valueReference="27" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.quat.w" valueReference="28" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0.984807753012208"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.quat.x" valueReference="29" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.quat.y" valueReference="30" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.quat.z" valueReference="31" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0.17364817766693033"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.vel.x" valueReference="32" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.vel.y" valueReference="33" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.vel.z" valueReference="34" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.omega.x" valueReference="35" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.omega.y" valueReference="36" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.omega.z" valueReference="37" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.force.x" valueReference="38" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.force.y" valueReference="39" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.force.z" valueReference="40" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.torque.x" valueReference="41" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.torque.y" valueReference="42" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.torque.z" valueReference="43" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.force_inst.x" valueReference="44" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.force_inst.y" valueReference="45" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.force_inst.z" valueReference="46" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.torque_inst.x" valueReference="47" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.torque_inst.y" valueReference="48" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.torque_inst.z" valueReference="49" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.kinetic_energy" valueReference="50" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.particle_count" valueReference="51" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.max_speed" valueReference="52" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.removed_count" valueReference="53" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.surface_z" valueReference="54" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.max_speed_peak" valueReference="55" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.force_peak" valueReference="56" description="Tool wheel: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.force_mean" valueReference="57" description="Tool wheel: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
