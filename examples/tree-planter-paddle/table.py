@@ -6,6 +6,7 @@ each run's signals.csv; per run: peak |F| of the wheel (step-averaged soil force
 over the samples after the wheel first touched the soil, and the force transferred to the
 planting arm by the paper's Eqs. (1)-(4), F_a = F_r l_p D3 / (D1 l_a) (D1 = 180 mm, D3 = 220 mm,
 l_a = 130 mm; l_p = 86.64 mm, not in the paper, back-solved from its Table 2 in CHECKS.md C4-1),
+and the same peak and mean over the first EQUAL_TRAVEL m of travel (alike at both speeds),
 against the 160 N gripper threshold. Prints a Markdown table with the paper's values
 (/work/shared/data/seeds/004_T2_*.csv or SEED_DATA) and the relative differences, then the
 trend directions the paper states. Usage: python3 table.py OUT_DIR
@@ -35,15 +36,22 @@ def paper_table():
     return rows
 
 
-def run_measures(signals):
+# Travel [m] over which both speeds are compared alike: 1 km/h covers 0.243 m in the 0.9 s run.
+EQUAL_TRAVEL = 0.24
+
+
+def run_measures(signals, travel_limit=None):
+    """Peak |F| and mean |F| after first contact [N], over travel <= travel_limit [m] if given."""
     rows = list(csv.DictReader(open(signals)))
+    if travel_limit is not None:
+        rows = [r for r in rows if float(r["mbd.travel.q"]) <= travel_limit]
     mags = [math.sqrt(sum(float(r[f"dem.wheel.force.{a}"]) ** 2 for a in "xyz")) for r in rows]
     touched = [m for m in mags if m > 0.0]
     start = mags.index(touched[0]) if touched else len(mags)
     in_soil = mags[start:]
     peak = max(mags) if mags else 0.0
     mean = sum(in_soil) / len(in_soil) if in_soil else 0.0
-    return peak, mean
+    return peak, mean, travel_limit
 
 
 def main():
@@ -61,26 +69,28 @@ def main():
             found = glob.glob(os.path.join(out, soil, "runs", f"{int(run):03d}", "**", "signals.csv"), recursive=True)
             if not found:
                 continue
-            ours[(soil, round(v, 3), round(m, 3))] = run_measures(found[0])
-    print("| soil | speed [km/h] | moisture [%] | peak |F| ours [N] | paper [N] | diff | mean |F| in soil ours [N] | F_a ours [N] | paper F_a [N] | diff | F_a > 160 N |")
+            whole = run_measures(found[0])
+            equal = run_measures(found[0], EQUAL_TRAVEL)
+            ours[(soil, round(v, 3), round(m, 3))] = (whole[0], whole[1], equal[0], equal[1])
+    print(f"| soil | speed [km/h] | moisture [%] | peak F ours [N] | paper max paddle force [N] | diff | mean F in soil [N] | peak / mean F over the first {EQUAL_TRAVEL} m [N] | F_a ours [N] | paper F_a [N] | diff | F_a > 160 N |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for key in sorted(ours, key=lambda k: (k[0] != "sandy", k[1], k[2])):
         soil, v, m = key
-        peak, mean = ours[key]
+        peak, mean, peak_eq, mean_eq = ours[key]
         fa = peak * LP * D3 / (D1 * LA)
         p = paper.get((soil, v, m))
         cols = [soil, f"{v:g}", f"{m:g}", f"{peak:.0f}"]
         if p:
-            cols += [f"{p[0]:.0f}", f"{(peak - p[0]) / p[0]:+.0%}", f"{mean:.0f}", f"{fa:.0f}", f"{p[1]:.0f}", f"{(fa - p[1]) / p[1]:+.0%}"]
+            cols += [f"{p[0]:.0f}", f"{(peak - p[0]) / p[0]:+.0%}", f"{mean:.0f}", f"{peak_eq:.0f} / {mean_eq:.0f}", f"{fa:.0f}", f"{p[1]:.0f}", f"{(fa - p[1]) / p[1]:+.0%}"]
         else:
-            cols += ["-", "-", f"{mean:.0f}", f"{fa:.0f}", "-", "-"]
+            cols += ["-", "-", f"{mean:.0f}", f"{peak_eq:.0f} / {mean_eq:.0f}", f"{fa:.0f}", "-", "-"]
         cols.append("yes" if fa > GRIPPER else "no")
         print("| " + " | ".join(cols) + " |")
     print()
-    print("Trends the paper states (peak and mean |F|):")
+    print(f"Trends the paper states (peak and mean |F| over the run, and over the first {EQUAL_TRAVEL} m of travel):")
     def check(label, lo, hi):
         if lo in ours and hi in ours:
-            for i, name in enumerate(("peak", "mean")):
+            for i, name in enumerate(("peak", "mean", f"peak {EQUAL_TRAVEL} m", f"mean {EQUAL_TRAVEL} m")):
                 a, b = ours[lo][i], ours[hi][i]
                 print(f"- {label}, {name}: {a:.0f} -> {b:.0f} N: {'agrees' if b > a else 'DISAGREES'}")
     levels_m = sorted({k[2] for k in ours})
