@@ -1,0 +1,23 @@
+#!/bin/sh
+# Seed 002's two simulation series through `seedsim sweep`, then the side-by-side table.
+#   1. Table 3: rotatable CCD over L_ky (110-140 mm), L_kz (228-252 mm), delta (12-18 deg),
+#      axial ±1.682 (100/150 mm, 220/260 mm, 10/20 deg, seed 002 Table 2), 6 centre points:
+#      20 runs. The slope rate of this series is not stated in seed 002; 0.175 rad/s (the
+#      stated field maximum) is used.
+#   2. §3.3: the slope variation rate 0, 0.0875, 0.175, 0.2625, 0.35 rad/s at the optimum.
+# Usage: examples/slope-adaptive/paper_sweep.sh [EXAMPLE_DIR_OR_SYSTEM] [OUT] [JOBS]
+set -e
+SYS=${1:-examples/slope-adaptive}
+OUT=${2:-out/slope-adaptive}
+JOBS=${3:-1}
+SEEDSIM=${SEEDSIM:-cargo run --release -q --}
+RESP="--response cvsc=last(dem.penetrometer.cvsc)
+ --response fl=mean(dem.wheel_l.force.z,0.18,0.34) --response fr=mean(dem.wheel_r.force.z,0.18,0.34)
+ --response sl=std(dem.wheel_l.force.z,0.18,0.34) --response sr=std(dem.wheel_r.force.z,0.18,0.34)"
+$SEEDSIM sweep "$SYS" --design ccd --alpha rotatable --centre-points 6 \
+  --factor mbd.lky.scale=-0.015:0.015 --factor mbd.lkz_l.scale=-0.012:0.012 \
+  --factor mbd.tilt_l.scale=0.209440:0.314159 --set mbd.roll.scale=0.175 \
+  $RESP --out "$OUT/ccd" --jobs "$JOBS" --quiet
+$SEEDSIM sweep "$SYS" --design single --levels 5 --factor mbd.roll.scale=0:0.35 \
+  $RESP --out "$OUT/slope" --jobs "$JOBS" --quiet
+python3 "$(dirname "$0")/compare.py" "$OUT/ccd" "$OUT/slope"
