@@ -25,7 +25,10 @@ fn reduced_copy(dir: &Path) -> PathBuf {
     for sub in ["mbd", "dem"] {
         std::fs::create_dir_all(dst.join(sub)).expect("mkdir");
     }
-    std::fs::copy(src.join("system.toml"), dst.join("system.toml")).expect("copy system");
+    let system = std::fs::read_to_string(src.join("system.toml")).expect("read system");
+    let system: String =
+        system.lines().filter(|l| !l.contains("dem.penetrometer.")).map(|l| format!("{l}\n")).collect();
+    std::fs::write(dst.join("system.toml"), system).expect("write system");
     std::fs::copy(src.join("mbd/model.toml"), dst.join("mbd/model.toml")).expect("copy model");
     let scenario = std::fs::read_to_string(src.join("dem/scenario.toml")).expect("read scenario");
     let cut = scenario.find("[measure.penetrometer]").expect("the example has a penetrometer");
