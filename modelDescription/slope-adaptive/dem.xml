@@ -1,0 +1,533 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{89b321c1-d9ce-4abd-458e-22b6224f240b}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="J/m2">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Informative messages: initialization, settling, step statistics"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusError" description="Errors: refused calls, invalid values, failed steps"/>
+    <Category name="logStatusFatal" description="Fatal errors: internal faults"/>
+    <Category name="logAll" description="All messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="soil.density" valueReference="1" description="Soil particle density [kg/m3]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="2670" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.youngs_modulus" valueReference="2" description="Soil particle Young's modulus [Pa]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="125000000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.poisson" valueReference="3" description="Soil particle Poisson's ratio [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.25" min="0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="tool.density" valueReference="4" description="Tool density [kg/m3]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="7860" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tool.youngs_modulus" valueReference="5" description="Tool Young's modulus [Pa]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="203260000000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tool.poisson" valueReference="6" description="Tool Poisson's ratio [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.28" min="0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wall.density" valueReference="7" description="Container wall density [kg/m3]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="7860" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wall.youngs_modulus" valueReference="8" description="Container wall Young's modulus [Pa]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="203260000000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wall.poisson" valueReference="9" description="Container wall Poisson's ratio [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.28" min="0" max="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_soil.restitution" valueReference="10" description="Soil-soil coefficient of restitution [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.51" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_soil.friction" valueReference="11" description="Soil-soil static friction coefficient [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.63" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_soil.rolling_friction" valueReference="12" description="Soil-soil rolling friction coefficient (CDT) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.34" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_soil.normal.plasticity_ratio" valueReference="13" description="Soil-soil EEPA contact plasticity ratio [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_soil.normal.tensile_exponent" valueReference="14" description="Soil-soil EEPA tensile exponent [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.69" min="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_soil.normal.surface_energy" valueReference="15" description="Soil-soil EEPA surface energy [J/m2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J/m2" start="76" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_soil.normal.pull_off_force" valueReference="16" description="Soil-soil EEPA constant pull-off force (&lt;= 0, attractive) [N]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="0" max="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_soil.normal.tangential_stiffness_multiplier" valueReference="17" description="Soil-soil EEPA tangential stiffness multiplier [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.59" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_tool.restitution" valueReference="18" description="Soil-tool coefficient of restitution [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.56" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_tool.friction" valueReference="19" description="Soil-tool static friction coefficient [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.58" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_tool.rolling_friction" valueReference="20" description="Soil-tool rolling friction coefficient (CDT) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.44" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_wall.restitution" valueReference="21" description="Soil-wall coefficient of restitution [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.56" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_wall.friction" valueReference="22" description="Soil-wall static friction coefficient [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.58" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil_wall.rolling_friction" valueReference="23" description="Soil-wall rolling friction coefficient (CDT) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.44" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.radius" valueReference="24" description="Nominal particle radius [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.007" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.spread" valueReference="25" description="Relative size spread (uniform half width or normal std dev; 0 = monodisperse) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.1" min="0" max="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.count" valueReference="26" description="Number of particles (0 = use bed.fill_height) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="2147483647.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.fill_height" valueReference="27" description="Target settled bed height above the floor (0 = use bed.count) [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.08" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.seed" valueReference="28" description="Random seed of the bed [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2025" min="0" max="9007199254740992"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.settle_time" valueReference="29" description="Settling time limit [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.8" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.settle_speed" valueReference="30" description="Settled when the largest particle speed is below this [m/s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.02" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.lattice_gap" valueReference="31" description="Initial lattice gap relative to the largest diameter [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.3" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.dt" valueReference="32" description="Time step (0 = use dt_fraction_of_rayleigh) [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.dt_fraction_of_rayleigh" valueReference="33" description="Time step as a fraction of the Rayleigh time (0 = use dt) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.2" min="0" max="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.max_speed" valueReference="34" description="Blow-up bound on particle speed [m/s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="30" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.gravity" valueReference="35" description="Gravitational acceleration (along -z) [m/s2]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="simulation.skin" valueReference="36" description="Neighbour-list skin [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.00175" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="container.removal_margin" valueReference="37" description="Particles farther outside the container are removed [m]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.2" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.pos.x" valueReference="38" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.pos.y" valueReference="39" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.18"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.pos.z" valueReference="40" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.quat.w" valueReference="41" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.quat.x" valueReference="42" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.quat.y" valueReference="43" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.quat.z" valueReference="44" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.vel.x" valueReference="45" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.vel.y" valueReference="46" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.vel.z" valueReference="47" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.omega.x" valueReference="48" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.omega.y" valueReference="49" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.omega.z" valueReference="50" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.pos.x" valueReference="51" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.pos.y" valueReference="52" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.pos.z" valueReference="53" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.quat.w" valueReference="54" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.quat.x" valueReference="55" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.quat.y" valueReference="56" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.quat.z" valueReference="57" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.vel.x" valueReference="58" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.vel.y" valueReference="59" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.vel.z" valueReference="60" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.omega.x" valueReference="61" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.omega.y" valueReference="62" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.omega.z" valueReference="63" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.pos.x" valueReference="64" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.55"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.pos.y" valueReference="65" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.12"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.pos.z" valueReference="66" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.quat.w" valueReference="67" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.quat.x" valueReference="68" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.quat.y" valueReference="69" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.quat.z" valueReference="70" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+      <Real start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.vel.x" valueReference="71" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.vel.y" valueReference="72" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.vel.z" valueReference="73" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.omega.x" valueReference="74" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.omega.y" valueReference="75" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.omega.z" valueReference="76" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force.x" valueReference="77" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force.y" valueReference="78" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force.z" valueReference="79" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.torque.x" valueReference="80" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.torque.y" valueReference="81" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.torque.z" valueReference="82" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force_inst.x" valueReference="83" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force_inst.y" valueReference="84" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force_inst.z" valueReference="85" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.torque_inst.x" valueReference="86" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.torque_inst.y" valueReference="87" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.torque_inst.z" valueReference="88" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.force.x" valueReference="89" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.force.y" valueReference="90" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.force.z" valueReference="91" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.torque.x" valueReference="92" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.torque.y" valueReference="93" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.torque.z" valueReference="94" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.force_inst.x" valueReference="95" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.force_inst.y" valueReference="96" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.force_inst.z" valueReference="97" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.torque_inst.x" valueReference="98" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.torque_inst.y" valueReference="99" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.torque_inst.z" valueReference="100" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.force.x" valueReference="101" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.force.y" valueReference="102" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.force.z" valueReference="103" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.torque.x" valueReference="104" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.torque.y" valueReference="105" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.torque.z" valueReference="106" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.force_inst.x" valueReference="107" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.force_inst.y" valueReference="108" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.force_inst.z" valueReference="109" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.torque_inst.x" valueReference="110" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.torque_inst.y" valueReference="111" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.torque_inst.z" valueReference="112" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.kinetic_energy" valueReference="113" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.particle_count" valueReference="114" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.max_speed" valueReference="115" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.removed_count" valueReference="116" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="bed.surface_z" valueReference="117" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="dem.max_speed_peak" valueReference="118" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="penetrometer.mean_resistance" valueReference="119" description="Mean penetration resistance at cvsc_depth (0 before the measurement)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="penetrometer.cvsc" valueReference="120" description="Coefficient of variation of soil compaction at cvsc_depth [%]" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force_peak" valueReference="121" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force_mean" valueReference="122" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.force_peak" valueReference="123" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_r.force_mean" valueReference="124" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.force_peak" valueReference="125" description="Tool opener: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="opener.force_mean" valueReference="126" description="Tool opener: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
