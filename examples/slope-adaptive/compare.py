@@ -56,7 +56,7 @@ def ccd(dir_):
             continue
         used.add(best)
         o = ours[best]
-        c = float(o["cvsc"])
+        c = float(o.get("cvsc", "nan"))
         print(f"| {p['run']} | {want[0]:.0f} | {want[1]:.0f} | {want[2]:.0f} | {p['CVSC_percent']} | {c:.2f} "
               f"| {rel(c, float(p['CVSC_percent'])):+.0f} % | {asym(o):.3f} |")
 
@@ -73,7 +73,7 @@ def slope(dir_):
         rate = float(o["mbd.roll.scale"])
         p = min(paper, key=lambda k: abs(k - rate))
         pc = paper[p] if abs(p - rate) < 0.002 else float("nan")
-        c = float(o["cvsc"])
+        c = float(o.get("cvsc", "nan"))
         sl, sr = float(o["sl"]), float(o["sr"])
         sa = abs(sl - sr) / (0.5 * (sl + sr))
         a.append((rate, asym(o)))

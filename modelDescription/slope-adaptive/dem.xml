@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{89b321c1-d9ce-4abd-458e-22b6224f240b}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{71a66ceb-fdab-a7c5-97af-583e060c704d}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -145,7 +145,7 @@
       <Real start="0.2" min="0" max="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="simulation.max_speed" valueReference="34" description="Blow-up bound on particle speed [m/s]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="30" min="0"/>
+      <Real unit="m/s" start="100" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="simulation.gravity" valueReference="35" description="Gravitational acceleration (along -z) [m/s2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81" min="0"/>
@@ -399,28 +399,22 @@
     <ScalarVariable name="dem.max_speed_peak" valueReference="118" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="penetrometer.mean_resistance" valueReference="119" description="Mean penetration resistance at cvsc_depth (0 before the measurement)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
-    </ScalarVariable>
-    <ScalarVariable name="penetrometer.cvsc" valueReference="120" description="Coefficient of variation of soil compaction at cvsc_depth [%]" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_peak" valueReference="121" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_peak" valueReference="119" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_mean" valueReference="122" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_mean" valueReference="120" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_peak" valueReference="123" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_peak" valueReference="121" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_mean" valueReference="124" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_mean" valueReference="122" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_peak" valueReference="125" description="Tool opener: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_peak" valueReference="123" description="Tool opener: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_mean" valueReference="126" description="Tool opener: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_mean" valueReference="124" description="Tool opener: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
@@ -474,8 +468,6 @@
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
       <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="77"/>
@@ -526,8 +518,6 @@
       <Unknown index="122"/>
       <Unknown index="123"/>
       <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
