@@ -54,6 +54,7 @@ pub mod fmi2_exports;
 pub mod fmu;
 mod forces;
 pub mod furrow;
+mod gather;
 pub mod geometry;
 pub mod grid;
 pub mod history;

@@ -4,8 +4,9 @@
 //! kernel (one choice per pass);
 //! (3) accumulate: zero the particle forces, then add every touching contact in list order
 //! (pairs ascending by (i, j), then particle–body contacts ascending by (particle, body)), a
-//! fixed sequential order that makes the sums independent of the thread count; body loads are
-//! summed the same way; (4) integrate (`integrate.rs`; with clumps, free spheres there and
+//! fixed order that makes the sums independent of the thread count: the pair sums run in
+//! parallel over particles, each particle adding its contacts in that same list order
+//! (`gather.rs`); body loads are summed sequentially; (4) integrate (`integrate.rs`; with clumps, free spheres there and
 //! rigid clumps in `clump.rs`) with blow-up detection; (5) remove particles (whole clumps)
 //! outside the domain. Bonds (`bond.rs`): scheduled bonds form before (1); the contacts of
 //! bonded pairs are masked after (2); bond loads are added in (3) after the contacts.
@@ -18,6 +19,7 @@ use crate::error::DemError;
 use crate::forces::{
     body_forces, body_forces_composed, pair_forces, pair_forces_composed, BodyOut, ContactCtx, PairOut,
 };
+use crate::gather::PairGather;
 use crate::integrate::{integrate, integrate_free, join, IntegrateCtx};
 use crate::timers::StageTimers;
 use crate::world::World;
@@ -30,6 +32,8 @@ pub(crate) struct StepBuffers {
     pub torque: Vec<Vec3>,
     pub pair_out: Vec<PairOut>,
     pub body_out: Vec<BodyOut>,
+    /// Per-particle index of the pair list, for the parallel sums of (3).
+    pub gather: PairGather,
 }
 
 impl World {
@@ -85,15 +89,8 @@ impl World {
         buf.force.resize(n, Vec3::zeros());
         buf.torque.clear();
         buf.torque.resize(n, Vec3::zeros());
-        for (&[i, j], o) in nl.pairs.iter().zip(&buf.pair_out) {
-            if o.touching {
-                let (i, j) = (i as usize, j as usize);
-                buf.force[i] += o.force;
-                buf.force[j] -= o.force;
-                buf.torque[i] += o.torque_i;
-                buf.torque[j] += o.torque_j;
-            }
-        }
+        buf.gather.update(&nl.pairs, n, nl.rebuilds);
+        buf.gather.sum_pairs(&buf.pair_out, &mut buf.force, &mut buf.torque);
         // Bond loads after the contacts, in bond order.
         self.bonds.apply(&self.particles, dt, self.time + dt, &mut buf.force, &mut buf.torque);
         for w in &mut self.walls {
