@@ -6,12 +6,12 @@
 //! (pairs ascending by (i, j), then particle–body contacts ascending by (particle, body)), a
 //! fixed order that makes the sums independent of the thread count: the pair sums run in
 //! parallel over particles, each particle adding its contacts in that same list order
-//! (`gather.rs`); body loads are summed sequentially; (4) integrate (`integrate.rs`; with clumps, free spheres there and
-//! rigid clumps in `clump.rs`) with blow-up detection; (5) remove particles (whole clumps)
-//! outside the domain. Bonds (`bond.rs`): scheduled bonds form before (1); the contacts of
-//! bonded pairs are masked after (2); bond loads are added in (3) after the contacts.
-//! Scratch buffers are reused, so no allocation after warm-up
-//! except when the neighbour list grows.
+//! (`gather.rs`); body loads are summed sequentially; (4) integrate (`integrate.rs`; with
+//! clumps, free spheres there and rigid clumps in `clump.rs`) with blow-up detection;
+//! (5) remove particles (whole clumps) outside the domain. Bonds (`bond.rs`): scheduled bonds
+//! form before (1); the contacts of bonded pairs are masked after (2); bond loads are added in
+//! (3) after the contacts. Scratch buffers are reused, so no allocation after warm-up except
+//! when the neighbour list grows.
 
 use std::time::Instant;
 
