@@ -9,6 +9,10 @@
 //! speed should stay slow against the particles' rebound (the ASABE rate is 0.03 m/s; faster
 //! pushes add inertia to q). The coefficient of variation of compaction (CVSC, seed 002) is the
 //! CV (sample standard deviation) of q at `cvsc_depth` over the sampling points.
+//! A rigid probe driven at constant speed cannot squeeze grains against the rigid floor (the
+//! force would grow without bound and the particles blow up), so each point must leave at least
+//! [`FLOOR_CLEARANCE`] largest particle diameters between the deepest tip and the container
+//! floor; a point that does not is refused, naming the depths.
 
 use serde::{Deserialize, Serialize};
 
@@ -17,6 +21,9 @@ use crate::error::DemError;
 use crate::measure::tracked::local_surface_at;
 use crate::tool::{Tool, ToolShape};
 use crate::world::World;
+
+/// Least room between the deepest tip and the container floor, in largest particle diameters.
+pub const FLOOR_CLEARANCE: f64 = 2.0;
 
 /// The `[measure.penetrometer]` table.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -155,6 +162,24 @@ pub fn measure(world: &World, spec: &PenetrometerSpec) -> Result<Penetration, De
         let surface = local_surface_at(&w.particles, *pt, column).ok_or_else(|| {
             DemError::config("measure.penetrometer.points", format!("no particles under point {k} {pt:?}"))
         })?;
+        if let Some(c) = w.container {
+            let dmax = 2.0 * w.particles.radius.iter().copied().fold(0.0, f64::max);
+            let room = surface - spec.max_depth - c.min[2];
+            if room < FLOOR_CLEARANCE * dmax {
+                return Err(DemError::config(
+                    "measure.penetrometer.max_depth",
+                    format!(
+                        "point {k} {pt:?}: the tip would stop {:.1} mm above the floor (surface {:.1} mm over it, \
+                         max_depth {:.1} mm), less than {FLOOR_CLEARANCE} particle diameters ({:.1} mm): \
+                         the probe would jam grains against the floor; deepen the bed or reduce max_depth",
+                        1e3 * room,
+                        1e3 * (surface - c.min[2]),
+                        1e3 * spec.max_depth,
+                        1e3 * FLOOR_CLEARANCE * dmax
+                    ),
+                ));
+            }
+        }
         let pos = [pt[0], pt[1], surface + gap + half];
         let shape = ToolShape::Cylinder { radius, half_length: half };
         w.tools.push(Tool::new(&format!("penetrometer_{k}"), shape, mat, pos, quat)?);

@@ -126,6 +126,11 @@ fn penetrometer_resistance_rises_with_depth_and_bed_weight() {
     // One point: CV 0; the mean is the reading at cvsc_depth.
     assert_eq!(heavy.cvsc, 0.0);
     assert!((heavy.mean - heavy.curves[0].resistance[3]).abs() < 1e-9 * heavy.mean.abs());
+    // A push that would end within two particle diameters of the floor is refused, not run.
+    let surface = heavy.curves[0].surface;
+    let deep = PenetrometerSpec { max_depth: surface - 0.01, ..spec };
+    let e = penetrometer::measure(&settled_bed(2500.0), &deep).unwrap_err().to_string();
+    assert!(e.contains("measure.penetrometer.max_depth") && e.contains("point 0") && e.contains("floor"), "{e}");
 }
 
 #[test]
