@@ -9,6 +9,7 @@
 //! speed should stay slow against the particles' rebound (the ASABE rate is 0.03 m/s; faster
 //! pushes add inertia to q). The coefficient of variation of compaction (CVSC, seed 002) is the
 //! CV (sample standard deviation) of q at `cvsc_depth` over the sampling points.
+//! The world's own tools are held still in the copy while the probe is pushed.
 //! A rigid probe driven at constant speed cannot squeeze grains against the rigid floor (the
 //! force would grow without bound and the particles blow up), so each point must leave at least
 //! [`FLOOR_CLEARANCE`] largest particle diameters between the deepest tip and the container
@@ -145,6 +146,12 @@ pub struct Penetration {
 pub fn measure(world: &World, spec: &PenetrometerSpec) -> Result<Penetration, DemError> {
     spec.validate()?;
     let mut w = world.clone();
+    // The machine's own tools stand still in the copy (otherwise they would drive on with their
+    // last velocities, e.g. a wheel into the bin's end wall, while the probe is pushed).
+    for t in 0..w.tools.len() {
+        let (pos, quat) = (w.tools[t].position(), w.tools[t].quaternion());
+        w.set_tool_motion(t, pos, quat, [0.0; 3], [0.0; 3])?;
+    }
     let mat = w
         .materials
         .find("tool")
