@@ -246,3 +246,30 @@ fn zone_counts_a_clump_once_with_its_mass_at_its_centre() {
     assert_eq!(zone_mass_count(&w, &Aabb::new([0.055, 0.0, 0.0], [0.1, 0.1, 0.1]), None), (0.0, 0));
     assert_eq!(w.particle_count(), 3);
 }
+
+#[test]
+fn penetrometer_holds_the_machine_tools_still_in_its_copy() {
+    // The plate above the bed is driven down at 2 m/s in the world; the probe's copy must not
+    // drive it on into the bed (it would crush the bed and blow up within the 0.6 s probe), so
+    // the readings equal those of the same world with the plate at rest, bit for bit.
+    let spec = PenetrometerSpec {
+        points: vec![[0.02, 0.02]],
+        base_diameter: 0.01,
+        max_depth: 0.02,
+        depth_step: 0.005,
+        speed: 0.05,
+        cvsc_depth: 0.02,
+        time: None,
+    };
+    let mut at_rest = settled_bed(2500.0);
+    let plate = at_rest.tool_index("plate").unwrap();
+    let (pos, quat) = (at_rest.tools()[plate].position(), at_rest.tools()[plate].quaternion());
+    at_rest.set_tool_motion(plate, pos, quat, [0.0; 3], [0.0; 3]).unwrap();
+    let mut moving = at_rest.clone();
+    moving.set_tool_motion(plate, pos, quat, [0.0, 0.0, -2.0], [0.0; 3]).unwrap();
+    let a = penetrometer::measure(&at_rest, &spec).unwrap();
+    let b = penetrometer::measure(&moving, &spec).unwrap();
+    let bits = |p: &penetrometer::Penetration| p.curves[0].resistance.iter().map(|q| q.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&a), bits(&b));
+    assert!(a.curves[0].resistance.iter().any(|&q| q > 0.0), "the probe must feel the bed");
+}
