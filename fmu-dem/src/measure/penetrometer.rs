@@ -12,7 +12,7 @@
 //! The world's own tools are held still in the copy while the probe is pushed.
 //! A rigid probe driven at constant speed cannot squeeze grains against the rigid floor (the
 //! force would grow without bound and the particles blow up), so each point must leave at least
-//! [`FLOOR_CLEARANCE`] largest particle diameters between the deepest tip and the container
+//! `FLOOR_CLEARANCE` (2) largest particle diameters between the deepest tip and the container
 //! floor; a point that does not is refused, naming the depths.
 
 use serde::{Deserialize, Serialize};
@@ -24,7 +24,7 @@ use crate::tool::{Tool, ToolShape};
 use crate::world::World;
 
 /// Least room between the deepest tip and the container floor, in largest particle diameters.
-pub const FLOOR_CLEARANCE: f64 = 2.0;
+pub(crate) const FLOOR_CLEARANCE: f64 = 2.0;
 
 /// The `[measure.penetrometer]` table.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
