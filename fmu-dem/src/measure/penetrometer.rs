@@ -165,12 +165,13 @@ pub fn measure(world: &World, spec: &PenetrometerSpec) -> Result<Penetration, De
     let column = 2.0 * radius;
     let mut first = Vec::new();
     let mut surfaces = Vec::new();
+    // Largest particle diameter [m], for the floor clearance.
+    let dmax = 2.0 * w.particles.radius.iter().copied().fold(0.0, f64::max);
     for (k, pt) in spec.points.iter().enumerate() {
         let surface = local_surface_at(&w.particles, *pt, column).ok_or_else(|| {
             DemError::config("measure.penetrometer.points", format!("no particles under point {k} {pt:?}"))
         })?;
         if let Some(c) = w.container {
-            let dmax = 2.0 * w.particles.radius.iter().copied().fold(0.0, f64::max);
             let room = surface - spec.max_depth - c.min[2];
             if room < FLOOR_CLEARANCE * dmax {
                 return Err(DemError::config(
