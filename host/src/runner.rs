@@ -46,7 +46,8 @@ pub fn run_to_dir(
         system.clone()
     };
     let mut run = run_system(&runnable, run_options)?;
-    run.system_file = std::path::absolute(&system.path).unwrap_or_else(|_| system.path.clone());
+    let file = system.archive.as_ref().unwrap_or(&system.path);
+    run.system_file = std::path::absolute(file).unwrap_or_else(|_| file.clone());
     run.write(out)?;
     Ok(run)
 }

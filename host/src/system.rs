@@ -106,6 +106,10 @@ pub struct System {
     /// The file it was read from (paths in it are relative to its folder).
     #[serde(skip)]
     pub path: PathBuf,
+    /// The `.ssp` archive `path` was unpacked from, if it came from one (what a run records as
+    /// its system file: the unpacked copy is a cache).
+    #[serde(skip)]
+    pub archive: Option<PathBuf>,
 }
 
 /// `[experiment]`.

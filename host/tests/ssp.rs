@@ -318,6 +318,10 @@ fn seedsim_runs_an_ssp_archive_and_packs_one() {
     assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     assert!(String::from_utf8_lossy(&r.stdout).contains("two-mass: complete, 100 steps"));
     assert!(out.join("signals.csv").is_file());
+    // The run records the archive it was given, not the unpacked copy in the temp folder.
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(json["system_file"].as_str().map(Path::new), Some(std::path::absolute(&archive).unwrap().as_path()));
     // pack --ssp of a system of FMU files: the archive and the .ssd beside the FMUs.
     let packed = dir.path().join("packed");
     let r = Command::new(env!("CARGO_BIN_EXE_seedsim"))

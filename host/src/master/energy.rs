@@ -33,6 +33,33 @@
 
 use super::world::Member;
 
+/// The interface values at the two ends (t, t + h) of one step of a bond.
+#[derive(Clone, Copy, Debug)]
+struct StepEnds {
+    /// Force input the master set on the velocity side \[N\] (or torque \[N·m\]).
+    f_in: (f64, f64),
+    /// Velocity output of the velocity side \[m/s\] (or \[rad/s\]).
+    v: (f64, f64),
+    /// Velocity input the master set on the force side.
+    v_in: (f64, f64),
+    /// Force output of the force side (for an averaged bond only the end value counts).
+    f: (f64, f64),
+}
+
+impl StepEnds {
+    /// (received, sent, transferred) over a step of `h` \[s\], by the module's formulas \[J\].
+    fn energies(&self, h: f64, averaged: bool) -> (f64, f64, f64) {
+        let received = 0.5 * h * (self.f_in.0 * self.v.0 + self.f_in.1 * self.v.1);
+        let sent = if averaged {
+            h * self.f.1 * 0.5 * (self.v_in.0 + self.v_in.1)
+        } else {
+            0.5 * h * (self.f.0 * self.v_in.0 + self.f.1 * self.v_in.1)
+        };
+        let transferred = 0.5 * h * ((self.f_in.0 * self.v.0).abs() + (self.f_in.1 * self.v.1).abs());
+        (received, sent, transferred)
+    }
+}
+
 /// One power bond and its integrated energies.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bond {
@@ -89,18 +116,69 @@ impl Bond {
             return;
         };
         let f_in = &q.feeds[self.f_feed.1];
-        let (f_in0, f_in1) = (f_in.value, f_in.value + f_in.derivative * h);
-        let (v0, v1) = (q.start[self.v_src.1], q.values[self.v_src.1]);
         let v_in = &p.feeds[self.v_feed.1];
-        let (v_in0, v_in1) = (v_in.value, v_in.value + v_in.derivative * h);
-        let (f0, f1) = (p.start[self.f_src.1], p.values[self.f_src.1]);
-        self.received += 0.5 * h * (f_in0 * v0 + f_in1 * v1);
-        self.sent += if self.averaged { h * f1 * 0.5 * (v_in0 + v_in1) } else { 0.5 * h * (f0 * v_in0 + f1 * v_in1) };
-        self.transferred += 0.5 * h * ((f_in0 * v0).abs() + (f_in1 * v1).abs());
+        let ends = StepEnds {
+            f_in: (f_in.value, f_in.value + f_in.derivative * h),
+            v: (q.start[self.v_src.1], q.values[self.v_src.1]),
+            v_in: (v_in.value, v_in.value + v_in.derivative * h),
+            f: (p.start[self.f_src.1], p.values[self.f_src.1]),
+        };
+        let (received, sent, transferred) = ends.energies(h, self.averaged);
+        self.received += received;
+        self.sent += sent;
+        self.transferred += transferred;
     }
 
     /// received − sent \[J\].
     pub fn residual(&self) -> f64 {
         self.received - self.sent
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::StepEnds;
+
+    /// A force that is the exact mean of F(t) = a + b t over the step, acting on a velocity that
+    /// is linear in time, v(t) = c + d t: the averaged formula gives h·F̄·v̄, which is the exact
+    /// work ∫F v dt less b·d·h³/12 (the covariance of the two linear functions); with constant
+    /// force (b = 0) it is exact. Only the step's end value of the force side counts (the
+    /// start value `a` is the previous step's average and must not enter).
+    #[test]
+    fn averaged_bond_charges_the_work_of_the_mean_force() {
+        let h = 0.01;
+        let (c, d) = (0.3, -2.0);
+        let v = |t: f64| c + d * t;
+        for (a, b) in [(5.0, 0.0), (5.0, 400.0)] {
+            let mean_f = a + b * h / 2.0;
+            let exact = a * (c * h + d * h * h / 2.0) + b * (c * h * h / 2.0 + d * h.powi(3) / 3.0);
+            let ends = StepEnds { f_in: (mean_f, mean_f), v: (v(0.0), v(h)), v_in: (v(0.0), v(h)), f: (a, mean_f) };
+            let (received, sent, _) = ends.energies(h, true);
+            let covariance = b * d * h.powi(3) / 12.0;
+            assert!((sent - (exact - covariance)).abs() < 1e-15, "sent {sent} vs {}", exact - covariance);
+            // Both sides see the same held force and velocity: the bond closes.
+            assert!((received - sent).abs() < 1e-15, "residual {}", received - sent);
+            if b == 0.0 {
+                assert!((sent - exact).abs() < 1e-15);
+            }
+        }
+    }
+
+    /// Point values: the trapezoid of F·v over the step, exact for a product that is linear in
+    /// time (constant force, linear velocity), and `transferred` counts |F·v| so that power of
+    /// either sign adds up.
+    #[test]
+    fn point_bond_is_the_trapezoid_of_power() {
+        let h = 0.02;
+        let ends = StepEnds { f_in: (2.0, 2.0), v: (1.0, -3.0), v_in: (1.0, -3.0), f: (2.0, 2.0) };
+        let (received, sent, transferred) = ends.energies(h, false);
+        let exact = 2.0 * (1.0 - 3.0) / 2.0 * h;
+        assert!((received - exact).abs() < 1e-15 && (sent - exact).abs() < 1e-15);
+        assert!((transferred - 0.5 * h * (2.0 + 6.0)).abs() < 1e-15);
+        // A force side that saw another velocity than the one the body had: a residual equal to
+        // the work difference.
+        let skewed = StepEnds { v_in: (1.5, -2.5), ..ends };
+        let (r, s, _) = skewed.energies(h, false);
+        assert!(((r - s) - (-0.5 * h * (2.0 * 0.5 + 2.0 * 0.5))).abs() < 1e-15);
     }
 }

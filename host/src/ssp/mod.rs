@@ -127,7 +127,9 @@ pub fn load(path: &Path) -> Result<System, SspError> {
         let dir = unpack(path)?;
         let ssd = dir.join(SSD_FILE);
         let text = std::fs::read_to_string(&ssd).map_err(io(&ssd))?;
-        read_ssd(&text, &ssd)
+        let mut system = read_ssd(&text, &ssd)?;
+        system.archive = Some(path.to_owned());
+        Ok(system)
     } else {
         let text = std::fs::read_to_string(path).map_err(io(path))?;
         read_ssd(&text, path)

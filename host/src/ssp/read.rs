@@ -151,6 +151,7 @@ pub fn read_ssd(text: &str, path: &Path) -> Result<System, SspError> {
         power_bonds,
         output,
         path: path.to_owned(),
+        archive: None,
     };
     // The connections a coupling stands for are the coupling's, not [[connection]]s.
     let coupled: Vec<(VarRef, VarRef)> = system.links().into_iter().map(|l| (l.from, l.to)).collect();
