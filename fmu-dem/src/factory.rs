@@ -243,6 +243,161 @@ impl FactorySpec {
     }
 }
 
+/// Range of a factory parameter: (min, max, min excluded, max excluded).
+pub(crate) type ParamRange = (f64, f64, bool, bool);
+
+const ANY: ParamRange = (f64::NEG_INFINITY, f64::INFINITY, false, false);
+const NONNEG: ParamRange = (0.0, f64::INFINITY, false, false);
+const POS: ParamRange = (0.0, f64::INFINITY, true, false);
+
+/// A sweepable factory parameter: key (after `NAME.factory.`), unit, integer?, range, what.
+pub(crate) struct FactoryParam {
+    pub key: &'static str,
+    pub unit: &'static str,
+    pub integer: bool,
+    pub range: ParamRange,
+    pub what: &'static str,
+}
+
+const fn fp(
+    key: &'static str,
+    unit: &'static str,
+    integer: bool,
+    range: ParamRange,
+    what: &'static str,
+) -> FactoryParam {
+    FactoryParam { key, unit, integer, range, what }
+}
+
+impl FactorySpec {
+    /// The numeric parameters a design sweep may set (FMU parameters `NAME.factory.KEY`):
+    /// `count`, `mass` (0 = use the other), `rate` (0 = all at once), `start_time`, `seed`,
+    /// `coarse_graining`, the size (`size.value`, or `size.mean` and `size.std_dev`; none for
+    /// mass fractions), the region (`region.min.x` … `region.max.z`, or `region.base.x|y|z`,
+    /// `region.radius`, `region.height`) and `velocity.x|y|z`. The list depends on the kinds of
+    /// size and region only, not on the values.
+    pub(crate) fn param_list(&self) -> Vec<FactoryParam> {
+        let size_unit = if self.shape.is_some() { "1" } else { "m" };
+        let mut v = vec![
+            fp("count", "1", true, (0.0, (u32::MAX / 4) as f64, false, false), "total number (0 = use mass)"),
+            fp("mass", "kg", false, NONNEG, "total mass (0 = use count)"),
+            fp(
+                "rate",
+                "1/s or kg/s",
+                false,
+                NONNEG,
+                "insertion rate, per second with count, kg/s with mass (0 = all at once)",
+            ),
+            fp("start_time", "s", false, NONNEG, "time of the first insertion"),
+            fp("seed", "1", true, (0.0, 9_007_199_254_740_992.0, false, false), "random seed"),
+            fp("coarse_graining", "1", false, POS, "coarse-graining (size amplification) factor"),
+        ];
+        match self.size {
+            SizeDistribution::Fixed { .. } => {
+                v.push(fp("size.value", size_unit, false, POS, "particle radius (spheres) or shape scale"))
+            }
+            SizeDistribution::Normal { .. } => {
+                v.push(fp("size.mean", size_unit, false, POS, "mean radius (spheres) or shape scale"));
+                v.push(fp("size.std_dev", size_unit, false, NONNEG, "standard deviation of the radius or scale"));
+            }
+            SizeDistribution::MassFractions { .. } => {}
+        }
+        match self.region {
+            Region::Box { .. } => {
+                for (k, w) in [
+                    ("region.min.x", "region lower corner x"),
+                    ("region.min.y", "region lower corner y"),
+                    ("region.min.z", "region lower corner z"),
+                    ("region.max.x", "region upper corner x"),
+                    ("region.max.y", "region upper corner y"),
+                    ("region.max.z", "region upper corner z"),
+                ] {
+                    v.push(fp(k, "m", false, ANY, w));
+                }
+            }
+            Region::Cylinder { .. } => {
+                for (k, w) in [
+                    ("region.base.x", "region base centre x"),
+                    ("region.base.y", "region base centre y"),
+                    ("region.base.z", "region base centre z"),
+                ] {
+                    v.push(fp(k, "m", false, ANY, w));
+                }
+                v.push(fp("region.radius", "m", false, POS, "region (cylinder) radius"));
+                v.push(fp("region.height", "m", false, POS, "region (cylinder) height"));
+            }
+        }
+        for (k, w) in [
+            ("velocity.x", "initial velocity x"),
+            ("velocity.y", "initial velocity y"),
+            ("velocity.z", "initial velocity z"),
+        ] {
+            v.push(fp(k, "m/s", false, ANY, w));
+        }
+        v
+    }
+
+    fn slot(&mut self, key: &str) -> Option<&mut f64> {
+        let axis = |k: &str| match k.rsplit('.').next() {
+            Some("x") => Some(0),
+            Some("y") => Some(1),
+            Some("z") => Some(2),
+            _ => None,
+        };
+        match (key, &mut self.size, &mut self.region) {
+            ("size.value", SizeDistribution::Fixed { value }, _) => Some(value),
+            ("size.mean", SizeDistribution::Normal { mean, .. }, _) => Some(mean),
+            ("size.std_dev", SizeDistribution::Normal { std_dev, .. }, _) => Some(std_dev),
+            (k, _, Region::Box { min, .. }) if k.starts_with("region.min.") => axis(k).map(|a| &mut min[a]),
+            (k, _, Region::Box { max, .. }) if k.starts_with("region.max.") => axis(k).map(|a| &mut max[a]),
+            (k, _, Region::Cylinder { base, .. }) if k.starts_with("region.base.") => axis(k).map(|a| &mut base[a]),
+            ("region.radius", _, Region::Cylinder { radius, .. }) => Some(radius),
+            ("region.height", _, Region::Cylinder { height, .. }) => Some(height),
+            (k, _, _) if k.starts_with("velocity.") => axis(k).map(|a| &mut self.velocity[a]),
+            ("start_time", _, _) => Some(&mut self.start_time),
+            ("coarse_graining", _, _) => Some(&mut self.coarse_graining),
+            _ => None,
+        }
+    }
+
+    /// Value of the parameter `key` (see [`FactorySpec::param_list`]).
+    pub(crate) fn param(&self, key: &str) -> Option<f64> {
+        match key {
+            "count" => Some(self.count.unwrap_or(0) as f64),
+            "mass" => Some(self.mass.unwrap_or(0.0)),
+            "rate" => Some(self.rate.unwrap_or(0.0)),
+            "seed" => Some(self.seed as f64),
+            k => self.clone().slot(k).map(|v| *v),
+        }
+    }
+
+    /// Set the parameter `key` (ranges are the caller's; `count` or `mass` > 0 clears the
+    /// other); `false` if there is no such parameter.
+    pub(crate) fn set_param(&mut self, key: &str, v: f64) -> bool {
+        match key {
+            "count" => {
+                self.count = (v > 0.0).then_some(v as u64);
+                if v > 0.0 {
+                    self.mass = None;
+                }
+            }
+            "mass" => {
+                self.mass = (v > 0.0).then_some(v);
+                if v > 0.0 {
+                    self.count = None;
+                }
+            }
+            "rate" => self.rate = (v > 0.0).then_some(v),
+            "seed" => self.seed = v as u64,
+            k => match self.slot(k) {
+                Some(x) => *x = v,
+                None => return false,
+            },
+        }
+        true
+    }
+}
+
 /// What a factory has done so far.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FactoryReport {

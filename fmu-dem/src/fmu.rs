@@ -14,7 +14,9 @@
 //! `zone.NAME.mass|count`, `zones.mass_mean|mass_cv`, `tracked.NAME.x|y|z|dx|dy|dz|depth`,
 //! `penetrometer.mean_resistance|cvsc`, `TOOL.force_peak|force_mean`. With
 //! `measure.results_dir` the CSV files are written when a step reaches the stop time (or when
-//! the instance is dropped).
+//! the instance is dropped); with `measure.snapshot_every` (steps) or `measure.snapshot_interval`
+//! (s) VTK snapshots and a ParaView `.pvd` collection are written during the run
+//! (`measure/snapshots.rs`).
 //!
 //! At fmi2ExitInitializationMode the world is built from the scenario with the parameters set
 //! so far, the bed is settled (limit `bed.settle_time`) with the tools at their scenario poses,
@@ -342,7 +344,9 @@ impl Unit for DemUnit {
         .map_err(unit_err)?;
         w.lay_scenario_straw(&self.scenario).map_err(unit_err)?;
         w.set_time(self.start_time);
-        self.recorder = Some(Recorder::new(&self.scenario.measure, &w).map_err(unit_err)?);
+        let mut rec = Recorder::new(&self.scenario.measure, &w).map_err(unit_err)?;
+        rec.start_snapshots(&w, Path::new(".")).map_err(unit_err)?;
+        self.recorder = Some(rec);
         self.world = Some(w);
         self.update_measures();
         Ok(())

@@ -4,11 +4,13 @@
 //! in storage order (deterministic).
 //!
 //! Submodules: `zones` (box zones, mean and CV), `tracked` (tracked particles, local surface),
-//! `penetrometer` (virtual probe, CVSC), `recorder` (the `[measure]` configuration, FMU
+//! `penetrometer` (virtual probe with flat or ASABE cone tip, CVSC), `snapshots` (VTK series
+//! during a run), `recorder` (the `[measure]` configuration, FMU
 //! outputs, CSV files).
 
 pub mod penetrometer;
 pub mod recorder;
+pub mod snapshots;
 pub mod tracked;
 pub mod zones;
 

@@ -608,6 +608,10 @@ enum Target {
     RemovalMargin,
     /// Parameter of a generated tool shape (tool index, parameter name).
     Shape(usize, &'static str),
+    /// Parameter of a particle factory (factory index, key; `factory.rs`).
+    Factory(usize, &'static str),
+    SnapshotEvery,
+    SnapshotInterval,
 }
 
 fn pair_sel(name: &str) -> Option<PairSel> {
@@ -1226,6 +1230,35 @@ impl Scenario {
                 });
             }
         }
+        // Particle factories: `NAME.factory.KEY` (applied when the world is built).
+        for (k, f) in self.factories.iter().enumerate() {
+            for fp in f.param_list() {
+                d.push(Def {
+                    name: format!("{}.factory.{}", f.name, fp.key),
+                    unit: fp.unit,
+                    desc: format!("Factory `{}`: {}", f.name, fp.what),
+                    range: fp.range,
+                    integer: fp.integer,
+                    target: Target::Factory(k, fp.key),
+                });
+            }
+        }
+        d.push(Def {
+            name: "measure.snapshot_every".into(),
+            unit: "1",
+            desc: "VTK snapshot every N communication steps (0 = off)".into(),
+            range: (0.0, MAX_EXACT, false, false),
+            integer: true,
+            target: Target::SnapshotEvery,
+        });
+        d.push(Def {
+            name: "measure.snapshot_interval".into(),
+            unit: "s",
+            desc: "VTK snapshot every T seconds of simulation time (0 = off)".into(),
+            range: NONNEG,
+            integer: false,
+            target: Target::SnapshotInterval,
+        });
         let hidden = self.moisture_overrides();
         d.retain(|x| !hidden.contains(&x.name));
         d
@@ -1292,6 +1325,9 @@ impl Scenario {
             Target::Skin => self.simulation.skin.unwrap_or(crate::world::DEFAULT_SKIN_FRACTION * self.bed.radius),
             Target::RemovalMargin => self.container.removal_margin,
             Target::Shape(k, f) => self.tools[k].shape.param(f).unwrap_or(f64::NAN),
+            Target::Factory(k, f) => self.factories[k].param(f).unwrap_or(f64::NAN),
+            Target::SnapshotEvery => self.measure.snapshot_every.unwrap_or(0) as f64,
+            Target::SnapshotInterval => self.measure.snapshot_interval.unwrap_or(0.0),
         }
     }
 
@@ -1362,6 +1398,21 @@ impl Scenario {
             Target::RemovalMargin => self.container.removal_margin = v,
             Target::Shape(k, f) => {
                 self.tools[k].shape.set_param(f, v);
+            }
+            Target::Factory(k, f) => {
+                self.factories[k].set_param(f, v);
+            }
+            Target::SnapshotEvery => {
+                self.measure.snapshot_every = (v > 0.0).then_some(v as u64);
+                if v > 0.0 {
+                    self.measure.snapshot_interval = None;
+                }
+            }
+            Target::SnapshotInterval => {
+                self.measure.snapshot_interval = (v > 0.0).then_some(v);
+                if v > 0.0 {
+                    self.measure.snapshot_every = None;
+                }
             }
         }
     }

@@ -2,7 +2,7 @@
 //! outward-oriented triangle mesh in the tool's body frame (rotation axis = local y, like the
 //! analytic cylinder): concave covering disc (seed 000), press grooving roller with ring
 //! protrusions (seed 001), rotary tiller L-blade (seed 001), paddle wheel (seed 004), inclined
-//! compacting wheel (seed 002). Defaults are the dimensions the papers state; where a paper
+//! compacting wheel (seed 002), and the ASABE S313 penetrometer cone. Defaults are the dimensions the papers state; where a paper
 //! gives none, the default is a stated assumption (see each file).
 //!
 //! Two builders make every shape: [`revolve`] turns a closed profile polygon in the (ρ, y)
@@ -14,12 +14,14 @@
 pub mod compacting_wheel;
 pub mod covering_disc;
 pub mod paddle_wheel;
+pub mod penetrometer_cone;
 pub mod press_roller;
 pub mod tiller_blade;
 
 pub use compacting_wheel::CompactingWheel;
 pub use covering_disc::CoveringDisc;
 pub use paddle_wheel::PaddleWheel;
+pub use penetrometer_cone::PenetrometerCone;
 pub use press_roller::PressRoller;
 pub use tiller_blade::TillerBlade;
 

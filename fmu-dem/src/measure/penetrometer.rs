@@ -1,14 +1,22 @@
-//! Virtual penetrometer (seeds 001, 002): a rigid flat-ended cylindrical probe of base diameter
-//! d, axis vertical, pushed down at constant speed v from just above the local soil surface on
-//! a copy of the world (the run itself is not disturbed); all sampling points are probed at the
-//! same time, so keep them more than a few diameters apart. The resistance is the vertical
-//! contact force on the probe averaged over each depth increment, divided by the base area:
-//! q = F_z / (π d²/4) [Pa] (tip plus shaft friction, as a cone penetrometer reads), against
-//! the tip depth below the local surface at the start. The flat tip stands in for the 30° cone
-//! of ASABE S313 / the TJS-100 (a cone mesh can replace it once tool cones exist); the push
-//! speed should stay slow against the particles' rebound (the ASABE rate is 0.03 m/s; faster
-//! pushes add inertia to q). The coefficient of variation of compaction (CVSC, seed 002) is the
-//! CV (sample standard deviation) of q at `cvsc_depth` over the sampling points.
+//! Virtual penetrometer (seeds 001, 002): a rigid probe, axis vertical, pushed down at constant
+//! speed v from just above the local soil surface on a copy of the world (the run itself is not
+//! disturbed); all sampling points are probed at the same time, so keep them more than a few
+//! diameters apart. Two tips (`tip`):
+//! - `"cone"`: the cone penetrometer of ASABE S313.3 as a triangle mesh
+//!   (`geometry::PenetrometerCone`): included angle `cone_angle_deg` (30°), base diameter D
+//!   (default 20.27 mm, base area 323 mm²; the small cone is 12.83 mm, 130 mm²) on a shaft of
+//!   diameter `shaft_diameter` (default 0.783 D, ASABE's 15.88 mm for the large cone). The depth
+//!   is that of the cone base below the surface (ASAE EP542: readings at the base), so the tip
+//!   runs h = (D/2)/tan(15°) = 1.87 D deeper.
+//! - `"flat"` (default, the earlier probe): a flat-ended cylinder of diameter D; depth = tip
+//!   depth.
+//! The resistance is the vertical contact force on the probe averaged over each depth increment,
+//! divided by the base area: q = F_z / (π D²/4) [Pa] (tip plus shaft friction, as a cone
+//! penetrometer reads), against depth below the local surface at the start. Seeds 001 and 002
+//! name a cone penetrometer (TJS-100) without its cone, hence the ASABE cone. The push speed should
+//! stay slow against the particles' rebound (the ASABE rate is 0.03 m/s; faster pushes add inertia
+//! to q). The coefficient of variation of compaction (CVSC, seed 002) is the CV (sample standard
+//! deviation) of q at `cvsc_depth` over the sampling points.
 //! The world's own tools are held still in the copy while the probe is pushed.
 //! A rigid probe driven at constant speed cannot squeeze grains against the rigid floor (the
 //! force would grow without bound and the particles blow up), so each point must leave at least
@@ -19,6 +27,7 @@ use serde::{Deserialize, Serialize};
 
 use super::zones::mean_cv;
 use crate::error::DemError;
+use crate::geometry::PenetrometerCone;
 use crate::measure::tracked::local_surface_at;
 use crate::tool::{Tool, ToolShape};
 use crate::world::World;
@@ -32,9 +41,19 @@ pub(crate) const FLOOR_CLEARANCE: f64 = 2.0;
 pub struct PenetrometerSpec {
     /// Sampling points (x, y) [m].
     pub points: Vec<[f64; 2]>,
-    /// Probe base diameter [m].
+    /// Probe tip: `"flat"` (default) or `"cone"` (ASABE S313).
+    #[serde(default)]
+    pub tip: Tip,
+    /// Probe (cone) base diameter D [m] (default 20.27 mm, the ASABE cone of 323 mm²).
     #[serde(default = "d_diameter")]
     pub base_diameter: f64,
+    /// Included angle of the cone [deg] (ASABE S313: 30°).
+    #[serde(default = "d_angle")]
+    pub cone_angle_deg: f64,
+    /// Shaft diameter above the cone [m], at most D (default 0.783 D, ASABE's 15.88 mm for
+    /// the 20.27 mm cone).
+    #[serde(default)]
+    pub shaft_diameter: Option<f64>,
     /// Deepest tip depth [m].
     #[serde(default = "d_depth")]
     pub max_depth: f64,
@@ -52,8 +71,25 @@ pub struct PenetrometerSpec {
     pub time: Option<f64>,
 }
 
+/// The probe's tip.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Tip {
+    /// Flat-ended cylinder of the base diameter.
+    #[default]
+    Flat,
+    /// ASABE S313 cone on a shaft (a triangle mesh).
+    Cone,
+}
+
+/// Default shaft diameter / base diameter: ASABE S313's 15.88 mm shaft of the 20.27 mm cone.
+pub(crate) const SHAFT_RATIO: f64 = 15.88 / 20.27;
+
 fn d_diameter() -> f64 {
-    0.02
+    crate::geometry::penetrometer_cone::ASABE_LARGE_BASE_DIAMETER
+}
+fn d_angle() -> f64 {
+    crate::geometry::penetrometer_cone::ASABE_INCLUDED_ANGLE_DEG
 }
 fn d_depth() -> f64 {
     0.06
@@ -86,6 +122,14 @@ impl PenetrometerSpec {
                 return Err(DemError::param(f(k), v, "must be finite and > 0"));
             }
         }
+        if !(self.cone_angle_deg.is_finite() && self.cone_angle_deg >= 1.0 && self.cone_angle_deg <= 170.0) {
+            return Err(DemError::param(f("cone_angle_deg"), self.cone_angle_deg, "must be within [1, 170] deg"));
+        }
+        if let Some(d) = self.shaft_diameter {
+            if !(d.is_finite() && d > 0.0 && d <= self.base_diameter) {
+                return Err(DemError::param(f("shaft_diameter"), d, "must be > 0 and at most base_diameter"));
+            }
+        }
         if self.depth_step > self.max_depth || self.cvsc_depth > self.max_depth {
             return Err(DemError::config(f("max_depth"), "must be at least depth_step and cvsc_depth"));
         }
@@ -95,6 +139,28 @@ impl PenetrometerSpec {
             }
         }
         Ok(())
+    }
+
+    /// The cone of a `tip = "cone"` probe (shaft length `shaft_length` [m]).
+    #[must_use]
+    pub fn cone(&self, shaft_length: f64) -> PenetrometerCone {
+        PenetrometerCone {
+            base_diameter: self.base_diameter,
+            included_angle_deg: self.cone_angle_deg,
+            shaft_diameter: self.shaft_diameter.unwrap_or(SHAFT_RATIO * self.base_diameter),
+            shaft_length,
+            ..PenetrometerCone::default()
+        }
+    }
+
+    /// How far the tip runs below the reading depth [m]: the cone height for the cone, 0 for
+    /// the flat tip.
+    #[must_use]
+    pub fn tip_below_depth(&self) -> f64 {
+        match self.tip {
+            Tip::Flat => 0.0,
+            Tip::Cone => self.cone(1.0).cone_height(),
+        }
     }
 }
 
@@ -157,9 +223,9 @@ pub fn measure(world: &World, spec: &PenetrometerSpec) -> Result<Penetration, De
         .find("tool")
         .ok_or_else(|| DemError::config("measure.penetrometer", "the world has no `tool` material for the probe"))?;
     let radius = 0.5 * spec.base_diameter;
-    let half = 0.5 * spec.max_depth + spec.base_diameter;
+    let below = spec.tip_below_depth();
     let gap = 0.1 * radius;
-    // Rotation by +90° about x turns the cylinder axis (local y) to z.
+    // Rotation by +90° about x turns the probe axis (local y) to z.
     let s = std::f64::consts::FRAC_1_SQRT_2;
     let quat = [s, s, 0.0, 0.0];
     let column = 2.0 * radius;
@@ -172,24 +238,35 @@ pub fn measure(world: &World, spec: &PenetrometerSpec) -> Result<Penetration, De
             DemError::config("measure.penetrometer.points", format!("no particles under point {k} {pt:?}"))
         })?;
         if let Some(c) = w.container {
-            let room = surface - spec.max_depth - c.min[2];
+            let room = surface - spec.max_depth - below - c.min[2];
             if room < FLOOR_CLEARANCE * dmax {
                 return Err(DemError::config(
                     "measure.penetrometer.max_depth",
                     format!(
                         "point {k} {pt:?}: the tip would stop {:.1} mm above the floor (surface {:.1} mm over it, \
-                         max_depth {:.1} mm), less than {FLOOR_CLEARANCE} particle diameters ({:.1} mm): \
-                         the probe would jam grains against the floor; deepen the bed or reduce max_depth",
+                         max_depth {:.1} mm, tip {:.1} mm below that), less than {FLOOR_CLEARANCE} particle \
+                         diameters ({:.1} mm): the probe would jam grains against the floor; deepen the bed or \
+                         reduce max_depth",
                         1e3 * room,
                         1e3 * (surface - c.min[2]),
                         1e3 * spec.max_depth,
+                        1e3 * below,
                         1e3 * FLOOR_CLEARANCE * dmax
                     ),
                 ));
             }
         }
-        let pos = [pt[0], pt[1], surface + gap + half];
-        let shape = ToolShape::Cylinder { radius, half_length: half };
+        let (shape, pos) = match spec.tip {
+            Tip::Flat => {
+                let half = 0.5 * spec.max_depth + spec.base_diameter;
+                (ToolShape::Cylinder { radius, half_length: half }, [pt[0], pt[1], surface + gap + half])
+            }
+            // Reference point at the tip; the shaft stands out of the bed at the deepest reading.
+            Tip::Cone => (
+                ToolShape::PenetrometerCone(spec.cone(spec.max_depth + 2.0 * spec.base_diameter)),
+                [pt[0], pt[1], surface + gap],
+            ),
+        };
         w.tools.push(Tool::new(&format!("penetrometer_{k}"), shape, mat, pos, quat)?);
         first.push(w.tools.len() - 1);
         surfaces.push(surface);
@@ -206,8 +283,8 @@ pub fn measure(world: &World, spec: &PenetrometerSpec) -> Result<Penetration, De
         .zip(&surfaces)
         .map(|(&point, &surface)| PenetrationCurve { point, surface, depth: Vec::new(), resistance: Vec::new() })
         .collect();
-    // Approach the surface, then read every depth step.
-    w.advance(gap / spec.speed)?;
+    // Approach the surface (the cone: until its base reaches it), then read every depth step.
+    w.advance((gap + below) / spec.speed)?;
     let n = (spec.max_depth / spec.depth_step).round().max(1.0) as usize;
     for k in 1..=n {
         w.advance(spec.depth_step / spec.speed)?;

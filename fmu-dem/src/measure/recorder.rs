@@ -1,7 +1,7 @@
 //! Measurement configuration (`[measure]` in the scenario) and the recorder that samples a
 //! running world after each step: zones (mass, count; mean and CV over zones), tracked
 //! particles, the penetrometer (once, at its time), the soil surface on a line and a grid, the peak
-//! particle speed, intact and broken bond counts, and per-tool force and torque series with peak
+//! particle speed, intact and broken bond counts, VTK snapshot series (`snapshots.rs`), and per-tool force and torque series with peak
 //! and mean of |F| and |T| (step-averaged; seed 004's paddle forces). Scalars become FMU outputs (names from [`output_names`]); every
 //! series and curve goes to CSV files in `results_dir` at the end of a run.
 
@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::penetrometer::{self, Penetration, PenetrometerSpec};
+use super::snapshots::Snapshots;
 use super::tracked::{self, Tracked};
 use super::zones::{mean_cv, zone_mass_count};
 use crate::domain::Aabb;
@@ -92,6 +93,15 @@ pub struct MeasureSpec {
     /// Surface height grid.
     #[serde(default)]
     pub surface_grid: Option<SurfaceGridSpec>,
+    /// VTK snapshot every N communication steps (0 or none: off; see `measure/snapshots.rs`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub snapshot_every: Option<u64>,
+    /// VTK snapshot every T seconds of simulation time [s] (0 or none: off).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub snapshot_interval: Option<f64>,
+    /// Snapshot folder (default `vtk`), relative to `results_dir` (or the working directory).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub snapshot_dir: Option<PathBuf>,
 }
 
 fn name_ok(n: &str) -> bool {
@@ -153,6 +163,20 @@ impl MeasureSpec {
                     "needs a finite region [xmin, ymin, xmax, ymax] with max > min and nx, ny >= 1",
                 ));
             }
+        }
+        if let Some(t) = self.snapshot_interval {
+            if !(t.is_finite() && t >= 0.0) {
+                return Err(DemError::param("measure.snapshot_interval", t, "must be finite and >= 0 s"));
+            }
+        }
+        if self.snapshot_every.unwrap_or(0) > 0 && self.snapshot_interval.unwrap_or(0.0) > 0.0 {
+            return Err(DemError::config(
+                "measure.snapshot_every",
+                "give either measure.snapshot_every (steps) or measure.snapshot_interval (s), not both",
+            ));
+        }
+        if self.snapshot_dir.as_ref().is_some_and(|d| d.as_os_str().is_empty()) {
+            return Err(DemError::config("measure.snapshot_dir", "must not be empty"));
         }
         Ok(())
     }
@@ -232,6 +256,7 @@ pub struct Recorder {
     series: Vec<Vec<[f64; 7]>>,
     penetration: Option<Penetration>,
     written: bool,
+    snapshots: Option<Snapshots>,
 }
 
 impl Recorder {
@@ -255,11 +280,25 @@ impl Recorder {
             series: vec![Vec::new(); world.tools().len()],
             penetration: None,
             written: false,
+            snapshots: None,
         };
         if let Some(ps) = spec.penetrometer.as_ref().filter(|p| p.time.is_none()) {
             r.penetration = Some(penetrometer::measure(world, ps)?);
         }
         Ok(r)
+    }
+
+    /// Start the VTK snapshot series if the spec asks for one (folders relative to `base`):
+    /// writes snapshot 0 of `world` now.
+    pub fn start_snapshots(&mut self, world: &World, base: &Path) -> Result<(), DemError> {
+        self.snapshots = Snapshots::start(&self.spec, world, base)?;
+        Ok(())
+    }
+
+    /// The snapshot series, if running.
+    #[must_use]
+    pub fn snapshots(&self) -> Option<&Snapshots> {
+        self.snapshots.as_ref()
     }
 
     /// The tracked particles.
@@ -287,6 +326,9 @@ impl Recorder {
             if self.penetration.is_none() && ps.time.is_some_and(|t| world.time() >= t - 1e-12) {
                 self.penetration = Some(penetrometer::measure(world, ps)?);
             }
+        }
+        if let Some(s) = &mut self.snapshots {
+            s.after_step(world)?;
         }
         Ok(())
     }

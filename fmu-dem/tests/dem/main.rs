@@ -18,6 +18,7 @@ mod fmu_unit;
 mod friction;
 mod measurements;
 mod mesh_tools;
+mod penetrometer_cone;
 mod restitution;
 mod scenario_errors;
 mod scenario_laws;

@@ -5,7 +5,7 @@
 
 use fmu_core::Unit;
 use fmu_dem::fmu::DemUnit;
-use fmu_dem::measure::penetrometer::{self, PenetrometerSpec};
+use fmu_dem::measure::penetrometer::{self, PenetrometerSpec, Tip};
 use fmu_dem::measure::zones::{mean_cv, zone_mass_count};
 use fmu_dem::measure::{MeasureSpec, Recorder};
 use fmu_dem::{Aabb, InteractionPair, Material, ParticleSpec, Scenario, TimeStep, World, WorldBuilder};
@@ -99,7 +99,10 @@ fn settled_bed(density: f64) -> World {
 fn penetrometer_resistance_rises_with_depth_and_bed_weight() {
     let spec = PenetrometerSpec {
         points: vec![[0.05, 0.05]],
+        tip: Tip::Flat,
         base_diameter: 0.03,
+        cone_angle_deg: 30.0,
+        shaft_diameter: None,
         max_depth: 0.03,
         depth_step: 0.005,
         speed: 0.05,
@@ -254,7 +257,10 @@ fn penetrometer_holds_the_machine_tools_still_in_its_copy() {
     // the readings equal those of the same world with the plate at rest, bit for bit.
     let spec = PenetrometerSpec {
         points: vec![[0.02, 0.02]],
+        tip: Tip::Flat,
         base_diameter: 0.01,
+        cone_angle_deg: 30.0,
+        shaft_diameter: None,
         max_depth: 0.02,
         depth_step: 0.005,
         speed: 0.05,
