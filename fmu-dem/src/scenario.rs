@@ -163,8 +163,13 @@
 //! settled bed, as a mass per area; it needs `[bonds]`, the Bonding V2 parameters of the bonds
 //! between straw elements (`bond.rs`), which also bonds listed particle-id `pairs` at
 //! `formation_time`. `[measure]` configures the recorder (`measure/recorder.rs`): box zones,
-//! tracked particles, a penetrometer and a surface line; scalars are FMU outputs and
-//! `results_dir` receives CSV files at the end of the run. The FMU lays the straw after the bed
+//! tracked particles, a penetrometer (`tip = "flat"` or `"cone"`, the ASABE S313 30° cone;
+//! `cone_angle_deg`, `shaft_diameter`) and a surface line; scalars are FMU outputs and
+//! `results_dir` receives CSV files at the end of the run. `snapshot_every = N` (communication
+//! steps) or `snapshot_interval = T` (s), with `snapshot_dir` (default `vtk` inside
+//! `results_dir`), write VTK snapshots and a ParaView `snapshots.pvd` during the run
+//! (`measure/snapshots.rs`); both are FMU parameters (`measure.snapshot_every`,
+//! `measure.snapshot_interval`, 0 = off). The FMU lays the straw after the bed
 //! settles (`World::lay_scenario_straw`).
 //!
 //! ```
@@ -231,6 +236,7 @@
 //! base_diameter = 0.02          # m
 //! max_depth = 0.03              # m
 //! cvsc_depth = 0.02             # m (seed 002: 0.05)
+//! tip = "flat"                  # or "cone" (ASABE S313: cone_angle_deg = 30, shaft_diameter = 0.783 D)
 //! speed = 0.1                   # m/s
 //! [measure.surface_line]
 //! start = [0.01, 0.06]
@@ -469,7 +475,10 @@ pub struct Scenario {
     /// Measurements (`[measure]`, see `measure/recorder.rs`).
     #[serde(default, skip_serializing_if = "crate::measure::MeasureSpec::is_empty")]
     pub measure: crate::measure::MeasureSpec,
-    /// Clump shapes (`[[shapes]]`), of the soil material.
+    /// Particle materials besides the soil (`[[materials]]`, e.g. seeds), with their pairs.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub materials: Vec<crate::scenario_particles::ParticleMaterialSpec>,
+    /// Clump shapes (`[[shapes]]`), of the soil or a `[[materials]]` entry.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub shapes: Vec<crate::scenario_particles::ShapeSpec>,
     /// Particle factories (`[[factories]]`), inserting soil spheres or clumps during the run.
@@ -561,6 +570,7 @@ const RESERVED: &[&str] = &[
     "straw",
     "bonds",
     "measure",
+    "materials",
     "shapes",
     "factories",
     "furrows",
@@ -960,9 +970,10 @@ impl Scenario {
             let base = self.base_dir.as_deref().unwrap_or(std::path::Path::new(""));
             b.add_tool(Tool::new_in(base, &t.name, t.shape.clone(), mat, t.position, t.quaternion)?);
         }
-        if let Some(st) = &self.straw {
-            crate::straw::add_materials(&mut b, st, soil, wall, &body_mats)?;
-        }
+        let straw = match &self.straw {
+            Some(st) => Some(crate::straw::add_materials(&mut b, st, soil, wall, &body_mats)?),
+            None => None,
+        };
         let domain = self.domain();
         if self.bed.file.is_none() {
             let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;
@@ -970,7 +981,8 @@ impl Scenario {
                 b.add_particle(p);
             }
         }
-        crate::scenario_particles::add_to_builder(self, &mut b, soil)?;
+        let bodies = crate::scenario_particles::BodyMaterials { wall, tools: body_mats, straw };
+        crate::scenario_particles::add_to_builder(self, &mut b, soil, &bodies)?;
         let sim = &self.simulation;
         b.time_step(match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(dt), _) => TimeStep::Absolute(dt),

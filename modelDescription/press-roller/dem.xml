@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{8368aa1c-4b0b-868d-83b8-872d1ce04c66}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{743980e5-5012-f0e1-1add-0a06a56ab6fd}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -138,122 +138,126 @@
     <ScalarVariable name="container.removal_margin" valueReference="32" description="Particles farther outside the container are removed [m]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.2" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.pos.x" valueReference="33" description="Tool roller: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="measure.snapshot_every" valueReference="33" description="VTK snapshot every N communication steps (0 = off) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="9007199254740992"/>
+    </ScalarVariable>
+    <ScalarVariable name="measure.snapshot_interval" valueReference="34" description="VTK snapshot every T seconds of simulation time (0 = off) [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="roller.pos.x" valueReference="35" description="Tool roller: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.pos.y" valueReference="34" description="Tool roller: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="roller.pos.y" valueReference="36" description="Tool roller: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.08"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.pos.z" valueReference="35" description="Tool roller: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="roller.pos.z" valueReference="37" description="Tool roller: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.quat.w" valueReference="36" description="Tool roller: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="roller.quat.w" valueReference="38" description="Tool roller: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.quat.x" valueReference="37" description="Tool roller: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="roller.quat.x" valueReference="39" description="Tool roller: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.quat.y" valueReference="38" description="Tool roller: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="roller.quat.y" valueReference="40" description="Tool roller: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.quat.z" valueReference="39" description="Tool roller: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="roller.quat.z" valueReference="41" description="Tool roller: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.vel.x" valueReference="40" description="Tool roller: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="roller.vel.x" valueReference="42" description="Tool roller: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.vel.y" valueReference="41" description="Tool roller: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="roller.vel.y" valueReference="43" description="Tool roller: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.vel.z" valueReference="42" description="Tool roller: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="roller.vel.z" valueReference="44" description="Tool roller: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.omega.x" valueReference="43" description="Tool roller: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="roller.omega.x" valueReference="45" description="Tool roller: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.omega.y" valueReference="44" description="Tool roller: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="roller.omega.y" valueReference="46" description="Tool roller: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.omega.z" valueReference="45" description="Tool roller: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="roller.omega.z" valueReference="47" description="Tool roller: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.force.x" valueReference="46" description="Tool roller: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.force.x" valueReference="48" description="Tool roller: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.force.y" valueReference="47" description="Tool roller: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.force.y" valueReference="49" description="Tool roller: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.force.z" valueReference="48" description="Tool roller: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.force.z" valueReference="50" description="Tool roller: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.torque.x" valueReference="49" description="Tool roller: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.torque.x" valueReference="51" description="Tool roller: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.torque.y" valueReference="50" description="Tool roller: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.torque.y" valueReference="52" description="Tool roller: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.torque.z" valueReference="51" description="Tool roller: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.torque.z" valueReference="53" description="Tool roller: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.force_inst.x" valueReference="52" description="Tool roller: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.force_inst.x" valueReference="54" description="Tool roller: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.force_inst.y" valueReference="53" description="Tool roller: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.force_inst.y" valueReference="55" description="Tool roller: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.force_inst.z" valueReference="54" description="Tool roller: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.force_inst.z" valueReference="56" description="Tool roller: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.torque_inst.x" valueReference="55" description="Tool roller: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.torque_inst.x" valueReference="57" description="Tool roller: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.torque_inst.y" valueReference="56" description="Tool roller: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.torque_inst.y" valueReference="58" description="Tool roller: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.torque_inst.z" valueReference="57" description="Tool roller: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.torque_inst.z" valueReference="59" description="Tool roller: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.kinetic_energy" valueReference="58" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.kinetic_energy" valueReference="60" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.particle_count" valueReference="59" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.particle_count" valueReference="61" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed" valueReference="60" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed" valueReference="62" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.removed_count" valueReference="61" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.removed_count" valueReference="63" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bed.surface_z" valueReference="62" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bed.surface_z" valueReference="64" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed_peak" valueReference="63" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed_peak" valueReference="65" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.intact" valueReference="64" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.intact" valueReference="66" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.broken" valueReference="65" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.broken" valueReference="67" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="roller.force_peak" valueReference="66" description="Tool roller: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.force_peak" valueReference="68" description="Tool roller: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.force_mean" valueReference="67" description="Tool roller: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.force_mean" valueReference="69" description="Tool roller: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.torque_peak" valueReference="68" description="Tool roller: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.torque_peak" valueReference="70" description="Tool roller: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="roller.torque_mean" valueReference="69" description="Tool roller: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="roller.torque_mean" valueReference="71" description="Tool roller: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
@@ -276,10 +280,10 @@
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
@@ -302,6 +306,8 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

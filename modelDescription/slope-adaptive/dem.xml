@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{34624cef-3078-1355-0b92-32103fea6f4d}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{ddab52c5-c2c8-f87d-cc4f-38299a089897}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -180,296 +180,300 @@
     <ScalarVariable name="wheel_r.shape.segments" valueReference="45" description="Tool `wheel_r` generated shape: segments [1]" causality="parameter" variability="fixed" initial="exact">
       <Real start="48" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.x" valueReference="46" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="measure.snapshot_every" valueReference="46" description="VTK snapshot every N communication steps (0 = off) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="9007199254740992"/>
+    </ScalarVariable>
+    <ScalarVariable name="measure.snapshot_interval" valueReference="47" description="VTK snapshot every T seconds of simulation time (0 = off) [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.pos.x" valueReference="48" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.y" valueReference="47" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.pos.y" valueReference="49" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.z" valueReference="48" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.pos.z" valueReference="50" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.w" valueReference="49" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.quat.w" valueReference="51" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.x" valueReference="50" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.quat.x" valueReference="52" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.y" valueReference="51" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.quat.y" valueReference="53" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.z" valueReference="52" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.quat.z" valueReference="54" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.x" valueReference="53" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.vel.x" valueReference="55" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.y" valueReference="54" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.vel.y" valueReference="56" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.z" valueReference="55" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.vel.z" valueReference="57" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.x" valueReference="56" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.omega.x" valueReference="58" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.y" valueReference="57" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.omega.y" valueReference="59" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.z" valueReference="58" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.omega.z" valueReference="60" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.x" valueReference="59" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.pos.x" valueReference="61" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.y" valueReference="60" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.pos.y" valueReference="62" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.06"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.z" valueReference="61" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.pos.z" valueReference="63" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.w" valueReference="62" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.quat.w" valueReference="64" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.x" valueReference="63" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.quat.x" valueReference="65" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.y" valueReference="64" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.quat.y" valueReference="66" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.z" valueReference="65" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.quat.z" valueReference="67" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.x" valueReference="66" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.vel.x" valueReference="68" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.y" valueReference="67" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.vel.y" valueReference="69" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.z" valueReference="68" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.vel.z" valueReference="70" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.x" valueReference="69" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.omega.x" valueReference="71" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.y" valueReference="70" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.omega.y" valueReference="72" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.z" valueReference="71" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.omega.z" valueReference="73" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.pos.x" valueReference="72" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="opener.pos.x" valueReference="74" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.55"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.pos.y" valueReference="73" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="opener.pos.y" valueReference="75" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.pos.z" valueReference="74" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="opener.pos.z" valueReference="76" description="Tool opener: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.quat.w" valueReference="75" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="opener.quat.w" valueReference="77" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.quat.x" valueReference="76" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="opener.quat.x" valueReference="78" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.quat.y" valueReference="77" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="opener.quat.y" valueReference="79" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.quat.z" valueReference="78" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="opener.quat.z" valueReference="80" description="Tool opener: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.vel.x" valueReference="79" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="opener.vel.x" valueReference="81" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.vel.y" valueReference="80" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="opener.vel.y" valueReference="82" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.vel.z" valueReference="81" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="opener.vel.z" valueReference="83" description="Tool opener: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.omega.x" valueReference="82" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="opener.omega.x" valueReference="84" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.omega.y" valueReference="83" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="opener.omega.y" valueReference="85" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.omega.z" valueReference="84" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="opener.omega.z" valueReference="86" description="Tool opener: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.x" valueReference="85" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force.x" valueReference="87" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.y" valueReference="86" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force.y" valueReference="88" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.z" valueReference="87" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force.z" valueReference="89" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.x" valueReference="88" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque.x" valueReference="90" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.y" valueReference="89" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque.y" valueReference="91" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.z" valueReference="90" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque.z" valueReference="92" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_inst.x" valueReference="91" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_inst.x" valueReference="93" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_inst.y" valueReference="92" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_inst.y" valueReference="94" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_inst.z" valueReference="93" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_inst.z" valueReference="95" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_inst.x" valueReference="94" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_inst.x" valueReference="96" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_inst.y" valueReference="95" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_inst.y" valueReference="97" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_inst.z" valueReference="96" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_inst.z" valueReference="98" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.x" valueReference="97" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force.x" valueReference="99" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.y" valueReference="98" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force.y" valueReference="100" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.z" valueReference="99" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force.z" valueReference="101" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.x" valueReference="100" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque.x" valueReference="102" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.y" valueReference="101" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque.y" valueReference="103" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.z" valueReference="102" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque.z" valueReference="104" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_inst.x" valueReference="103" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_inst.x" valueReference="105" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_inst.y" valueReference="104" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_inst.y" valueReference="106" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_inst.z" valueReference="105" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_inst.z" valueReference="107" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_inst.x" valueReference="106" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_inst.x" valueReference="108" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_inst.y" valueReference="107" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_inst.y" valueReference="109" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_inst.z" valueReference="108" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_inst.z" valueReference="110" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force.x" valueReference="109" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force.x" valueReference="111" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force.y" valueReference="110" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force.y" valueReference="112" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force.z" valueReference="111" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force.z" valueReference="113" description="Tool opener: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque.x" valueReference="112" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque.x" valueReference="114" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque.y" valueReference="113" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque.y" valueReference="115" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque.z" valueReference="114" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque.z" valueReference="116" description="Tool opener: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_inst.x" valueReference="115" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_inst.x" valueReference="117" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_inst.y" valueReference="116" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_inst.y" valueReference="118" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_inst.z" valueReference="117" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_inst.z" valueReference="119" description="Tool opener: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque_inst.x" valueReference="118" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque_inst.x" valueReference="120" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque_inst.y" valueReference="119" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque_inst.y" valueReference="121" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque_inst.z" valueReference="120" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque_inst.z" valueReference="122" description="Tool opener: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.kinetic_energy" valueReference="121" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.kinetic_energy" valueReference="123" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.particle_count" valueReference="122" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.particle_count" valueReference="124" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed" valueReference="123" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed" valueReference="125" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.removed_count" valueReference="124" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.removed_count" valueReference="126" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bed.surface_z" valueReference="125" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bed.surface_z" valueReference="127" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed_peak" valueReference="126" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed_peak" valueReference="128" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.intact" valueReference="127" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.intact" valueReference="129" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.broken" valueReference="128" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.broken" valueReference="130" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_peak" valueReference="129" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_peak" valueReference="131" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_mean" valueReference="130" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_mean" valueReference="132" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_peak" valueReference="131" description="Tool wheel_l: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_peak" valueReference="133" description="Tool wheel_l: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_mean" valueReference="132" description="Tool wheel_l: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_mean" valueReference="134" description="Tool wheel_l: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_peak" valueReference="133" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_peak" valueReference="135" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_mean" valueReference="134" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_mean" valueReference="136" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_peak" valueReference="135" description="Tool wheel_r: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_peak" valueReference="137" description="Tool wheel_r: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_mean" valueReference="136" description="Tool wheel_r: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_mean" valueReference="138" description="Tool wheel_r: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_peak" valueReference="137" description="Tool opener: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_peak" valueReference="139" description="Tool opener: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_mean" valueReference="138" description="Tool opener: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_mean" valueReference="140" description="Tool opener: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque_peak" valueReference="139" description="Tool opener: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque_peak" valueReference="141" description="Tool opener: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque_mean" valueReference="140" description="Tool opener: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque_mean" valueReference="142" description="Tool opener: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
@@ -524,10 +528,10 @@
       <Unknown index="138" dependencies=""/>
       <Unknown index="139" dependencies=""/>
       <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
@@ -582,6 +586,8 @@
       <Unknown index="138"/>
       <Unknown index="139"/>
       <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

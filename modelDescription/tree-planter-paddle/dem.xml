@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{59938159-63f5-9842-a250-e1f8faba24f5}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{2c3126c2-a128-a6ee-d94c-67ed50a3140e}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -135,122 +135,126 @@
     <ScalarVariable name="wheel.shape.segments" valueReference="31" description="Tool `wheel` generated shape: segments [1]" causality="parameter" variability="fixed" initial="exact">
       <Real start="64" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.pos.x" valueReference="32" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="measure.snapshot_every" valueReference="32" description="VTK snapshot every N communication steps (0 = off) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="9007199254740992"/>
+    </ScalarVariable>
+    <ScalarVariable name="measure.snapshot_interval" valueReference="33" description="VTK snapshot every T seconds of simulation time (0 = off) [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.pos.x" valueReference="34" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="-0.19"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.pos.y" valueReference="33" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.pos.y" valueReference="35" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.pos.z" valueReference="34" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.pos.z" valueReference="36" description="Tool wheel: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.9"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.quat.w" valueReference="35" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.quat.w" valueReference="37" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0.984807753012208"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.quat.x" valueReference="36" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.quat.x" valueReference="38" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.quat.y" valueReference="37" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.quat.y" valueReference="39" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.quat.z" valueReference="38" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.quat.z" valueReference="40" description="Tool wheel: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0.17364817766693033"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.vel.x" valueReference="39" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.vel.x" valueReference="41" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.vel.y" valueReference="40" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.vel.y" valueReference="42" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.vel.z" valueReference="41" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.vel.z" valueReference="43" description="Tool wheel: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.omega.x" valueReference="42" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.omega.x" valueReference="44" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.omega.y" valueReference="43" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.omega.y" valueReference="45" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.omega.z" valueReference="44" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel.omega.z" valueReference="46" description="Tool wheel: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.force.x" valueReference="45" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.force.x" valueReference="47" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.force.y" valueReference="46" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.force.y" valueReference="48" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.force.z" valueReference="47" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.force.z" valueReference="49" description="Tool wheel: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.torque.x" valueReference="48" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.torque.x" valueReference="50" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.torque.y" valueReference="49" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.torque.y" valueReference="51" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.torque.z" valueReference="50" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.torque.z" valueReference="52" description="Tool wheel: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.force_inst.x" valueReference="51" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.force_inst.x" valueReference="53" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.force_inst.y" valueReference="52" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.force_inst.y" valueReference="54" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.force_inst.z" valueReference="53" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.force_inst.z" valueReference="55" description="Tool wheel: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.torque_inst.x" valueReference="54" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.torque_inst.x" valueReference="56" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.torque_inst.y" valueReference="55" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.torque_inst.y" valueReference="57" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.torque_inst.z" valueReference="56" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.torque_inst.z" valueReference="58" description="Tool wheel: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.kinetic_energy" valueReference="57" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.kinetic_energy" valueReference="59" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.particle_count" valueReference="58" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.particle_count" valueReference="60" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed" valueReference="59" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed" valueReference="61" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.removed_count" valueReference="60" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.removed_count" valueReference="62" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bed.surface_z" valueReference="61" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bed.surface_z" valueReference="63" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed_peak" valueReference="62" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed_peak" valueReference="64" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.intact" valueReference="63" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.intact" valueReference="65" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.broken" valueReference="64" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.broken" valueReference="66" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.force_peak" valueReference="65" description="Tool wheel: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.force_peak" valueReference="67" description="Tool wheel: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.force_mean" valueReference="66" description="Tool wheel: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.force_mean" valueReference="68" description="Tool wheel: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.torque_peak" valueReference="67" description="Tool wheel: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.torque_peak" valueReference="69" description="Tool wheel: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.torque_mean" valueReference="68" description="Tool wheel: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.torque_mean" valueReference="70" description="Tool wheel: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
@@ -273,10 +277,10 @@
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
@@ -299,6 +303,8 @@
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

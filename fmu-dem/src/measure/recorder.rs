@@ -94,13 +94,13 @@ pub struct MeasureSpec {
     #[serde(default)]
     pub surface_grid: Option<SurfaceGridSpec>,
     /// VTK snapshot every N communication steps (0 or none: off; see `measure/snapshots.rs`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub snapshot_every: Option<u64>,
     /// VTK snapshot every T seconds of simulation time [s] (0 or none: off).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub snapshot_interval: Option<f64>,
     /// Snapshot folder (default `vtk`), relative to `results_dir` (or the working directory).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub snapshot_dir: Option<PathBuf>,
 }
 

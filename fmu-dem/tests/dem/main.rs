@@ -22,3 +22,5 @@ mod penetrometer_cone;
 mod restitution;
 mod scenario_errors;
 mod scenario_laws;
+mod shape_materials;
+mod unit_options;
