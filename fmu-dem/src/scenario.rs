@@ -5,8 +5,9 @@
 //! may sweep (`param_names` / `set_param`), whose names are the TOML key paths (tools by name:
 //! `NAME.material.youngs_modulus`), except `soil.moisture` (key `[soil_moisture] moisture`).
 //!
-//! Clump shapes, particle factories, saved beds and furrows (`[[shapes]]`, `[[factories]]`,
-//! `[bed] file`, `[[furrows]]`) are described in `scenario_particles.rs`.
+//! Particle materials besides the soil, clump shapes, particle factories (with their
+//! `NAME.factory.KEY` parameters), saved beds and furrows (`[[materials]]`, `[[shapes]]`,
+//! `[[factories]]`, `[bed] file`, `[[furrows]]`) are described in `scenario_particles.rs`.
 //!
 //! A complete scenario (units: SI; optional keys shown with their defaults where useful):
 //!

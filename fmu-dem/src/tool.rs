@@ -1,5 +1,5 @@
 //! Kinematic tool bodies (box, cylinder with axis = local y, triangle meshes from STL files or
-//! from the generators of `geometry/`). Within an advance of length h the
+//! from the generators of `geometry/`, the penetrometer cone among them). Within an advance of length h the
 //! body moves rigidly from its input pose with constant velocities: p(τ) = p0 + v τ and
 //! q(τ) = exp(ω τ / 2) ⊗ q0 (ω in the world frame; exact for constant ω). Contact loads are
 //! accumulated per sub-step as impulses and returned averaged over the advance (impulse / h,
