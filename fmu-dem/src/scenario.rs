@@ -5,8 +5,9 @@
 //! may sweep (`param_names` / `set_param`), whose names are the TOML key paths (tools by name:
 //! `NAME.material.youngs_modulus`), except `soil.moisture` (key `[soil_moisture] moisture`).
 //!
-//! Clump shapes, particle factories, saved beds and furrows (`[[shapes]]`, `[[factories]]`,
-//! `[bed] file`, `[[furrows]]`) are described in `scenario_particles.rs`.
+//! Particle materials besides the soil, clump shapes, particle factories (with their
+//! `NAME.factory.KEY` parameters), saved beds and furrows (`[[materials]]`, `[[shapes]]`,
+//! `[[factories]]`, `[bed] file`, `[[furrows]]`) are described in `scenario_particles.rs`.
 //!
 //! A complete scenario (units: SI; optional keys shown with their defaults where useful):
 //!
@@ -163,8 +164,13 @@
 //! settled bed, as a mass per area; it needs `[bonds]`, the Bonding V2 parameters of the bonds
 //! between straw elements (`bond.rs`), which also bonds listed particle-id `pairs` at
 //! `formation_time`. `[measure]` configures the recorder (`measure/recorder.rs`): box zones,
-//! tracked particles, a penetrometer and a surface line; scalars are FMU outputs and
-//! `results_dir` receives CSV files at the end of the run. The FMU lays the straw after the bed
+//! tracked particles, a penetrometer (`tip = "flat"` or `"cone"`, the ASABE S313 30° cone;
+//! `cone_angle_deg`, `shaft_diameter`) and a surface line; scalars are FMU outputs and
+//! `results_dir` receives CSV files at the end of the run. `snapshot_every = N` (communication
+//! steps) or `snapshot_interval = T` (s), with `snapshot_dir` (default `vtk` inside
+//! `results_dir`), write VTK snapshots and a ParaView `snapshots.pvd` during the run
+//! (`measure/snapshots.rs`); both are FMU parameters (`measure.snapshot_every`,
+//! `measure.snapshot_interval`, 0 = off). The FMU lays the straw after the bed
 //! settles (`World::lay_scenario_straw`).
 //!
 //! ```
@@ -231,6 +237,7 @@
 //! base_diameter = 0.02          # m
 //! max_depth = 0.03              # m
 //! cvsc_depth = 0.02             # m (seed 002: 0.05)
+//! tip = "flat"                  # or "cone" (ASABE S313: cone_angle_deg = 30, shaft_diameter = 0.783 D)
 //! speed = 0.1                   # m/s
 //! [measure.surface_line]
 //! start = [0.01, 0.06]
@@ -469,7 +476,10 @@ pub struct Scenario {
     /// Measurements (`[measure]`, see `measure/recorder.rs`).
     #[serde(default, skip_serializing_if = "crate::measure::MeasureSpec::is_empty")]
     pub measure: crate::measure::MeasureSpec,
-    /// Clump shapes (`[[shapes]]`), of the soil material.
+    /// Particle materials besides the soil (`[[materials]]`, e.g. seeds), with their pairs.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub materials: Vec<crate::scenario_particles::ParticleMaterialSpec>,
+    /// Clump shapes (`[[shapes]]`), of the soil or a `[[materials]]` entry.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub shapes: Vec<crate::scenario_particles::ShapeSpec>,
     /// Particle factories (`[[factories]]`), inserting soil spheres or clumps during the run.
@@ -561,6 +571,7 @@ const RESERVED: &[&str] = &[
     "straw",
     "bonds",
     "measure",
+    "materials",
     "shapes",
     "factories",
     "furrows",
@@ -608,6 +619,10 @@ enum Target {
     RemovalMargin,
     /// Parameter of a generated tool shape (tool index, parameter name).
     Shape(usize, &'static str),
+    /// Parameter of a particle factory (factory index, key; `factory.rs`).
+    Factory(usize, &'static str),
+    SnapshotEvery,
+    SnapshotInterval,
 }
 
 fn pair_sel(name: &str) -> Option<PairSel> {
@@ -956,9 +971,10 @@ impl Scenario {
             let base = self.base_dir.as_deref().unwrap_or(std::path::Path::new(""));
             b.add_tool(Tool::new_in(base, &t.name, t.shape.clone(), mat, t.position, t.quaternion)?);
         }
-        if let Some(st) = &self.straw {
-            crate::straw::add_materials(&mut b, st, soil, wall, &body_mats)?;
-        }
+        let straw = match &self.straw {
+            Some(st) => Some(crate::straw::add_materials(&mut b, st, soil, wall, &body_mats)?),
+            None => None,
+        };
         let domain = self.domain();
         if self.bed.file.is_none() {
             let (particles, _) = bed::generate(&self.bed, &cb, domain.max[2], soil)?;
@@ -966,7 +982,8 @@ impl Scenario {
                 b.add_particle(p);
             }
         }
-        crate::scenario_particles::add_to_builder(self, &mut b, soil)?;
+        let bodies = crate::scenario_particles::BodyMaterials { wall, tools: body_mats, straw };
+        crate::scenario_particles::add_to_builder(self, &mut b, soil, &bodies)?;
         let sim = &self.simulation;
         b.time_step(match (sim.dt, sim.dt_fraction_of_rayleigh) {
             (Some(dt), _) => TimeStep::Absolute(dt),
@@ -1226,6 +1243,35 @@ impl Scenario {
                 });
             }
         }
+        // Particle factories: `NAME.factory.KEY` (applied when the world is built).
+        for (k, f) in self.factories.iter().enumerate() {
+            for fp in f.param_list() {
+                d.push(Def {
+                    name: format!("{}.factory.{}", f.name, fp.key),
+                    unit: fp.unit,
+                    desc: format!("Factory `{}`: {}", f.name, fp.what),
+                    range: fp.range,
+                    integer: fp.integer,
+                    target: Target::Factory(k, fp.key),
+                });
+            }
+        }
+        d.push(Def {
+            name: "measure.snapshot_every".into(),
+            unit: "1",
+            desc: "VTK snapshot every N communication steps (0 = off)".into(),
+            range: (0.0, MAX_EXACT, false, false),
+            integer: true,
+            target: Target::SnapshotEvery,
+        });
+        d.push(Def {
+            name: "measure.snapshot_interval".into(),
+            unit: "s",
+            desc: "VTK snapshot every T seconds of simulation time (0 = off)".into(),
+            range: NONNEG,
+            integer: false,
+            target: Target::SnapshotInterval,
+        });
         let hidden = self.moisture_overrides();
         d.retain(|x| !hidden.contains(&x.name));
         d
@@ -1292,6 +1338,9 @@ impl Scenario {
             Target::Skin => self.simulation.skin.unwrap_or(crate::world::DEFAULT_SKIN_FRACTION * self.bed.radius),
             Target::RemovalMargin => self.container.removal_margin,
             Target::Shape(k, f) => self.tools[k].shape.param(f).unwrap_or(f64::NAN),
+            Target::Factory(k, f) => self.factories[k].param(f).unwrap_or(f64::NAN),
+            Target::SnapshotEvery => self.measure.snapshot_every.unwrap_or(0) as f64,
+            Target::SnapshotInterval => self.measure.snapshot_interval.unwrap_or(0.0),
         }
     }
 
@@ -1362,6 +1411,21 @@ impl Scenario {
             Target::RemovalMargin => self.container.removal_margin = v,
             Target::Shape(k, f) => {
                 self.tools[k].shape.set_param(f, v);
+            }
+            Target::Factory(k, f) => {
+                self.factories[k].set_param(f, v);
+            }
+            Target::SnapshotEvery => {
+                self.measure.snapshot_every = (v > 0.0).then_some(v as u64);
+                if v > 0.0 {
+                    self.measure.snapshot_interval = None;
+                }
+            }
+            Target::SnapshotInterval => {
+                self.measure.snapshot_interval = (v > 0.0).then_some(v);
+                if v > 0.0 {
+                    self.measure.snapshot_every = None;
+                }
             }
         }
     }
