@@ -14,7 +14,7 @@
 //! STL, relative to the scenario's folder, i.e. the FMU's `resources/`; [`stl`] refuses malformed
 //! files with the reason), or a generator, e.g. `shape = { type = "covering_disc", diameter =
 //! 0.36, sphere_radius = 0.5, open_angle_deg = 60.0 }`, `press_roller`, `tiller_blade`,
-//! `paddle_wheel`, `compacting_wheel`, whose numbers are scenario parameters
+//! `paddle_wheel`, `compacting_wheel`, `cavity_former`, whose numbers are scenario parameters
 //! (`NAME.shape.PARAM`). Sphere–mesh contact (`contact/sphere_mesh.rs`) finds the triangles near
 //! a sphere through a BVH ([`bvh`]), classifies the closest point as face, edge or vertex and
 //! keeps one contact per smooth surface, so the existing contact laws apply unchanged.

@@ -11,7 +11,8 @@
 //! `youngs_modulus` [Pa]; interaction columns set each pair named in `pairs` (default
 //! `["soil_soil"]`): `restitution` [1], `friction` [1], `rolling_friction` [1],
 //! `surface_energy` [J/m²] (the pair's JKR γ or EEPA Δγ) and `cohesion_energy_density` [J/m³]
-//! (the pair's linear cohesion k).
+//! (the pair's linear cohesion k), `yield_strength` [Pa] (the pair's hysteretic-spring Y, seed 003
+//! Table 1).
 
 use serde::{Deserialize, Serialize};
 
@@ -67,10 +68,13 @@ pub struct MoistureRow {
     /// Linear cohesion energy density k [J/m³].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cohesion_energy_density: Option<f64>,
+    /// Hysteretic-spring yield strength Y [Pa].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yield_strength: Option<f64>,
 }
 
 /// Column names in [`MoistureRow::values`] order.
-pub const COLUMNS: [&str; 9] = [
+pub const COLUMNS: [&str; 10] = [
     "density",
     "poisson",
     "shear_modulus",
@@ -80,6 +84,7 @@ pub const COLUMNS: [&str; 9] = [
     "rolling_friction",
     "surface_energy",
     "cohesion_energy_density",
+    "yield_strength",
 ];
 
 /// Pair sections the interaction columns may set.
@@ -88,7 +93,7 @@ pub const PAIRS: [&str; 3] = ["soil_soil", "soil_tool", "soil_wall"];
 impl MoistureRow {
     /// The optional columns in [`COLUMNS`] order.
     #[must_use]
-    pub fn values(&self) -> [Option<f64>; 9] {
+    pub fn values(&self) -> [Option<f64>; 10] {
         [
             self.density,
             self.poisson,
@@ -99,10 +104,11 @@ impl MoistureRow {
             self.rolling_friction,
             self.surface_energy,
             self.cohesion_energy_density,
+            self.yield_strength,
         ]
     }
 
-    fn from_values(moisture: f64, v: [Option<f64>; 9]) -> Self {
+    fn from_values(moisture: f64, v: [Option<f64>; 10]) -> Self {
         Self {
             moisture,
             density: v[0],
@@ -114,6 +120,7 @@ impl MoistureRow {
             rolling_friction: v[6],
             surface_energy: v[7],
             cohesion_energy_density: v[8],
+            yield_strength: v[9],
         }
     }
 }
@@ -122,7 +129,7 @@ impl MoistureRow {
 fn column_range(col: usize, v: f64) -> Option<&'static str> {
     let ok = v.is_finite()
         && match col {
-            0 | 2 | 3 => v > 0.0,
+            0 | 2 | 3 | 9 => v > 0.0,
             1 => (0.0..0.5).contains(&v),
             4 => v > 0.0 && v <= 1.0,
             _ => v >= 0.0,
@@ -131,7 +138,7 @@ fn column_range(col: usize, v: f64) -> Option<&'static str> {
         None
     } else {
         Some(match col {
-            0 | 2 | 3 => "must be finite and > 0",
+            0 | 2 | 3 | 9 => "must be finite and > 0",
             1 => "must be in [0, 0.5)",
             4 => "must be in (0, 1]",
             _ => "must be finite and >= 0",
@@ -233,8 +240,8 @@ impl MoistureSpec {
         let b = &self.table[k + 1];
         let t = (m - a.moisture) / (b.moisture - a.moisture);
         let (va, vb) = (a.values(), b.values());
-        let mut v = [None; 9];
-        for c in 0..9 {
+        let mut v = [None; 10];
+        for c in 0..10 {
             v[c] = match (va[c], vb[c]) {
                 (Some(x), Some(y)) => Some((1.0 - t) * x + t * y),
                 _ => None,
@@ -290,6 +297,23 @@ mod tests {
         let r = s.interpolate(40.0).unwrap();
         assert!((r.friction.unwrap() - (0.4 * 1.17 + 0.6 * 1.42)).abs() < 1e-12);
         assert_eq!(r.shear_modulus, Some(33e6));
+    }
+
+    #[test]
+    fn yield_strength_column_of_seed_003_table_1() {
+        // Sandy loam, Table 1: Y 10.38 / 9.55 / 8.89 / 8.78 (x 1e6, read as Pa) at 1/6/12/18 %.
+        let row = |m, y| MoistureRow { moisture: m, yield_strength: Some(y), ..Default::default() };
+        let mut s = MoistureSpec {
+            moisture: 9.0,
+            pairs: default_pairs(),
+            table: vec![row(1.0, 10.38e6), row(6.0, 9.55e6), row(12.0, 8.89e6), row(18.0, 8.78e6)],
+        };
+        s.validate_table().unwrap();
+        // 9 % is half way from 6 to 12 %.
+        assert!((s.interpolate(9.0).unwrap().yield_strength.unwrap() - 9.22e6).abs() < 1e-6);
+        assert_eq!(s.interpolate(18.0).unwrap().yield_strength, Some(8.78e6));
+        s.table[2].yield_strength = Some(0.0);
+        assert!(s.validate_table().unwrap_err().to_string().contains("soil_moisture.table[2].yield_strength"));
     }
 
     #[test]

@@ -100,7 +100,8 @@
 //! every column is interpolated linearly (see `moisture.rs`). Columns set `[soil]` (`density`,
 //! `poisson`, `shear_modulus` or `youngs_modulus`) and the pairs listed in `pairs` (default
 //! `["soil_soil"]`: `restitution`, `friction`, `rolling_friction`, `surface_energy` for JKR γ
-//! or EEPA Δγ, `cohesion_energy_density` for linear cohesion); the parameters they set are not
+//! or EEPA Δγ, `cohesion_energy_density` for linear cohesion, `yield_strength` for the hysteretic
+//! spring); the parameters they set are not
 //! listed separately. A moisture outside the table is an error naming the value and the range.
 //!
 //! ```
@@ -758,6 +759,19 @@ impl Scenario {
                     }
                 }
             }
+            if let Some(y) = row.yield_strength {
+                match &mut p.normal {
+                    NormalLaw::Hysteretic(h) => h.yield_strength = y,
+                    _ => {
+                        return Err(DemError::config(
+                            "soil_moisture.table",
+                            format!(
+                                "column yield_strength needs `{name}` to have normal = {{ kind = \"hysteretic\" }}"
+                            ),
+                        ))
+                    }
+                }
+            }
             if let Some(k) = row.cohesion_energy_density {
                 match &mut p.cohesion {
                     CohesionLaw::Linear { energy_density } => *energy_density = k,
@@ -797,6 +811,7 @@ impl Scenario {
                 ("surface_energy", "cohesion.surface_energy"),
                 ("surface_energy", "normal.surface_energy"),
                 ("cohesion_energy_density", "cohesion.energy_density"),
+                ("yield_strength", "normal.yield_strength"),
             ] {
                 if ms.has(col) {
                     v.push(format!("{pair}.{key}"));

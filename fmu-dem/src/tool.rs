@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use crate::contact::sphere_mesh::{contacts_sphere_mesh, MAX_MESH_CONTACTS};
 use crate::contact::{contact_sphere_box, contact_sphere_cylinder, ContactGeometry};
 use crate::error::DemError;
-use crate::geometry::{CompactingWheel, CoveringDisc, Field, PaddleWheel, PressRoller, TillerBlade};
+use crate::geometry::{CavityFormer, CompactingWheel, CoveringDisc, Field, PaddleWheel, PressRoller, TillerBlade};
 use crate::material::MaterialId;
 use crate::mesh::{MeshBody, MeshError, TriMesh};
 use crate::Vec3;
@@ -52,6 +52,8 @@ pub enum ToolShape {
     PaddleWheel(PaddleWheel),
     /// Compacting wheel with an inclination angle (seed 002), generated.
     CompactingWheel(CompactingWheel),
+    /// Cavity former (duckbill) of a vertical-insertion planter (seed 003), generated.
+    CavityFormer(CavityFormer),
 }
 
 fn unit_scale() -> f64 {
@@ -92,6 +94,7 @@ impl ToolShape {
             ToolShape::TillerBlade(g) => g.fields(),
             ToolShape::PaddleWheel(g) => g.fields(),
             ToolShape::CompactingWheel(g) => g.fields(),
+            ToolShape::CavityFormer(g) => g.fields(),
             _ => Vec::new(),
         }
     }
@@ -134,6 +137,7 @@ impl ToolShape {
             ToolShape::TillerBlade(g) => g.mesh()?,
             ToolShape::PaddleWheel(g) => g.mesh()?,
             ToolShape::CompactingWheel(g) => g.mesh()?,
+            ToolShape::CavityFormer(g) => g.mesh()?,
         }))
     }
 

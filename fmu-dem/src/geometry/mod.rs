@@ -2,7 +2,7 @@
 //! outward-oriented triangle mesh in the tool's body frame (rotation axis = local y, like the
 //! analytic cylinder): concave covering disc (seed 000), press grooving roller with ring
 //! protrusions (seed 001), rotary tiller L-blade (seed 001), paddle wheel (seed 004), inclined
-//! compacting wheel (seed 002). Defaults are the dimensions the papers state; where a paper
+//! compacting wheel (seed 002), cavity former (duckbill, seed 003). Defaults are the dimensions the papers state; where a paper
 //! gives none, the default is a stated assumption (see each file).
 //!
 //! Two builders make every shape: [`revolve`] turns a closed profile polygon in the (ρ, y)
@@ -11,12 +11,14 @@
 //! mesh volume is that factor times the profile's Pappus volume 2π·Σ…), and [`extrude`] sweeps a
 //! polygon given as convex pieces along an axis.
 
+pub mod cavity_former;
 pub mod compacting_wheel;
 pub mod covering_disc;
 pub mod paddle_wheel;
 pub mod press_roller;
 pub mod tiller_blade;
 
+pub use cavity_former::CavityFormer;
 pub use compacting_wheel::CompactingWheel;
 pub use covering_disc::CoveringDisc;
 pub use paddle_wheel::PaddleWheel;
