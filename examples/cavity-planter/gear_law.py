@@ -22,7 +22,7 @@ OMEGA = 11.50          # rad/s, input shaft (Table 4)
 OMEGA_W = 3.20         # rad/s, traction wheel (Table 4, case 3, ratio 3.59)
 R_W = 0.16             # m, traction wheel radius (assumed; not in the paper)
 R = 0.07               # m, crank radius (assumed)
-PHI_W = math.radians(70.0)   # compensated half window (the tip is in the soil over |phi| < 60 deg)
+PHI_W = math.radians(75.0)   # compensated half window: the tip's lowest 51.9 mm of travel
 N = 120                # table intervals over one turn (3 deg)
 
 V = OMEGA_W * R_W

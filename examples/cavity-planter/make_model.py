@@ -17,8 +17,8 @@ table = out[out.index("table = ["):out.index("]\n#") + 1]
 table = table.replace("table = [", "table = [   # gear_law.py: (input, crank) [rad] over one input turn")
 RW, R, L = 0.16, 0.07, 0.16
 zw = S + RW + 0.003
-SINK = 0.015                  # m, working sinkage of the traction wheels (assumed)
-zc = S - 0.035 + R + L + 0.003 + SINK
+zc = S - 0.010 + R + L + 0.003
+STOP = 0.040                  # m, sinkage at which the guide wheels start to carry the frame
 xc = xw + 0.08
 yl, yr, ywl, ywr = YC + 0.06, YC - 0.06, YC + 0.15, YC - 0.15
 phiA = float(out.split("left: phase")[1].split("crank angle")[1].split("rad")[0])
@@ -31,9 +31,10 @@ def pin(phi):
 pl, pr = pin(phiA), pin(-phiA)
 txt = f'''# Multibody model of the cavity-planter example (seed 003), written by make_model.py {S} {YC} {xw}:
 # the 2BZ-2 vertical-insertion cavity planter reduced to what touches the soil and what moves it:
-# the frame on two traction wheels, free to travel along x, held at its working height (the
-# wheels 15 mm into the settled surface; the guide wheels and the handle carry the rest), both
-# wheels driven at the traction speed (engine -> gearbox -> sprocket 5 -> universal joints, seed
+# the frame on two traction wheels, free to travel along x and to sink along z (no pitch), the
+# guide wheels a vertical compliant contact (20 kN/m) that takes up load once the traction wheels
+# have sunk 40 mm (so a soft bed cannot swallow the machine: it would reach the floor of the
+# 0.12 m bed), both wheels driven at the traction speed (engine -> gearbox -> sprocket 5 -> universal joints, seed
 # 003 Fig. 2e: a prescribed speed; the soil decides how far the machine goes, so slip is a
 # result), and the forward-speed compensation mechanism (Fig. 2f) twice, 180 deg apart: input
 # shaft at 11.50 rad/s (Table 4) -> non-circular gear pair -> crank (radius 70 mm) -> cavity
@@ -41,7 +42,7 @@ txt = f'''# Multibody model of the cavity-planter example (seed 003), written by
 # turns by minus the crank angle relative to the crank). Units SI; frames of DESIGN.md (x
 # forward, y left, z up).
 #
-#   ground --travel (prismatic x, free)--> sled --lift (prismatic z, lowered 18 mm over 0.1 s, then held)--> frame (20 kg)
+#   ground --travel (prismatic x, free)--> sled --lift (prismatic z, free)--> frame (20 kg); guide: road contact under the frame
 #   frame --axle_l (revolute y, 3.2 rad/s)--> wheel_l;  axle_r coupled 1:1 to axle_l
 #   frame --input (revolute y, 11.50 rad/s)--> shaft
 #   shaft ==gear_l / gear_r (non-circular, gear_law.py)==> frame --hinge_l / hinge_r--> crank_l / crank_r
@@ -52,12 +53,10 @@ txt = f'''# Multibody model of the cavity-planter example (seed 003), written by
 # 60 deg), for the machine moving at omega_w R_w (no slip) with the input/wheel ratio 11.50/3.2
 # (Table 4 case 3, 3.59). Dimensions not in the paper (assumed): traction wheel radius 0.16 m and
 # width 0.10 m, crank radius 70 mm, duckbill 40 mm x 160 mm (dem/scenario.toml), machine mass
-# 20 kg, track 0.30 m, formers 0.12 m apart, working sinkage 15 mm. The wheels start 3 mm above
-# the settled surface (z = {S} m) and are lowered into it over the drivers' ramp; the crank
-# centres are 0.08 m ahead of the wheel axle, 0.195 m above the surface at work: the tip reaches
-# 35 mm deep. With the height free the default soils (Tables 1-2: soil-soil friction 0.02-0.1)
-# do not carry the machine: a 20 kg frame sank 55 mm (sandy, 1 %) and 106 mm and still sinking
-# (sandy loam, 1 %) into the 0.12 m bed in 1 s (README).
+# 20 kg, track 0.30 m, formers 0.12 m apart. The wheels start 3 mm above the settled surface
+# (z = {S} m); the crank centres are 0.08 m ahead of the wheel axle: the tip reaches 10 mm below
+# the wheels' lowest point, deeper by their sinkage (the default soils, Tables 1-2 with soil-soil
+# friction 0.02-0.1, let them sink tens of mm; README).
 # Table 4's other ratios: --set mbd.axle_l.speed=4.44 (3.72, 2.81, 2.51) with input fixed.
 gravity = [0.0, 0.0, -9.81]
 coupled = ["wheel_l", "wheel_r", "former_l", "former_r"]
@@ -105,9 +104,11 @@ position = [{xw + 0.04:.4f}, {YC}, {zc:.4f}]
   name = "hinge_r"
   position = [0.04, -0.06, 0.0]
   z_axis = [0.0, 1.0, 0.0]
+  [[body.marker]]
+  name = "guide"              # where the guide wheels' load acts
 
 [[body]]
-name = "wheel_l"              # traction wheel, rubber, R 0.16 m, width 0.10 m (assumed)
+name = "wheel_l"              # traction wheel, rubber, D 0.34 m over 12 lugs, width 0.10 m (assumed)
 mass = 3.0
 inertia = [0.02, 0.04, 0.02]
 position = [{xw}, {ywl:.4f}, {zw:.4f}]
@@ -171,11 +172,10 @@ i = "ground.rail"
 j = "sled.rail"
 
 [[joint]]
-name = "lift"                 # the working height: wheels 15 mm into the soil after 0.1 s
+name = "lift"                 # free: the machine rests on its wheels (sinkage, soil drop)
 type = "prismatic"
 i = "sled.lift"
 j = "frame.lift"
-driver = {{ type = "step5", of = "position", t = [0.0, 0.1], value = [0.0, {-(0.003 + SINK)}] }}
 
 [[joint]]
 name = "axle_l"
@@ -220,6 +220,15 @@ name = "pin_r"
 type = "revolute"
 i = "crank_r.pin"
 j = "former_r.mount"
+
+[[road]]
+name = "guide"                # the guide wheels: 20 kN/m once the frame has sunk 40 mm
+at = "frame.guide"
+stiffness = 2.0e4
+damping = 400.0
+free_height = {zc - STOP:.4f}
+travel = "frame"
+profile = {{ type = "table", points = [[-1.0, 0.0], [0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [5.0, 0.0]] }}
 
 [[coupler]]
 name = "axle"                 # both traction wheels at one speed (straight running)

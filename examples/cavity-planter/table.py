@@ -77,7 +77,8 @@ def measures(path):
         depth = [surf - min(z[i] - TIP for i in range(a, b + 1)) for a, b in eps]
         excursion = [max(x[a : b + 1]) - min(x[a : b + 1]) for a, b in eps]
         drift = [x[b] - x[a] for a, b in eps]
-        out[side] = dict(n=len(eps), f=fmax, depth=depth, exc=excursion, drift=drift)
+        machine = [travel[b] - travel[a] for a, b in eps]
+        out[side] = dict(n=len(eps), f=fmax, depth=depth, exc=excursion, drift=drift, machine=machine)
     return out
 
 
@@ -104,7 +105,7 @@ def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/cavity-planter-sweep"
     entry, speed = paper()
     ours = {s: load(out, s, "dem.soil.moisture") for s in SOILS}
-    print("| soil | water [%] | side | insertions | entry resistance ours [N] | paper [N] | diff | depth [mm] | tip x travel in soil [mm] |")
+    print("| soil | water [%] | side | insertions | entry resistance ours [N] | paper [N] | diff | depth [mm] | tip x drift / machine travel in soil [mm] |")
     print("|---|---|---|---|---|---|---|---|---|")
     for s in SOILS:
         for m in sorted(ours[s]):
@@ -112,7 +113,7 @@ def main():
                 o = ours[s][m][side]
                 f = mean(o["f"])
                 p = entry.get((s, name, m))
-                print(f"| {SOILS[s]} | {m:g} | {name} | {o['n']} | {f:.1f} | {p if p else '-'} | {rel(f, p) if p else '-'} | {1e3 * mean(o['depth']):.1f} | {1e3 * mean(o['exc']):.1f} |")
+                print(f"| {SOILS[s]} | {m:g} | {name} | {o['n']} | {f:.1f} | {p if p else '-'} | {rel(f, p) if p else '-'} | {1e3 * mean(o['depth']):.1f} | {1e3 * mean(o['drift']):+.1f} / {1e3 * mean(o['machine']):.1f} |")
     print()
     print("| soil | water [%] | mean speed ours [mm/s] | paper [mm/s] | diff | slip ours | sinkage [mm] |")
     print("|---|---|---|---|---|---|---|")
@@ -142,10 +143,12 @@ def main():
         if s == "loam" and len(ms) >= 2:
             sl = [ours[s][m]["slip"] for m in ms]
             say(f"sandy loam: slip rises with water content (Section 3.3)", sl[-1] > sl[0], " / ".join(f"{v:.3f}" for v in sl))
-    exc = [e for s in SOILS for m in ours[s] for side in "lr" for e in ours[s][m][side]["exc"]]
-    if exc:
-        print(f"- tip horizontal travel while in the soil over all insertions: mean {1e3 * mean(exc):.1f} mm, largest {1e3 * max(exc):.1f} mm "
-              f"(uncompensated circular gear at the same speeds: 28 mm backward; see README)")
+    dr = [e for s in SOILS for m in ours[s] for side in "lr" for e in ours[s][m][side]["drift"]]
+    mt = [e for s in SOILS for m in ours[s] for side in "lr" for e in ours[s][m][side]["machine"]]
+    if dr:
+        print(f"- tip horizontal ground drift while in the soil over all insertions: mean {1e3 * mean(dr):+.1f} mm, "
+              f"range {1e3 * min(dr):+.1f} to {1e3 * max(dr):+.1f} mm, while the machine moved {1e3 * mean(mt):.1f} mm "
+              f"(no slip: 0; a slipping machine moves less than the compensation assumes, so the tip drifts backward)")
     ratio = load(out, "ratio", "mbd.axle_l.speed")
     if ratio and 12.0 in ours["loam"]:
         ratio[3.2] = ours["loam"][12.0]   # Table 4 case 3 is the default wheel speed

@@ -200,6 +200,37 @@ table = [
 }
 
 #[test]
+fn moisture_table_sets_the_hysteretic_yield_strength() {
+    // Seed 003 Table 1 (sandy loam: hysteretic spring + linear cohesion), Y read as Pa.
+    let table = r#"
+[soil_moisture]
+moisture = 9.0
+table = [
+  { moisture = 1.0,  friction = 0.06, cohesion_energy_density = 7040.0, yield_strength = 10.38e6 },
+  { moisture = 6.0,  friction = 0.05, cohesion_energy_density = 6130.0, yield_strength = 9.55e6 },
+  { moisture = 12.0, friction = 0.05, cohesion_energy_density = 6140.0, yield_strength = 8.89e6 },
+  { moisture = 18.0, friction = 0.03, cohesion_energy_density = 3640.0, yield_strength = 8.78e6 },
+]
+"#;
+    let base = with_soil_soil(
+        "normal = { kind = \"hysteretic\", yield_strength = 1.0e6 }\ncohesion = { kind = \"linear\", energy_density = 1.0 }",
+    );
+    let mut s = Scenario::from_toml_str(&format!("{base}{table}")).unwrap();
+    let y = |s: &Scenario| match s.soil_soil.normal {
+        NormalLaw::Hysteretic(h) => h.yield_strength,
+        ref other => panic!("{other:?}"),
+    };
+    // 9 % is half way between the 6 and 12 % rows.
+    assert!((y(&s) - 9.22e6).abs() < 1e-6, "{}", y(&s));
+    s.set_param("soil.moisture", 18.0).unwrap();
+    assert_eq!(y(&s), 8.78e6);
+    assert!(!s.param_names().iter().any(|p| p.name == "soil_soil.normal.yield_strength"));
+    // Without a hysteretic spring the column has nowhere to go.
+    let e = err(&format!("{}{table}", with_soil_soil("cohesion = { kind = \"linear\", energy_density = 1.0 }")));
+    assert!(e.contains("yield_strength") && e.contains("hysteretic"), "{e}");
+}
+
+#[test]
 fn moisture_is_an_fmi_parameter() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("scenario.toml"), format!("{}{SANDY_004}", small_bed_toml(60))).unwrap();
