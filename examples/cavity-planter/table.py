@@ -140,6 +140,10 @@ def main():
             f = [mean(ours[s][m]["l"]["f"] + ours[s][m]["r"]["f"]) for m in ms]
             say(f"{SOILS[s]}: entry resistance rises with water content {ms[0]:g} -> {ms[-1]:g} % (Conclusion 2, 'basically')", f[-1] > f[0],
                 " / ".join(f"{v:.1f}" for v in f) + " N")
+        if s == "loam" and len(ms) >= 3:
+            k = f.index(max(f))
+            say("sandy loam: entry resistance first rises, then falls with water content (Section 3.5)", 0 < k < len(f) - 1,
+                f"largest at {ms[k]:g} % (paper: 6 %)")
         if s == "loam" and len(ms) >= 2:
             sl = [ours[s][m]["slip"] for m in ms]
             say(f"sandy loam: slip rises with water content (Section 3.3)", sl[-1] > sl[0], " / ".join(f"{v:.3f}" for v in sl))
