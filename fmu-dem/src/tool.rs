@@ -13,7 +13,9 @@ use serde::{Deserialize, Serialize};
 use crate::contact::sphere_mesh::{contacts_sphere_mesh, MAX_MESH_CONTACTS};
 use crate::contact::{contact_sphere_box, contact_sphere_cylinder, ContactGeometry};
 use crate::error::DemError;
-use crate::geometry::{CompactingWheel, CoveringDisc, Field, PaddleWheel, PenetrometerCone, PressRoller, TillerBlade};
+use crate::geometry::{
+    CavityFormer, CompactingWheel, CoveringDisc, Field, PaddleWheel, PenetrometerCone, PressRoller, TillerBlade,
+};
 use crate::material::MaterialId;
 use crate::mesh::{MeshBody, MeshError, TriMesh};
 use crate::Vec3;
@@ -54,6 +56,8 @@ pub enum ToolShape {
     CompactingWheel(CompactingWheel),
     /// ASABE S313 penetrometer cone on its shaft (tip at the reference point), generated.
     PenetrometerCone(PenetrometerCone),
+    /// Cavity former (duckbill) of a vertical-insertion planter (seed 003), generated.
+    CavityFormer(CavityFormer),
 }
 
 fn unit_scale() -> f64 {
@@ -95,6 +99,7 @@ impl ToolShape {
             ToolShape::PaddleWheel(g) => g.fields(),
             ToolShape::CompactingWheel(g) => g.fields(),
             ToolShape::PenetrometerCone(g) => g.fields(),
+            ToolShape::CavityFormer(g) => g.fields(),
             _ => Vec::new(),
         }
     }
@@ -138,6 +143,7 @@ impl ToolShape {
             ToolShape::PaddleWheel(g) => g.mesh()?,
             ToolShape::CompactingWheel(g) => g.mesh()?,
             ToolShape::PenetrometerCone(g) => g.mesh()?,
+            ToolShape::CavityFormer(g) => g.mesh()?,
         }))
     }
 
