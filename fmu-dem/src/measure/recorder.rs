@@ -32,7 +32,8 @@ pub struct ZoneSpec {
     pub material: Option<String>,
 }
 
-/// A tracked particle `[[measure.tracked]]`: the particle nearest `position` when the run starts.
+/// A tracked particle `[[measure.tracked]]`: the particle nearest `position` when the run starts
+/// (with `shape`: the nearest member sphere of a clump of that `[[shapes]]` name, e.g. a seed).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrackedSpec {
@@ -40,6 +41,9 @@ pub struct TrackedSpec {
     pub name: String,
     /// Where to pick the particle [m].
     pub position: [f64; 3],
+    /// Pick only among the members of clumps of this shape.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shape: Option<String>,
 }
 
 /// Surface heights along a line `[measure.surface_line]`.
@@ -83,6 +87,9 @@ pub struct MeasureSpec {
     /// Tracked particles.
     #[serde(default)]
     pub tracked: Vec<TrackedSpec>,
+    /// Horizontal radius of the local surface over a tracked particle [m] (default 4 mean radii).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tracked_column: Option<f64>,
     /// Virtual penetrometer.
     #[serde(default)]
     pub penetrometer: Option<PenetrometerSpec>,
@@ -130,6 +137,11 @@ impl MeasureSpec {
             }
             if !t.position.iter().all(|v| v.is_finite()) {
                 return Err(DemError::config(format!("measure.tracked[{k}].position"), "must be finite"));
+            }
+        }
+        if let Some(c) = self.tracked_column {
+            if !(c.is_finite() && c > 0.0) {
+                return Err(DemError::param("measure.tracked_column", c, "must be finite and > 0 m"));
             }
         }
         if let Some(p) = &self.penetrometer {
@@ -240,11 +252,23 @@ impl Recorder {
     pub fn new(spec: &MeasureSpec, world: &World) -> Result<Self, DemError> {
         spec.validate()?;
         let p = world.particles();
-        let column = tracked::default_column(p);
+        let column = spec.tracked_column.unwrap_or_else(|| tracked::default_column(p));
         let mut tr = Vec::new();
         for (k, t) in spec.tracked.iter().enumerate() {
-            let id = tracked::nearest(p, t.position)
-                .ok_or_else(|| DemError::config(format!("measure.tracked[{k}]"), "no particles to track"))?;
+            let id = match &t.shape {
+                None => tracked::nearest(p, t.position),
+                Some(name) => {
+                    let c = world.clumps();
+                    let s = c.shapes.iter().position(|sh| &sh.name == name).ok_or_else(|| {
+                        DemError::config(format!("measure.tracked[{k}].shape"), format!("no clump shape `{name}`"))
+                    })? as u32;
+                    let clump = p.clumps();
+                    tracked::nearest_where(p, t.position, |i| {
+                        clump[i] != crate::particles::NO_CLUMP && c.shape[clump[i] as usize] == s
+                    })
+                }
+            }
+            .ok_or_else(|| DemError::config(format!("measure.tracked[{k}]"), "no particles to track"))?;
             tr.push(Tracked::start(p, &t.name, id, column).expect("id just found"));
         }
         let mut r = Self {

@@ -1,12 +1,13 @@
 //! Tracked particles (seed 000's seeds): the particle nearest a given position when tracking
-//! starts, its position, its displacement from the start (x: horizontal along travel, y:
+//! starts (optionally only among the members of clumps of one shape, so a seed is found among
+//! the soil), its position, its displacement from the start (x: horizontal along travel, y:
 //! lateral, z: vertical) and its depth below the local soil surface, d = surface − z, where the
-//! surface is the highest particle top (z + r) among the other particles within a horizontal
-//! radius `column` of it (default 4 mean radii).
+//! surface is the highest particle top (z + r) among the other particles (not the members of
+//! its own clump) within a horizontal radius `column` of it (default 4 mean radii).
 
 use serde::{Deserialize, Serialize};
 
-use crate::particles::Particles;
+use crate::particles::{Particles, NO_CLUMP};
 use crate::Vec3;
 
 /// One tracked particle.
@@ -40,13 +41,28 @@ pub fn nearest(p: &Particles, x: [f64; 3]) -> Option<u32> {
     (0..p.len()).map(|i| ((p.pos[i] - x).norm_squared(), p.id[i])).min_by(|a, b| a.0.total_cmp(&b.0)).map(|t| t.1)
 }
 
-/// Local surface height over storage index `i` [m], excluding `i` itself (None: no neighbours).
+/// Id of the particle nearest `x` among the storage indices with `keep(i)` (lowest id on ties);
+/// None when none is kept.
+#[must_use]
+pub fn nearest_where(p: &Particles, x: [f64; 3], keep: impl Fn(usize) -> bool) -> Option<u32> {
+    let x = Vec3::from(x);
+    (0..p.len())
+        .filter(|&i| keep(i))
+        .map(|i| ((p.pos[i] - x).norm_squared(), p.id[i]))
+        .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+        .map(|t| t.1)
+}
+
+/// Local surface height over storage index `i` [m], excluding `i` itself and the other members
+/// of its clump (None: no neighbours).
 #[must_use]
 pub fn local_surface(p: &Particles, i: usize, column: f64) -> Option<f64> {
     let x = p.pos[i];
     let c2 = column * column;
+    let own = p.clump[i];
     (0..p.len())
-        .filter(|&k| k != i && (p.pos[k].x - x.x).powi(2) + (p.pos[k].y - x.y).powi(2) <= c2)
+        .filter(|&k| k != i && (own == NO_CLUMP || p.clump[k] != own))
+        .filter(|&k| (p.pos[k].x - x.x).powi(2) + (p.pos[k].y - x.y).powi(2) <= c2)
         .map(|k| p.pos[k].z + p.radius[k])
         .reduce(f64::max)
 }

@@ -87,6 +87,50 @@ fn tracked_particle_displacement_and_depth_after_a_push() {
     assert!(vals[8].abs() < 1e-12, "depth change {}", vals[8]);
 }
 
+#[test]
+fn tracked_seed_is_picked_among_its_shape_and_its_own_spheres_are_not_its_cover() {
+    // A free soil sphere at the origin, and a two-sphere "seed" clump 20 mm away along x. The
+    // point (5 mm, 0, 0) is nearest the soil sphere; with `shape` the seed's nearer member
+    // (centre x = 18 mm, id 1: the clump's members follow the free sphere) is picked. With a
+    // 10 mm column only the seed's other member is near it, which is not a cover: depth 0.
+    let mut b = WorldBuilder::new();
+    let m = b.add_material("soil", Material { density: 2000.0, youngs_modulus: 1e7, poisson: 0.3 }).unwrap();
+    b.set_interaction(m, m, InteractionPair { restitution: 0.5, friction: 0.5, rolling_friction: 0.0 }).unwrap();
+    b.add_particle(ParticleSpec::at_rest([0.0, 0.0, 0.0], 0.004, m));
+    let two = [
+        fmu_dem::ShapeSphere { offset: [-0.002, 0.0, 0.0], radius: 0.002 },
+        fmu_dem::ShapeSphere { offset: [0.002, 0.0, 0.0], radius: 0.002 },
+    ];
+    let shape = b.add_shape("seed", &two, m).unwrap();
+    b.add_clump(fmu_dem::ClumpPlacement {
+        shape,
+        scale: 1.0,
+        pos: [0.02, 0.0, 0.0],
+        quat: [1.0, 0.0, 0.0, 0.0],
+        vel: [0.0; 3],
+        omega: [0.0; 3],
+    });
+    b.time_step(TimeStep::Absolute(1e-5)).gravity([0.0; 3]);
+    let w = b.build().unwrap();
+    let any: MeasureSpec = toml::from_str("[[tracked]]\nname = \"s\"\nposition = [0.005, 0.0, 0.0]").unwrap();
+    assert_eq!(Recorder::new(&any, &w).unwrap().tracked()[0].id, 0);
+    let seed: MeasureSpec = toml::from_str(
+        "tracked_column = 0.01\n[[tracked]]\nname = \"s\"\nposition = [0.005, 0.0, 0.0]\nshape = \"seed\"",
+    )
+    .unwrap();
+    let rec = Recorder::new(&seed, &w).unwrap();
+    let t = &rec.tracked()[0];
+    assert_eq!(t.id, 1);
+    assert!((t.initial[0] - 0.018).abs() < 1e-12, "picked member at x = {}", t.initial[0]);
+    assert_eq!(t.initial_depth, 0.0, "the seed's own sphere counted as its cover");
+    let bad: MeasureSpec =
+        toml::from_str("[[tracked]]\nname = \"s\"\nposition = [0.0, 0.0, 0.0]\nshape = \"maize\"").unwrap();
+    let e = Recorder::new(&bad, &w).unwrap_err().to_string();
+    assert!(e.contains("measure.tracked[0].shape") && e.contains("maize"), "{e}");
+    let col: Result<MeasureSpec, _> = toml::from_str("tracked_column = -1.0");
+    assert!(col.unwrap().validate().unwrap_err().to_string().contains("measure.tracked_column"));
+}
+
 fn settled_bed(density: f64) -> World {
     let toml = small_bed_toml(500).replace("density = 2500.0", &format!("density = {density}"));
     let s = Scenario::from_toml_str(&toml).unwrap();

@@ -1,0 +1,154 @@
+#!/usr/bin/env python3
+"""Seed 000's measures for our covering-discs model, from a sweep made by sweep.sh (or one run).
+
+Reads OUT/results.csv (factors mbd.open_l.scale = opening angle [rad], mbd.travel.scale =
+forward speed [m/s]) and each run's signals.csv. Per run and seed (the paper's axes: "vertical"
+= along the travel, x; "horizontal" = lateral, y):
+- after covering: |dx|, |dy| of the seed when the roller's front reaches it (the discs have
+  passed it by then; DISC_X0, ROLLER_X0 and ROLLER_REACH are the unit's start geometry);
+- after compaction: the change of |dx|, |dy| and of the seed height from then to the end of
+  the run, for seeds the roller has passed by the end;
+- sowing depth: the soil over the seed at the end (`tracked.NAME.depth`, highest particle top
+  within 15 mm of it), against the paper's 30-50 mm;
+- the largest soil particle speed after the unit starts moving, against the paper's 1.49 / 1.84
+  / 1.96 m/s at 0.75 / 1.11 / 1.47 m/s (open angle not stated; compared at every angle);
+- heaped soil: soil mass above the ridge tops at the end (`zone.heap.mass`).
+Prints a Markdown table and the trend directions seed 000 states. Usage:
+python3 table.py OUT_DIR   (a sweep folder)   or   python3 table.py RUN_DIR   (one run)
+"""
+import csv
+import glob
+import math
+import os
+import sys
+
+# Start geometry of the unit (mbd/model.toml) [m]: disc rim centres and roller axle, x.
+DISC_X0 = -0.20
+ROLLER_X0 = -0.48
+# The roller touches soil this far ahead of its axle (radius 0.10 m + 20 mm) [m].
+ROLLER_REACH = 0.12
+# Seed positions at the start (dem/scenario.toml, the factories' centres) [m].
+SEEDS = {"seed1": 0.35, "seed2": 0.65}
+# Seed 000 Section 3.1: maximum soil particle speed [m/s] against forward speed [m/s].
+PAPER_MAX_SPEED = {0.75: 1.49, 1.11: 1.84, 1.47: 1.96}
+SOWING_RANGE = (30.0, 50.0)  # mm, seed 000 Fig. 8 / Conclusion 2
+
+
+def load(signals):
+    rows = list(csv.DictReader(open(signals)))
+    cols = {k: [float(r[k]) if r[k] != "" else math.nan for r in rows] for k in rows[0]}
+    return cols
+
+
+def measures(signals):
+    s = load(signals)
+    t, q = s["time"], s["mbd.travel.q"]
+    out = {"seeds": {}}
+    for name, x0 in SEEDS.items():
+        key = f"dem.tracked.{name}"
+        if f"{key}.dx" not in s:
+            continue
+        # After covering: first sample with the roller's front at the seed (else the last).
+        k_cov = next((k for k in range(len(t)) if ROLLER_X0 + q[k] + ROLLER_REACH >= x0), None)
+        passed_discs = k_cov is not None and DISC_X0 + q[k_cov] >= x0 + 0.15
+        if k_cov is None:
+            k_cov = len(t) - 1
+            passed_discs = DISC_X0 + q[k_cov] >= x0 + 0.15
+        if not passed_discs:
+            continue
+        dx, dy, dz = s[f"{key}.dx"], s[f"{key}.dy"], s[f"{key}.dz"]
+        seed = {"v_cov": abs(dx[k_cov]) * 1e3, "h_cov": abs(dy[k_cov]) * 1e3}
+        end = len(t) - 1
+        if ROLLER_X0 + q[end] >= x0 + ROLLER_REACH:
+            seed["v_comp"] = abs(abs(dx[end]) - abs(dx[k_cov])) * 1e3
+            seed["h_comp"] = abs(abs(dy[end]) - abs(dy[k_cov])) * 1e3
+            seed["z_comp"] = (dz[end] - dz[k_cov]) * 1e3
+            seed["depth"] = s[f"{key}.depth"][end] * 1e3
+        out["seeds"][name] = seed
+    moving = [k for k in range(len(t)) if q[k] > 0.0]
+    out["max_speed"] = max(s["dem.dem.max_speed"][k] for k in moving) if moving else math.nan
+    out["heap"] = s["dem.zone.heap.mass"][-1]
+    return out
+
+
+def mean(vals):
+    vals = [v for v in vals if not math.isnan(v)]
+    return sum(vals) / len(vals) if vals else math.nan
+
+
+def fmt(v, p=1):
+    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{p}f}"
+
+
+def collect(out):
+    runs = {}
+    res = os.path.join(out, "results.csv")
+    if os.path.exists(res):
+        for r in csv.DictReader(open(res)):
+            a = round(math.degrees(float(r["mbd.open_l.scale"])))
+            v = round(float(r["mbd.travel.scale"]), 2)
+            found = glob.glob(os.path.join(out, "runs", f"{int(r['run']):03d}", "**", "signals.csv"), recursive=True)
+            if found:
+                runs[(a, v)] = measures(found[0])
+    elif os.path.exists(os.path.join(out, "signals.csv")):
+        runs[("?", "?")] = measures(os.path.join(out, "signals.csv"))
+    return runs
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else "out/covering-discs-sweep"
+    runs = collect(out)
+    print("| opening angle [deg] | speed [m/s] | seeds | vertical after covering [mm] | horizontal after covering [mm] | vertical change by compaction [mm] | horizontal change by compaction [mm] | height change by compaction [mm] | sowing depth [mm] (paper 30-50) | max soil speed ours [m/s] | paper [m/s] | diff | heaped soil [kg] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    agg = {}
+    for key in sorted(runs, key=str):
+        m = runs[key]
+        sd = m["seeds"].values()
+        row = {f: mean([x.get(f, math.nan) for x in sd]) for f in ("v_cov", "h_cov", "v_comp", "h_comp", "z_comp", "depth")}
+        agg[key] = row
+        p = PAPER_MAX_SPEED.get(key[1])
+        diff = f"{(m['max_speed'] - p) / p:+.0%}" if p else "-"
+        print(f"| {key[0]} | {key[1]} | {len(m['seeds'])} | {fmt(row['v_cov'])} | {fmt(row['h_cov'])} | {fmt(row['v_comp'])} | {fmt(row['h_comp'])} | {fmt(row['z_comp'])} | {fmt(row['depth'])} | {fmt(m['max_speed'], 2)} | {fmt(p, 2)} | {diff} | {fmt(m['heap'], 3)} |")
+    print()
+    print("Trends seed 000 states (lowest against highest level of the other factor held):")
+    angles = sorted({k[0] for k in agg if k[0] != "?"})
+    speeds = sorted({k[1] for k in agg if k[1] != "?"})
+
+    def check(label, lo, hi, field, rises):
+        if lo in agg and hi in agg:
+            a, b = agg[lo][field], agg[hi][field]
+            if math.isnan(a) or math.isnan(b):
+                return
+            ok = b > a if rises else b < a
+            print(f"- {label}: {a:.1f} -> {b:.1f} mm: {'agrees' if ok else 'DISAGREES'}")
+
+    if len(speeds) >= 2:
+        for a in angles:
+            lo, hi = (a, speeds[0]), (a, speeds[-1])
+            check(f"{a} deg, vertical after covering rises with speed {speeds[0]} -> {speeds[-1]} m/s", lo, hi, "v_cov", True)
+            check(f"{a} deg, horizontal after covering falls with speed {speeds[0]} -> {speeds[-1]} m/s", lo, hi, "h_cov", False)
+    if len(angles) >= 2:
+        for v in speeds:
+            lo, hi = (angles[0], v), (angles[-1], v)
+            check(f"{v} m/s, vertical after covering falls with angle {angles[0]} -> {angles[-1]} deg", lo, hi, "v_cov", False)
+            check(f"{v} m/s, horizontal after covering falls with angle {angles[0]} -> {angles[-1]} deg", lo, hi, "h_cov", False)
+    for v in speeds:
+        ms = [runs[(a, v)]["max_speed"] for a in angles if (a, v) in runs]
+        if ms:
+            print(f"- max soil particle speed at {v} m/s over the angles: {min(ms):.2f}-{max(ms):.2f} m/s (paper {PAPER_MAX_SPEED.get(v, math.nan)} m/s)")
+    if len(speeds) >= 2:
+        for a in angles:
+            ms = [runs[(a, v)]["max_speed"] for v in speeds if (a, v) in runs]
+            mono = all(x < y for x, y in zip(ms, ms[1:]))
+            print(f"- {a} deg: max soil particle speed rises with forward speed: {' -> '.join(f'{x:.2f}' for x in ms)} m/s: {'agrees' if mono else 'DISAGREES'}")
+    comp = [agg[k][f] for k in agg for f in ("v_comp", "h_comp") if not math.isnan(agg[k][f])]
+    if comp:
+        print(f"- compaction changes the seed position little (paper: no obvious change with speed): changes {min(comp):.1f}-{max(comp):.1f} mm")
+    depth = [agg[k]["depth"] for k in agg if not math.isnan(agg[k]["depth"])]
+    if depth:
+        inside = sum(SOWING_RANGE[0] <= d <= SOWING_RANGE[1] for d in depth)
+        print(f"- sowing depth after compaction {min(depth):.1f}-{max(depth):.1f} mm, {inside} of {len(depth)} runs inside the paper's 30-50 mm")
+
+
+if __name__ == "__main__":
+    main()
