@@ -14,7 +14,6 @@ SEEDSIM=${SEEDSIM:-target/release/seedsim}
 "$SEEDSIM" sweep "$EX/system.toml" --design full --levels "$LEVELS" \
   --factor mbd.open_l.scale=0.8726646259971648:1.2217304763960306 \
   --factor mbd.travel.scale=0.75:1.47 \
-  --response max_soil_speed='max(dem.dem.max_speed, 0.1, 1.9)' \
   --response seed1_dx='last(dem.tracked.seed1.dx)' \
   --response seed1_dy='last(dem.tracked.seed1.dy)' \
   --response seed2_dx='last(dem.tracked.seed2.dx)' \

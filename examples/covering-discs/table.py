@@ -5,12 +5,12 @@ Reads OUT/results.csv (factors mbd.open_l.scale = opening angle [rad], mbd.trave
 forward speed [m/s]) and each run's signals.csv. Per run and seed (the paper's axes: "vertical"
 = along the travel, x; "horizontal" = lateral, y):
 - after covering: |dx|, |dy| of the seed when the roller's front reaches it (the discs have
-  passed it by then; DISC_X0, ROLLER_X0 and ROLLER_REACH are the unit's start geometry);
+  passed it by then; DEFAULT / PAPER_SCALE hold the unit's start geometry);
 - after compaction: the change of |dx|, |dy| and of the seed height from then to the end of
   the run, for seeds the roller has passed by the end;
 - sowing depth: the soil over the seed at the end (`tracked.NAME.depth`, highest particle top
   within 15 mm of it), against the paper's 30-50 mm;
-- the largest soil particle speed after the unit starts moving, against the paper's 1.49 / 1.84
+- the largest soil particle speed while the unit moves over the ridges, against the paper's 1.49 / 1.84
   / 1.96 m/s at 0.75 / 1.11 / 1.47 m/s (open angle not stated; compared at every angle);
 - heaped soil: soil mass above the ridge tops at the end (`zone.heap.mass`).
 Prints a Markdown table and the trend directions seed 000 states. Usage:
@@ -22,13 +22,21 @@ import math
 import os
 import sys
 
-# Start geometry of the unit (mbd/model.toml) [m]: disc rim centres and roller axle, x.
-DISC_X0 = -0.20
-ROLLER_X0 = -0.48
+# Start geometry of the unit (mbd/model.toml) [m]: disc rim centres and roller axle, x; and
+# the seeds' positions (dem/scenario.toml, the factories' centres) [m]. A run that records
+# seed7 is the paper-scale one (paper-scale/: the unit moved by +0.90 m, Table 4's seeds).
+# ridge_end: the end of the ridges [m]; the largest particle speed is taken while the disc rim
+# centres are at least a disc radius (0.15 m) before it (the discs later reach the bin's end
+# wall, where the soil is squeezed against it).
+DEFAULT = {"disc_x0": -0.20, "roller_x0": -0.48, "ridge_end": 0.90, "seeds": {"seed1": 0.35, "seed2": 0.65}}
+PAPER_SCALE = {
+    "disc_x0": 0.70,
+    "roller_x0": 0.42,
+    "ridge_end": 3.45,
+    "seeds": {f"seed{k + 1}": 1.2 + 0.3 * k for k in range(7)},
+}
 # The roller touches soil this far ahead of its axle (radius 0.10 m + 20 mm) [m].
 ROLLER_REACH = 0.12
-# Seed positions at the start (dem/scenario.toml, the factories' centres) [m].
-SEEDS = {"seed1": 0.35, "seed2": 0.65}
 # Seed 000 Section 3.1: maximum soil particle speed [m/s] against forward speed [m/s].
 PAPER_MAX_SPEED = {0.75: 1.49, 1.11: 1.84, 1.47: 1.96}
 SOWING_RANGE = (30.0, 50.0)  # mm, seed 000 Fig. 8 / Conclusion 2
@@ -43,8 +51,10 @@ def load(signals):
 def measures(signals):
     s = load(signals)
     t, q = s["time"], s["mbd.travel.q"]
+    g = PAPER_SCALE if "dem.tracked.seed7.dx" in s else DEFAULT
+    DISC_X0, ROLLER_X0 = g["disc_x0"], g["roller_x0"]
     out = {"seeds": {}}
-    for name, x0 in SEEDS.items():
+    for name, x0 in g["seeds"].items():
         key = f"dem.tracked.{name}"
         if f"{key}.dx" not in s:
             continue
@@ -65,7 +75,7 @@ def measures(signals):
             seed["z_comp"] = (dz[end] - dz[k_cov]) * 1e3
             seed["depth"] = s[f"{key}.depth"][end] * 1e3
         out["seeds"][name] = seed
-    moving = [k for k in range(len(t)) if q[k] > 0.0]
+    moving = [k for k in range(len(t)) if q[k] > 0.0 and DISC_X0 + q[k] <= g["ridge_end"] - 0.15]
     out["max_speed"] = max(s["dem.dem.max_speed"][k] for k in moving) if moving else math.nan
     out["heap"] = s["dem.zone.heap.mass"][-1]
     return out
