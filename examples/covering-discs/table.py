@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Seed 000's measures for our covering-discs model, from a sweep made by sweep.sh (or one run).
 
-Reads OUT/results.csv (factors mbd.open_l.scale = opening angle [rad], mbd.travel.scale =
-forward speed [m/s]) and each run's signals.csv. Per run and seed (the paper's axes: "vertical"
+Reads each complete run of OUT/runs/ (its spec.json: mbd.open_l.scale = opening angle [rad],
+mbd.travel.scale = forward speed [m/s]; its signals.csv). Per run and seed (the paper's axes: "vertical"
 = along the travel, x; "horizontal" = lateral, y):
 - after covering: |dx|, |dy| of the seed when the roller's front reaches it (the discs have
   passed it by then; DEFAULT / PAPER_SCALE hold the unit's start geometry);
@@ -12,12 +12,14 @@ forward speed [m/s]) and each run's signals.csv. Per run and seed (the paper's a
   within 15 mm of it), against the paper's 30-50 mm;
 - the largest soil particle speed while the unit moves over the ridges, against the paper's 1.49 / 1.84
   / 1.96 m/s at 0.75 / 1.11 / 1.47 m/s (open angle not stated; compared at every angle);
-- heaped soil: soil mass above the ridge tops at the end (`zone.heap.mass`).
+- heaped soil: the largest soil mass above the ridge tops during the run (`zone.heap.mass`), and
+  the largest soil mass moved onto the seed row (`zone.row.mass` above its start value).
 Prints a Markdown table and the trend directions seed 000 states. Usage:
 python3 table.py OUT_DIR   (a sweep folder)   or   python3 table.py RUN_DIR   (one run)
 """
 import csv
 import glob
+import json
 import math
 import os
 import sys
@@ -77,7 +79,8 @@ def measures(signals):
         out["seeds"][name] = seed
     moving = [k for k in range(len(t)) if q[k] > 0.0 and DISC_X0 + q[k] <= g["ridge_end"] - 0.15]
     out["max_speed"] = max(s["dem.dem.max_speed"][k] for k in moving) if moving else math.nan
-    out["heap"] = s["dem.zone.heap.mass"][-1]
+    out["heap"] = max(s["dem.zone.heap.mass"])
+    out["row"] = max(s["dem.zone.row.mass"]) - s["dem.zone.row.mass"][0]
     return out
 
 
@@ -92,12 +95,18 @@ def fmt(v, p=1):
 
 def collect(out):
     runs = {}
-    res = os.path.join(out, "results.csv")
-    if os.path.exists(res):
-        for r in csv.DictReader(open(res)):
-            a = round(math.degrees(float(r["mbd.open_l.scale"])))
-            v = round(float(r["mbd.travel.scale"]), 2)
-            found = glob.glob(os.path.join(out, "runs", f"{int(r['run']):03d}", "**", "signals.csv"), recursive=True)
+    specs = sorted(glob.glob(os.path.join(out, "runs", "*", "spec.json")))
+    if specs:
+        # Every complete run of the sweep (its spec.json names the factor values), so a sweep
+        # still running or stopped part-way gives its table so far.
+        for spec in specs:
+            d = os.path.dirname(spec)
+            if not os.path.exists(os.path.join(d, "complete.json")):
+                continue
+            par = json.load(open(spec))["parameters"]
+            a = round(math.degrees(par["mbd.open_l.scale"]))
+            v = round(par["mbd.travel.scale"], 2)
+            found = glob.glob(os.path.join(d, "**", "signals.csv"), recursive=True)
             if found:
                 runs[(a, v)] = measures(found[0])
     elif os.path.exists(os.path.join(out, "signals.csv")):
@@ -108,8 +117,8 @@ def collect(out):
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/covering-discs-sweep"
     runs = collect(out)
-    print("| opening angle [deg] | speed [m/s] | seeds | vertical after covering [mm] | horizontal after covering [mm] | vertical change by compaction [mm] | horizontal change by compaction [mm] | height change by compaction [mm] | sowing depth [mm] (paper 30-50) | max soil speed ours [m/s] | paper [m/s] | diff | heaped soil [kg] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| opening angle [deg] | speed [m/s] | seeds | vertical after covering [mm] | horizontal after covering [mm] | vertical change by compaction [mm] | horizontal change by compaction [mm] | height change by compaction [mm] | sowing depth [mm] (paper 30-50) | max soil speed ours [m/s] | paper [m/s] | diff | heaped soil [kg] | soil onto the row [kg] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     agg = {}
     for key in sorted(runs, key=str):
         m = runs[key]
@@ -118,7 +127,7 @@ def main():
         agg[key] = row
         p = PAPER_MAX_SPEED.get(key[1])
         diff = f"{(m['max_speed'] - p) / p:+.0%}" if p else "-"
-        print(f"| {key[0]} | {key[1]} | {len(m['seeds'])} | {fmt(row['v_cov'])} | {fmt(row['h_cov'])} | {fmt(row['v_comp'])} | {fmt(row['h_comp'])} | {fmt(row['z_comp'])} | {fmt(row['depth'])} | {fmt(m['max_speed'], 2)} | {fmt(p, 2)} | {diff} | {fmt(m['heap'], 3)} |")
+        print(f"| {key[0]} | {key[1]} | {len(m['seeds'])} | {fmt(row['v_cov'])} | {fmt(row['h_cov'])} | {fmt(row['v_comp'])} | {fmt(row['h_comp'])} | {fmt(row['z_comp'])} | {fmt(row['depth'])} | {fmt(m['max_speed'], 2)} | {fmt(p, 2)} | {diff} | {fmt(m['heap'], 3)} | {fmt(m['row'], 3)} |")
     print()
     print("Trends seed 000 states (lowest against highest level of the other factor held):")
     angles = sorted({k[0] for k in agg if k[0] != "?"})
@@ -142,6 +151,12 @@ def main():
             lo, hi = (angles[0], v), (angles[-1], v)
             check(f"{v} m/s, vertical after covering falls with angle {angles[0]} -> {angles[-1]} deg", lo, hi, "v_cov", False)
             check(f"{v} m/s, horizontal after covering falls with angle {angles[0]} -> {angles[-1]} deg", lo, hi, "h_cov", False)
+    if len(angles) >= 2:
+        for v in speeds:
+            lo, hi = (angles[0], v), (angles[-1], v)
+            if lo in runs and hi in runs:
+                a, b = runs[lo]["heap"], runs[hi]["heap"]
+                print(f"- {v} m/s, heaped soil falls with angle {angles[0]} -> {angles[-1]} deg (Fig. 6): {a:.3f} -> {b:.3f} kg: {'agrees' if b < a else 'DISAGREES'}")
     for v in speeds:
         ms = [runs[(a, v)]["max_speed"] for a in angles if (a, v) in runs]
         if ms:
