@@ -8,11 +8,10 @@
 //! the vertical rises and the horizontal falls as the forward speed rises, and that the largest
 //! soil particle speed rises with the forward speed (1.49 → 1.96 m/s at 0.75 → 1.47 m/s).
 //!
-//! On the two-level subset (50° / 70° at 0.75 m/s; 0.75 / 1.47 m/s at 50°) the first test
-//! asserts the opening-angle directions and the particle speed rising with speed. The speed
-//! directions of the displacements do NOT hold in our model (the faster discs throw the seed
-//! sideways more and forward less; see examples/covering-discs/README.md): that assertion is
-//! the second test, kept and ignored, not weakened.
+//! On the two-level subset (50° / 70° at 0.75 m/s; 0.75 / 1.47 m/s at 50°) the five directions
+//! are asserted. (With the seed dropped while the ridges were still slumping, so that it lay
+//! buried before the discs came, the two speed directions of the displacement did not hold; see
+//! examples/covering-discs/README.md.)
 
 #[path = "support.rs"]
 mod support;
@@ -41,7 +40,7 @@ fn edit(text: &str, from: &str, to: &str) -> String {
 }
 
 /// Copy the example into `dir` at the reduced size: bin 0.55 m (x 0.05-0.60 m), one seed (its
-/// factory, tracking and recorded signals), settling limited to 0.6 s.
+/// factory, tracking and recorded signals), settling limited to 0.75 s (the seed drops at 0.6 s).
 fn reduced_copy(dir: &Path) -> PathBuf {
     let src = workspace().join("examples/covering-discs");
     let dst = dir.join("covering-discs");
@@ -55,7 +54,7 @@ fn reduced_copy(dir: &Path) -> PathBuf {
     let s = std::fs::read_to_string(src.join("dem/scenario.toml")).expect("read scenario");
     let s = edit(&s, "size = [1.0, 0.45, 0.40]", "size = [0.55, 0.45, 0.40]");
     let s = edit(&s, "end = [0.90, 0.225]", "end = [0.60, 0.225]");
-    let s = edit(&s, "settle_time = 0.8", "settle_time = 0.6");
+    let s = edit(&s, "settle_time = 0.8", "settle_time = 0.75");
     let cut = |s: &str, start: &str, end: &str| {
         let a = s.find(start).unwrap_or_else(|| panic!("`{start}` not in the scenario: update the test"));
         let b = a + s[a..].find(end).unwrap_or_else(|| panic!("`{end}` not after `{start}`: update the test"));
@@ -127,7 +126,7 @@ impl Bench {
 }
 
 #[test]
-fn seed_displacement_falls_with_opening_angle_and_soil_speed_rises_with_forward_speed() {
+fn seed_displacement_after_covering_follows_opening_angle_and_speed() {
     let b = Bench::new();
     let base = b.run(50.0, 0.75);
     let wide = b.run(70.0, 0.75);
@@ -145,29 +144,21 @@ fn seed_displacement_falls_with_opening_angle_and_soil_speed_rises_with_forward_
         wide.horizontal
     );
     assert!(
+        fast.vertical > base.vertical,
+        "vertical displacement must rise with speed 0.75 -> 1.47 m/s: {} -> {} m",
+        base.vertical,
+        fast.vertical
+    );
+    assert!(
+        fast.horizontal < base.horizontal,
+        "horizontal displacement must fall with speed 0.75 -> 1.47 m/s: {} -> {} m",
+        base.horizontal,
+        fast.horizontal
+    );
+    assert!(
         fast.max_speed > base.max_speed,
         "the largest soil particle speed must rise with forward speed: {} -> {} m/s",
         base.max_speed,
         fast.max_speed
-    );
-}
-
-#[test]
-#[ignore = "disagrees with seed 000 in our model: at 1.47 m/s the seed moves less along the travel and more sideways than at 0.75 m/s (README)"]
-fn seed_displacement_vertical_rises_and_horizontal_falls_with_forward_speed() {
-    let b = Bench::new();
-    let slow = b.run(50.0, 0.75);
-    let fast = b.run(50.0, 1.47);
-    assert!(
-        fast.vertical > slow.vertical,
-        "vertical displacement must rise with speed: {} -> {} m",
-        slow.vertical,
-        fast.vertical
-    );
-    assert!(
-        fast.horizontal < slow.horizontal,
-        "horizontal displacement must fall with speed: {} -> {} m",
-        slow.horizontal,
-        fast.horizontal
     );
 }

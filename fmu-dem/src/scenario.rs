@@ -226,6 +226,8 @@
 //! [[measure.tracked]]
 //! name = "seed1"
 //! position = [0.06, 0.06, 0.02]
+//! ## shape = "soy"             # pick only among the members of clumps of this [[shapes]] name
+//! ## ([measure] tracked_column = 0.015: radius [m] of the local surface over tracked particles)
 //! [measure.penetrometer]
 //! points = [[0.03, 0.06], [0.09, 0.06]]
 //! base_diameter = 0.02          # m
