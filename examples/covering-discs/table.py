@@ -101,14 +101,21 @@ def collect(out):
         # still running or stopped part-way gives its table so far.
         for spec in specs:
             d = os.path.dirname(spec)
-            if not os.path.exists(os.path.join(d, "complete.json")):
-                continue
             par = json.load(open(spec))["parameters"]
             a = round(math.degrees(par["mbd.open_l.scale"]))
             v = round(par["mbd.travel.scale"], 2)
-            found = glob.glob(os.path.join(d, "**", "signals.csv"), recursive=True)
-            if found:
-                runs[(a, v)] = measures(found[0])
+            if os.path.exists(os.path.join(d, "complete.json")):
+                found = glob.glob(os.path.join(d, "**", "signals.csv"), recursive=True)
+                if found:
+                    runs[(a, v)] = measures(found[0])
+            elif os.path.exists(os.path.join(d, "signals.partial.csv")):
+                # A run stopped by the blow-up guard (dem max_speed) after every measure was read
+                # (the discs leave the bin through its end wall at the higher speeds): its rows up
+                # to the stop are those of a complete run, so it is used, and flagged.
+                m = measures(os.path.join(d, "signals.partial.csv"))
+                if len(m["seeds"]) == 2 and all("depth" in x for x in m["seeds"].values()):
+                    m["partial"] = True
+                    runs[(a, v)] = m
     elif os.path.exists(os.path.join(out, "signals.csv")):
         runs[("?", "?")] = measures(os.path.join(out, "signals.csv"))
     return runs
@@ -127,7 +134,8 @@ def main():
         agg[key] = row
         p = PAPER_MAX_SPEED.get(key[1])
         diff = f"{(m['max_speed'] - p) / p:+.0%}" if p else "-"
-        print(f"| {key[0]} | {key[1]} | {len(m['seeds'])} | {fmt(row['v_cov'])} | {fmt(row['h_cov'])} | {fmt(row['v_comp'])} | {fmt(row['h_comp'])} | {fmt(row['z_comp'])} | {fmt(row['depth'])} | {fmt(m['max_speed'], 2)} | {fmt(p, 2)} | {diff} | {fmt(m['heap'], 3)} | {fmt(m['row'], 3)} |")
+        seeds = f"{len(m['seeds'])}" + (" (run stopped after its measures)" if m.get("partial") else "")
+        print(f"| {key[0]} | {key[1]} | {seeds} | {fmt(row['v_cov'])} | {fmt(row['h_cov'])} | {fmt(row['v_comp'])} | {fmt(row['h_comp'])} | {fmt(row['z_comp'])} | {fmt(row['depth'])} | {fmt(m['max_speed'], 2)} | {fmt(p, 2)} | {diff} | {fmt(m['heap'], 3)} | {fmt(m['row'], 3)} |")
     print()
     print("Trends seed 000 states (lowest against highest level of the other factor held):")
     angles = sorted({k[0] for k in agg if k[0] != "?"})
@@ -166,6 +174,15 @@ def main():
             ms = [runs[(a, v)]["max_speed"] for v in speeds if (a, v) in runs]
             mono = all(x < y for x, y in zip(ms, ms[1:]))
             print(f"- {a} deg: max soil particle speed rises with forward speed: {' -> '.join(f'{x:.2f}' for x in ms)} m/s: {'agrees' if mono else 'DISAGREES'}")
+    if len(speeds) >= 2:
+        for a in angles:
+            lo, hi = (a, speeds[0]), (a, speeds[-1])
+            if lo in agg and hi in agg:
+                print(
+                    f"- {a} deg, change by compaction at {speeds[0]} -> {speeds[-1]} m/s (paper: no obvious change with speed): "
+                    f"vertical {agg[lo]['v_comp']:.1f} -> {agg[hi]['v_comp']:.1f} mm, horizontal {agg[lo]['h_comp']:.1f} -> {agg[hi]['h_comp']:.1f} mm, "
+                    f"sowing depth {agg[lo]['depth']:.1f} -> {agg[hi]['depth']:.1f} mm"
+                )
     comp = [agg[k][f] for k in agg for f in ("v_comp", "h_comp") if not math.isnan(agg[k][f])]
     if comp:
         print(f"- compaction changes the seed position little (paper: no obvious change with speed): changes {min(comp):.1f}-{max(comp):.1f} mm")
