@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{176201b8-3ebe-dd96-10de-7dfb406a9677}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{f64916b5-2da9-17ba-54a4-09b126537f1d}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -136,7 +136,7 @@
       <Real start="0" min="0" max="0.4"/>
     </ScalarVariable>
     <ScalarVariable name="simulation.max_speed" valueReference="30" description="Blow-up bound on particle speed [m/s]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="20" min="0"/>
+      <Real unit="m/s" start="100" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="simulation.gravity" valueReference="31" description="Gravitational acceleration (along -z) [m/s2]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81" min="0"/>
