@@ -42,8 +42,9 @@ pub struct TrackedSpec {
     pub name: String,
     /// Where to pick the particle [m].
     pub position: [f64; 3],
-    /// Pick only among the members of clumps of this shape.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// Pick only among the members of clumps of this shape. (No `skip_serializing_if` in the
+    /// measure spec: it travels in the FMU state, whose postcard encoding is not self-describing.)
+    #[serde(default)]
     pub shape: Option<String>,
 }
 
@@ -89,7 +90,7 @@ pub struct MeasureSpec {
     #[serde(default)]
     pub tracked: Vec<TrackedSpec>,
     /// Horizontal radius of the local surface over a tracked particle [m] (default 4 mean radii).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(default)]
     pub tracked_column: Option<f64>,
     /// Virtual penetrometer.
     #[serde(default)]
