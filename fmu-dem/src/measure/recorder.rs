@@ -83,6 +83,10 @@ pub struct MeasureSpec {
     /// Tracked particles.
     #[serde(default)]
     pub tracked: Vec<TrackedSpec>,
+    /// Depth band [lo, hi] [m] of a qualified seeding depth (seed 001: 25 ± 5 mm): adds the
+    /// outputs `tracked.depth_mean`, `tracked.depth_std` and `tracked.qualified` [%].
+    #[serde(default)]
+    pub depth_band: Option<[f64; 2]>,
     /// Virtual penetrometer.
     #[serde(default)]
     pub penetrometer: Option<PenetrometerSpec>,
@@ -130,6 +134,14 @@ impl MeasureSpec {
             }
             if !t.position.iter().all(|v| v.is_finite()) {
                 return Err(DemError::config(format!("measure.tracked[{k}].position"), "must be finite"));
+            }
+        }
+        if let Some(b) = self.depth_band {
+            if self.tracked.is_empty() || !(b[0].is_finite() && b[1].is_finite() && b[1] > b[0]) {
+                return Err(DemError::config(
+                    "measure.depth_band",
+                    "needs tracked particles and a finite band [lo, hi] with hi > lo (m)",
+                ));
             }
         }
         if let Some(p) = &self.penetrometer {
@@ -199,6 +211,11 @@ pub fn output_names(spec: &MeasureSpec, tools: &[String]) -> Vec<OutputName> {
             Some("m"),
             format!("Tracked particle {}: depth now minus depth at the start", t.name),
         ));
+    }
+    if spec.depth_band.is_some() {
+        v.push(("tracked.depth_mean".into(), Some("m"), "Mean depth of the tracked particles below the surface".into()));
+        v.push(("tracked.depth_std".into(), Some("m"), "Sample standard deviation of the tracked depths".into()));
+        v.push(("tracked.qualified".into(), None, "Share of tracked particles with depth in measure.depth_band [%]".into()));
     }
     if spec.penetrometer.is_some() {
         v.push((
@@ -346,12 +363,18 @@ impl Recorder {
             v.push(mean);
             v.push(cv);
         }
+        let mut depths = Vec::with_capacity(self.tracked.len());
         for t in &self.tracked {
             let now = t.now(world.particles(), self.column);
             v.extend(now.pos);
             v.extend(now.disp);
             v.push(now.depth);
             v.push(now.depth - t.initial_depth);
+            depths.push(now.depth);
+        }
+        if let Some(band) = self.spec.depth_band {
+            let (mean, std, q) = tracked::depth_summary(&depths, band);
+            v.extend([mean, std, q]);
         }
         if self.spec.penetrometer.is_some() {
             let (m, cv) = self.penetration.as_ref().map_or((0.0, 0.0), |p| (p.mean, p.cvsc));

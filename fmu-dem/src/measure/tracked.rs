@@ -81,6 +81,26 @@ impl Tracked {
     }
 }
 
+/// Seeding depth over the tracked particles (seed 001 §2.5: B̄ = Σ Bᵢ / N, qualified rate
+/// Q = n / N with n the particles whose depth lies in `band` = [lo, hi] [m], the agronomic
+/// 25 ± 5 mm): (mean depth [m], sample standard deviation [m], Q [%]). A particle that left the
+/// domain (NaN depth) counts in N, never in n, and is left out of the mean and deviation; with
+/// no finite depth the mean and deviation are NaN.
+#[must_use]
+pub fn depth_summary(depths: &[f64], band: [f64; 2]) -> (f64, f64, f64) {
+    let finite: Vec<f64> = depths.iter().copied().filter(|d| d.is_finite()).collect();
+    let n = finite.len();
+    let mean = if n == 0 { f64::NAN } else { finite.iter().sum::<f64>() / n as f64 };
+    let std = match n {
+        0 => f64::NAN,
+        1 => 0.0,
+        _ => (finite.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt(),
+    };
+    let qualified = finite.iter().filter(|d| **d >= band[0] && **d <= band[1]).count();
+    let q = if depths.is_empty() { 0.0 } else { 100.0 * qualified as f64 / depths.len() as f64 };
+    (mean, std, q)
+}
+
 /// Surface height over the point `xy` [m]: the highest particle top within horizontal radius
 /// `column` (None: no particle there).
 #[must_use]
@@ -90,4 +110,25 @@ pub fn local_surface_at(p: &Particles, xy: [f64; 2], column: f64) -> Option<f64>
         .filter(|&k| (p.pos[k].x - xy[0]).powi(2) + (p.pos[k].y - xy[1]).powi(2) <= c2)
         .map(|k| p.pos[k].z + p.radius[k])
         .reduce(f64::max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn depth_summary_mean_std_and_qualified_rate() {
+        // Four seeds at 21, 24, 26, 31 mm and one lost: mean 25.5 mm, sample std by hand
+        // sqrt((4.5² + 1.5² + 0.5² + 5.5²)/3) = 4.203 mm; qualified (20-30 mm) 3 of 5 = 60 %.
+        let d = [0.021, 0.024, 0.026, 0.031, f64::NAN];
+        let (m, s, q) = depth_summary(&d, [0.020, 0.030]);
+        assert!((m - 0.0255).abs() < 1e-15, "{m}");
+        let want = ((4.5f64.powi(2) + 1.5f64.powi(2) + 0.5f64.powi(2) + 5.5f64.powi(2)) / 3.0).sqrt() * 1e-3;
+        assert!((s - want).abs() < 1e-15, "{s} vs {want}");
+        assert!((q - 60.0).abs() < 1e-12, "{q}");
+        // The band is closed; no finite depth: NaN mean and deviation, 0 %.
+        assert_eq!(depth_summary(&[0.02, 0.03], [0.02, 0.03]).2, 100.0);
+        let (m, s, q) = depth_summary(&[f64::NAN], [0.02, 0.03]);
+        assert!(m.is_nan() && s.is_nan() && q == 0.0);
+    }
 }

@@ -1,0 +1,43 @@
+#!/bin/sh
+# Seed 001's three series through `seedsim sweep` (factors and levels from
+# ../shared/data/seeds/001_T5_CCD_levels.csv, 001_T8_BBD_levels.csv, 001_T12_field_results.csv),
+# then table.py for our tables beside the paper's. Run from the workspace root:
+#   sh examples/double-press/sweep.sh [OUT_DIR] [JOBS]
+#   1. ccd:   Table 5/6, seeding depth B over protrusion height H (27.5-32.5 mm at coded +-1) and
+#             forward speed V (2.38-6.62 km/h at +-1), axial +-1.414 (26.5/33.5 mm, 1.5/7.5 km/h),
+#             rear press roller working; L 55 mm, N 350 r/min (the CCD's L and N are not stated).
+#   2. bbd:   Table 8/9, covering mass M and its CV over working depth L (40-60 mm), blade speed N
+#             (250-350 r/min) and V (1.5-7.5 km/h), rear press roller raised (seed 001 §2.4:
+#             the covering model has none), H 29 mm.
+#   3. field: Table 12, V = 1.5, 3, 4.5, 6, 7.5 km/h at H 29 mm, L 55 mm, N 353 r/min, rear press
+#             roller working (depth and qualified rate with it, covering mass in the same run:
+#             the zones are columns over the furrow that the roller's compaction leaves, see README).
+# One centre point each (the paper has 5 and 5: our runs are deterministic, replicates repeat
+# the same bits). system-sweep.toml is system.toml with the stop of the slowest speed (3.45 s).
+set -e
+EX=examples/double-press
+SYS=$EX/system-sweep.toml
+OUT=${1:-out/double-press-sweep}
+JOBS=${2:-1}
+SEEDSIM=${SEEDSIM:-target/release/seedsim}
+KMH=0.2777777777777778
+RESP="--response B=last(dem.tracked.depth_mean) --response Q=last(dem.tracked.qualified)
+ --response M=last(dem.zones.mass_mean) --response CV=last(dem.zones.mass_cv)"
+# km/h -> m/s, r/min -> rad/s, mm -> m (L as depth.scale = L - 50 mm)
+V238=$(python3 -c "print(2.38*$KMH)"); V662=$(python3 -c "print(6.62*$KMH)")
+V15=$(python3 -c "print(1.5*$KMH)"); V75=$(python3 -c "print(7.5*$KMH)")
+N250=$(python3 -c "import math; print(250*math.pi/30)"); N350=$(python3 -c "import math; print(350*math.pi/30)")
+N353=$(python3 -c "import math; print(353*math.pi/30)")
+$SEEDSIM sweep "$SYS" --design ccd --alpha 1.414 --centre-points 1 \
+  --factor dem.groover.shape.protrusion_height=0.0275:0.0325 --factor mbd.travel.speed=$V238:$V662 \
+  --set mbd.lift.scale=0 --set mbd.depth.scale=0.005 --set mbd.spin.speed=$N350 \
+  $RESP --out "$OUT/ccd" --jobs "$JOBS" --quiet
+$SEEDSIM sweep "$SYS" --design bbd --centre-points 1 \
+  --factor mbd.depth.scale=-0.01:0.01 --factor mbd.spin.speed=$N250:$N350 --factor mbd.travel.speed=$V15:$V75 \
+  --set mbd.lift.scale=0.2 --set dem.groover.shape.protrusion_height=0.029 \
+  $RESP --out "$OUT/bbd" --jobs "$JOBS" --quiet
+$SEEDSIM sweep "$SYS" --design single --levels 5 --factor mbd.travel.speed=$V15:$V75 \
+  --set mbd.lift.scale=0 --set mbd.depth.scale=0.005 --set mbd.spin.speed=$N353 \
+  --set dem.groover.shape.protrusion_height=0.029 \
+  $RESP --out "$OUT/field" --jobs "$JOBS" --quiet
+python3 $EX/table.py "$OUT"
