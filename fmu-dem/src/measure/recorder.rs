@@ -213,9 +213,17 @@ pub fn output_names(spec: &MeasureSpec, tools: &[String]) -> Vec<OutputName> {
         ));
     }
     if spec.depth_band.is_some() {
-        v.push(("tracked.depth_mean".into(), Some("m"), "Mean depth of the tracked particles below the surface".into()));
+        v.push((
+            "tracked.depth_mean".into(),
+            Some("m"),
+            "Mean depth of the tracked particles below the surface".into(),
+        ));
         v.push(("tracked.depth_std".into(), Some("m"), "Sample standard deviation of the tracked depths".into()));
-        v.push(("tracked.qualified".into(), None, "Share of tracked particles with depth in measure.depth_band [%]".into()));
+        v.push((
+            "tracked.qualified".into(),
+            None,
+            "Share of tracked particles with depth in measure.depth_band [%]".into(),
+        ));
     }
     if spec.penetrometer.is_some() {
         v.push((
