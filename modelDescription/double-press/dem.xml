@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{c6265233-b6de-6107-c88f-2b662382192d}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{158d02e0-c79c-5a1a-2cd8-a1025162215c}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -1020,97 +1020,481 @@
     <ScalarVariable name="tracked.s8.depth_change" valueReference="324" description="Tracked particle s8: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.depth_mean" valueReference="325" description="Mean depth of the tracked particles below the surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.x" valueReference="325" description="Tracked particle s9: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.depth_std" valueReference="326" description="Sample standard deviation of the tracked depths" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.y" valueReference="326" description="Tracked particle s9: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.qualified" valueReference="327" description="Share of tracked particles with depth in measure.depth_band [%]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.z" valueReference="327" description="Tracked particle s9: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s9.dx" valueReference="328" description="Tracked particle s9: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s9.dy" valueReference="329" description="Tracked particle s9: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s9.dz" valueReference="330" description="Tracked particle s9: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s9.depth" valueReference="331" description="Tracked particle s9: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s9.depth_change" valueReference="332" description="Tracked particle s9: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s10.x" valueReference="333" description="Tracked particle s10: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s10.y" valueReference="334" description="Tracked particle s10: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s10.z" valueReference="335" description="Tracked particle s10: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s10.dx" valueReference="336" description="Tracked particle s10: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s10.dy" valueReference="337" description="Tracked particle s10: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s10.dz" valueReference="338" description="Tracked particle s10: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s10.depth" valueReference="339" description="Tracked particle s10: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s10.depth_change" valueReference="340" description="Tracked particle s10: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s11.x" valueReference="341" description="Tracked particle s11: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s11.y" valueReference="342" description="Tracked particle s11: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s11.z" valueReference="343" description="Tracked particle s11: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s11.dx" valueReference="344" description="Tracked particle s11: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s11.dy" valueReference="345" description="Tracked particle s11: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s11.dz" valueReference="346" description="Tracked particle s11: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s11.depth" valueReference="347" description="Tracked particle s11: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s11.depth_change" valueReference="348" description="Tracked particle s11: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s12.x" valueReference="349" description="Tracked particle s12: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s12.y" valueReference="350" description="Tracked particle s12: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s12.z" valueReference="351" description="Tracked particle s12: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s12.dx" valueReference="352" description="Tracked particle s12: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s12.dy" valueReference="353" description="Tracked particle s12: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s12.dz" valueReference="354" description="Tracked particle s12: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s12.depth" valueReference="355" description="Tracked particle s12: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s12.depth_change" valueReference="356" description="Tracked particle s12: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s13.x" valueReference="357" description="Tracked particle s13: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s13.y" valueReference="358" description="Tracked particle s13: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s13.z" valueReference="359" description="Tracked particle s13: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s13.dx" valueReference="360" description="Tracked particle s13: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s13.dy" valueReference="361" description="Tracked particle s13: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s13.dz" valueReference="362" description="Tracked particle s13: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s13.depth" valueReference="363" description="Tracked particle s13: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s13.depth_change" valueReference="364" description="Tracked particle s13: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s14.x" valueReference="365" description="Tracked particle s14: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s14.y" valueReference="366" description="Tracked particle s14: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s14.z" valueReference="367" description="Tracked particle s14: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s14.dx" valueReference="368" description="Tracked particle s14: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s14.dy" valueReference="369" description="Tracked particle s14: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s14.dz" valueReference="370" description="Tracked particle s14: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s14.depth" valueReference="371" description="Tracked particle s14: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s14.depth_change" valueReference="372" description="Tracked particle s14: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s15.x" valueReference="373" description="Tracked particle s15: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s15.y" valueReference="374" description="Tracked particle s15: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s15.z" valueReference="375" description="Tracked particle s15: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s15.dx" valueReference="376" description="Tracked particle s15: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s15.dy" valueReference="377" description="Tracked particle s15: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s15.dz" valueReference="378" description="Tracked particle s15: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s15.depth" valueReference="379" description="Tracked particle s15: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s15.depth_change" valueReference="380" description="Tracked particle s15: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s16.x" valueReference="381" description="Tracked particle s16: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s16.y" valueReference="382" description="Tracked particle s16: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s16.z" valueReference="383" description="Tracked particle s16: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s16.dx" valueReference="384" description="Tracked particle s16: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s16.dy" valueReference="385" description="Tracked particle s16: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s16.dz" valueReference="386" description="Tracked particle s16: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s16.depth" valueReference="387" description="Tracked particle s16: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s16.depth_change" valueReference="388" description="Tracked particle s16: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s17.x" valueReference="389" description="Tracked particle s17: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s17.y" valueReference="390" description="Tracked particle s17: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s17.z" valueReference="391" description="Tracked particle s17: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s17.dx" valueReference="392" description="Tracked particle s17: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s17.dy" valueReference="393" description="Tracked particle s17: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s17.dz" valueReference="394" description="Tracked particle s17: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s17.depth" valueReference="395" description="Tracked particle s17: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s17.depth_change" valueReference="396" description="Tracked particle s17: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s18.x" valueReference="397" description="Tracked particle s18: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s18.y" valueReference="398" description="Tracked particle s18: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s18.z" valueReference="399" description="Tracked particle s18: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s18.dx" valueReference="400" description="Tracked particle s18: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s18.dy" valueReference="401" description="Tracked particle s18: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s18.dz" valueReference="402" description="Tracked particle s18: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s18.depth" valueReference="403" description="Tracked particle s18: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s18.depth_change" valueReference="404" description="Tracked particle s18: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s19.x" valueReference="405" description="Tracked particle s19: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s19.y" valueReference="406" description="Tracked particle s19: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s19.z" valueReference="407" description="Tracked particle s19: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s19.dx" valueReference="408" description="Tracked particle s19: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s19.dy" valueReference="409" description="Tracked particle s19: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s19.dz" valueReference="410" description="Tracked particle s19: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s19.depth" valueReference="411" description="Tracked particle s19: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s19.depth_change" valueReference="412" description="Tracked particle s19: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s20.x" valueReference="413" description="Tracked particle s20: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s20.y" valueReference="414" description="Tracked particle s20: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s20.z" valueReference="415" description="Tracked particle s20: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s20.dx" valueReference="416" description="Tracked particle s20: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s20.dy" valueReference="417" description="Tracked particle s20: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s20.dz" valueReference="418" description="Tracked particle s20: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s20.depth" valueReference="419" description="Tracked particle s20: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s20.depth_change" valueReference="420" description="Tracked particle s20: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s21.x" valueReference="421" description="Tracked particle s21: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s21.y" valueReference="422" description="Tracked particle s21: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s21.z" valueReference="423" description="Tracked particle s21: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s21.dx" valueReference="424" description="Tracked particle s21: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s21.dy" valueReference="425" description="Tracked particle s21: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s21.dz" valueReference="426" description="Tracked particle s21: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s21.depth" valueReference="427" description="Tracked particle s21: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s21.depth_change" valueReference="428" description="Tracked particle s21: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s22.x" valueReference="429" description="Tracked particle s22: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s22.y" valueReference="430" description="Tracked particle s22: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s22.z" valueReference="431" description="Tracked particle s22: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s22.dx" valueReference="432" description="Tracked particle s22: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s22.dy" valueReference="433" description="Tracked particle s22: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s22.dz" valueReference="434" description="Tracked particle s22: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s22.depth" valueReference="435" description="Tracked particle s22: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s22.depth_change" valueReference="436" description="Tracked particle s22: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s23.x" valueReference="437" description="Tracked particle s23: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s23.y" valueReference="438" description="Tracked particle s23: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s23.z" valueReference="439" description="Tracked particle s23: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s23.dx" valueReference="440" description="Tracked particle s23: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s23.dy" valueReference="441" description="Tracked particle s23: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s23.dz" valueReference="442" description="Tracked particle s23: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s23.depth" valueReference="443" description="Tracked particle s23: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s23.depth_change" valueReference="444" description="Tracked particle s23: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s24.x" valueReference="445" description="Tracked particle s24: x position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s24.y" valueReference="446" description="Tracked particle s24: y position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s24.z" valueReference="447" description="Tracked particle s24: z position" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s24.dx" valueReference="448" description="Tracked particle s24: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s24.dy" valueReference="449" description="Tracked particle s24: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s24.dz" valueReference="450" description="Tracked particle s24: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s24.depth" valueReference="451" description="Tracked particle s24: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.s24.depth_change" valueReference="452" description="Tracked particle s24: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.depth_mean" valueReference="453" description="Mean depth of the tracked particles below the surface" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.depth_std" valueReference="454" description="Sample standard deviation of the tracked depths" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tracked.qualified" valueReference="455" description="Share of tracked particles with depth in measure.depth_band [%]" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force_peak" valueReference="328" description="Tool groover: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force_peak" valueReference="456" description="Tool groover: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force_mean" valueReference="329" description="Tool groover: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force_mean" valueReference="457" description="Tool groover: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque_peak" valueReference="330" description="Tool groover: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque_peak" valueReference="458" description="Tool groover: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque_mean" valueReference="331" description="Tool groover: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque_mean" valueReference="459" description="Tool groover: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force_peak" valueReference="332" description="Tool blade1: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force_peak" valueReference="460" description="Tool blade1: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force_mean" valueReference="333" description="Tool blade1: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force_mean" valueReference="461" description="Tool blade1: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque_peak" valueReference="334" description="Tool blade1: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque_peak" valueReference="462" description="Tool blade1: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque_mean" valueReference="335" description="Tool blade1: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque_mean" valueReference="463" description="Tool blade1: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force_peak" valueReference="336" description="Tool blade2: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force_peak" valueReference="464" description="Tool blade2: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force_mean" valueReference="337" description="Tool blade2: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force_mean" valueReference="465" description="Tool blade2: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque_peak" valueReference="338" description="Tool blade2: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque_peak" valueReference="466" description="Tool blade2: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque_mean" valueReference="339" description="Tool blade2: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque_mean" valueReference="467" description="Tool blade2: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force_peak" valueReference="340" description="Tool blade3: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force_peak" valueReference="468" description="Tool blade3: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force_mean" valueReference="341" description="Tool blade3: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force_mean" valueReference="469" description="Tool blade3: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque_peak" valueReference="342" description="Tool blade3: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque_peak" valueReference="470" description="Tool blade3: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque_mean" valueReference="343" description="Tool blade3: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque_mean" valueReference="471" description="Tool blade3: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force_peak" valueReference="344" description="Tool blade4: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force_peak" valueReference="472" description="Tool blade4: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force_mean" valueReference="345" description="Tool blade4: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force_mean" valueReference="473" description="Tool blade4: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque_peak" valueReference="346" description="Tool blade4: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque_peak" valueReference="474" description="Tool blade4: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque_mean" valueReference="347" description="Tool blade4: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque_mean" valueReference="475" description="Tool blade4: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force_peak" valueReference="348" description="Tool hood: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force_peak" valueReference="476" description="Tool hood: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force_mean" valueReference="349" description="Tool hood: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force_mean" valueReference="477" description="Tool hood: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque_peak" valueReference="350" description="Tool hood: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque_peak" valueReference="478" description="Tool hood: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque_mean" valueReference="351" description="Tool hood: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque_mean" valueReference="479" description="Tool hood: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force_peak" valueReference="352" description="Tool rear: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force_peak" valueReference="480" description="Tool rear: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force_mean" valueReference="353" description="Tool rear: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force_mean" valueReference="481" description="Tool rear: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque_peak" valueReference="354" description="Tool rear: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque_peak" valueReference="482" description="Tool rear: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque_mean" valueReference="355" description="Tool rear: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque_mean" valueReference="483" description="Tool rear: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1311,6 +1695,134 @@
       <Unknown index="353" dependencies=""/>
       <Unknown index="354" dependencies=""/>
       <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
+      <Unknown index="358" dependencies=""/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies=""/>
+      <Unknown index="361" dependencies=""/>
+      <Unknown index="362" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
+      <Unknown index="365" dependencies=""/>
+      <Unknown index="366" dependencies=""/>
+      <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies=""/>
+      <Unknown index="369" dependencies=""/>
+      <Unknown index="370" dependencies=""/>
+      <Unknown index="371" dependencies=""/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="373" dependencies=""/>
+      <Unknown index="374" dependencies=""/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies=""/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies=""/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies=""/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies=""/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies=""/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies=""/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
+      <Unknown index="423" dependencies=""/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies=""/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies=""/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies=""/>
+      <Unknown index="430" dependencies=""/>
+      <Unknown index="431" dependencies=""/>
+      <Unknown index="432" dependencies=""/>
+      <Unknown index="433" dependencies=""/>
+      <Unknown index="434" dependencies=""/>
+      <Unknown index="435" dependencies=""/>
+      <Unknown index="436" dependencies=""/>
+      <Unknown index="437" dependencies=""/>
+      <Unknown index="438" dependencies=""/>
+      <Unknown index="439" dependencies=""/>
+      <Unknown index="440" dependencies=""/>
+      <Unknown index="441" dependencies=""/>
+      <Unknown index="442" dependencies=""/>
+      <Unknown index="443" dependencies=""/>
+      <Unknown index="444" dependencies=""/>
+      <Unknown index="445" dependencies=""/>
+      <Unknown index="446" dependencies=""/>
+      <Unknown index="447" dependencies=""/>
+      <Unknown index="448" dependencies=""/>
+      <Unknown index="449" dependencies=""/>
+      <Unknown index="450" dependencies=""/>
+      <Unknown index="451" dependencies=""/>
+      <Unknown index="452" dependencies=""/>
+      <Unknown index="453" dependencies=""/>
+      <Unknown index="454" dependencies=""/>
+      <Unknown index="455" dependencies=""/>
+      <Unknown index="456" dependencies=""/>
+      <Unknown index="457" dependencies=""/>
+      <Unknown index="458" dependencies=""/>
+      <Unknown index="459" dependencies=""/>
+      <Unknown index="460" dependencies=""/>
+      <Unknown index="461" dependencies=""/>
+      <Unknown index="462" dependencies=""/>
+      <Unknown index="463" dependencies=""/>
+      <Unknown index="464" dependencies=""/>
+      <Unknown index="465" dependencies=""/>
+      <Unknown index="466" dependencies=""/>
+      <Unknown index="467" dependencies=""/>
+      <Unknown index="468" dependencies=""/>
+      <Unknown index="469" dependencies=""/>
+      <Unknown index="470" dependencies=""/>
+      <Unknown index="471" dependencies=""/>
+      <Unknown index="472" dependencies=""/>
+      <Unknown index="473" dependencies=""/>
+      <Unknown index="474" dependencies=""/>
+      <Unknown index="475" dependencies=""/>
+      <Unknown index="476" dependencies=""/>
+      <Unknown index="477" dependencies=""/>
+      <Unknown index="478" dependencies=""/>
+      <Unknown index="479" dependencies=""/>
+      <Unknown index="480" dependencies=""/>
+      <Unknown index="481" dependencies=""/>
+      <Unknown index="482" dependencies=""/>
+      <Unknown index="483" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="161"/>
@@ -1508,6 +2020,134 @@
       <Unknown index="353"/>
       <Unknown index="354"/>
       <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
