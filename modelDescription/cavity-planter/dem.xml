@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{e8dc9af0-cbd1-b0b9-e3ac-5168b4b6c543}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{02ddf19a-d105-0bc9-0aca-e1dbd8b3700f}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -192,383 +192,387 @@
     <ScalarVariable name="former_r.shape.segments" valueReference="50" description="Tool `former_r` generated shape: segments [1]" causality="parameter" variability="fixed" initial="exact">
       <Real start="32" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.x" valueReference="51" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="measure.snapshot_every" valueReference="51" description="VTK snapshot every N communication steps (0 = off) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="9007199254740992"/>
+    </ScalarVariable>
+    <ScalarVariable name="measure.snapshot_interval" valueReference="52" description="VTK snapshot every T seconds of simulation time (0 = off) [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.pos.x" valueReference="53" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.22"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.y" valueReference="52" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.pos.y" valueReference="54" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.39"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.z" valueReference="53" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.pos.z" valueReference="55" description="Tool wheel_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.w" valueReference="54" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.quat.w" valueReference="56" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.x" valueReference="55" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.quat.x" valueReference="57" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.y" valueReference="56" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.quat.y" valueReference="58" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.z" valueReference="57" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.quat.z" valueReference="59" description="Tool wheel_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.x" valueReference="58" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.vel.x" valueReference="60" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.y" valueReference="59" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.vel.y" valueReference="61" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.z" valueReference="60" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.vel.z" valueReference="62" description="Tool wheel_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.x" valueReference="61" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.omega.x" valueReference="63" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.y" valueReference="62" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.omega.y" valueReference="64" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.z" valueReference="63" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.omega.z" valueReference="65" description="Tool wheel_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.x" valueReference="64" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.pos.x" valueReference="66" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.22"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.y" valueReference="65" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.pos.y" valueReference="67" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.09"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.z" valueReference="66" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.pos.z" valueReference="68" description="Tool wheel_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.w" valueReference="67" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.quat.w" valueReference="69" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.x" valueReference="68" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.quat.x" valueReference="70" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.y" valueReference="69" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.quat.y" valueReference="71" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.z" valueReference="70" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.quat.z" valueReference="72" description="Tool wheel_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.x" valueReference="71" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.vel.x" valueReference="73" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.y" valueReference="72" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.vel.y" valueReference="74" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.z" valueReference="73" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.vel.z" valueReference="75" description="Tool wheel_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.x" valueReference="74" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.omega.x" valueReference="76" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.y" valueReference="75" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.omega.y" valueReference="77" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.z" valueReference="76" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.omega.z" valueReference="78" description="Tool wheel_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.pos.x" valueReference="77" description="Tool former_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.pos.x" valueReference="79" description="Tool former_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.23"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.pos.y" valueReference="78" description="Tool former_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.pos.y" valueReference="80" description="Tool former_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.pos.z" valueReference="79" description="Tool former_l: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.pos.z" valueReference="81" description="Tool former_l: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.quat.w" valueReference="80" description="Tool former_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.quat.w" valueReference="82" description="Tool former_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.quat.x" valueReference="81" description="Tool former_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.quat.x" valueReference="83" description="Tool former_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.quat.y" valueReference="82" description="Tool former_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.quat.y" valueReference="84" description="Tool former_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.quat.z" valueReference="83" description="Tool former_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.quat.z" valueReference="85" description="Tool former_l: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.vel.x" valueReference="84" description="Tool former_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.vel.x" valueReference="86" description="Tool former_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.vel.y" valueReference="85" description="Tool former_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.vel.y" valueReference="87" description="Tool former_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.vel.z" valueReference="86" description="Tool former_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.vel.z" valueReference="88" description="Tool former_l: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.omega.x" valueReference="87" description="Tool former_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.omega.x" valueReference="89" description="Tool former_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.omega.y" valueReference="88" description="Tool former_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.omega.y" valueReference="90" description="Tool former_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.omega.z" valueReference="89" description="Tool former_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.omega.z" valueReference="91" description="Tool former_l: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.pos.x" valueReference="90" description="Tool former_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.pos.x" valueReference="92" description="Tool former_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.37"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.pos.y" valueReference="91" description="Tool former_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.pos.y" valueReference="93" description="Tool former_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.pos.z" valueReference="92" description="Tool former_r: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.pos.z" valueReference="94" description="Tool former_r: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.quat.w" valueReference="93" description="Tool former_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.quat.w" valueReference="95" description="Tool former_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.quat.x" valueReference="94" description="Tool former_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.quat.x" valueReference="96" description="Tool former_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.quat.y" valueReference="95" description="Tool former_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.quat.y" valueReference="97" description="Tool former_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.quat.z" valueReference="96" description="Tool former_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.quat.z" valueReference="98" description="Tool former_r: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.vel.x" valueReference="97" description="Tool former_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.vel.x" valueReference="99" description="Tool former_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.vel.y" valueReference="98" description="Tool former_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.vel.y" valueReference="100" description="Tool former_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.vel.z" valueReference="99" description="Tool former_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.vel.z" valueReference="101" description="Tool former_r: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.omega.x" valueReference="100" description="Tool former_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.omega.x" valueReference="102" description="Tool former_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.omega.y" valueReference="101" description="Tool former_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.omega.y" valueReference="103" description="Tool former_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.omega.z" valueReference="102" description="Tool former_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.omega.z" valueReference="104" description="Tool former_r: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.x" valueReference="103" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force.x" valueReference="105" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.y" valueReference="104" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force.y" valueReference="106" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.z" valueReference="105" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force.z" valueReference="107" description="Tool wheel_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.x" valueReference="106" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque.x" valueReference="108" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.y" valueReference="107" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque.y" valueReference="109" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.z" valueReference="108" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque.z" valueReference="110" description="Tool wheel_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_inst.x" valueReference="109" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_inst.x" valueReference="111" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_inst.y" valueReference="110" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_inst.y" valueReference="112" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_inst.z" valueReference="111" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_inst.z" valueReference="113" description="Tool wheel_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_inst.x" valueReference="112" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_inst.x" valueReference="114" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_inst.y" valueReference="113" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_inst.y" valueReference="115" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_inst.z" valueReference="114" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_inst.z" valueReference="116" description="Tool wheel_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.x" valueReference="115" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force.x" valueReference="117" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.y" valueReference="116" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force.y" valueReference="118" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.z" valueReference="117" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force.z" valueReference="119" description="Tool wheel_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.x" valueReference="118" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque.x" valueReference="120" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.y" valueReference="119" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque.y" valueReference="121" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.z" valueReference="120" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque.z" valueReference="122" description="Tool wheel_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_inst.x" valueReference="121" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_inst.x" valueReference="123" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_inst.y" valueReference="122" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_inst.y" valueReference="124" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_inst.z" valueReference="123" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_inst.z" valueReference="125" description="Tool wheel_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_inst.x" valueReference="124" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_inst.x" valueReference="126" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_inst.y" valueReference="125" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_inst.y" valueReference="127" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_inst.z" valueReference="126" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_inst.z" valueReference="128" description="Tool wheel_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force.x" valueReference="127" description="Tool former_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.force.x" valueReference="129" description="Tool former_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force.y" valueReference="128" description="Tool former_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.force.y" valueReference="130" description="Tool former_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force.z" valueReference="129" description="Tool former_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.force.z" valueReference="131" description="Tool former_l: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque.x" valueReference="130" description="Tool former_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.torque.x" valueReference="132" description="Tool former_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque.y" valueReference="131" description="Tool former_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.torque.y" valueReference="133" description="Tool former_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque.z" valueReference="132" description="Tool former_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.torque.z" valueReference="134" description="Tool former_l: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force_inst.x" valueReference="133" description="Tool former_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.force_inst.x" valueReference="135" description="Tool former_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force_inst.y" valueReference="134" description="Tool former_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.force_inst.y" valueReference="136" description="Tool former_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force_inst.z" valueReference="135" description="Tool former_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.force_inst.z" valueReference="137" description="Tool former_l: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque_inst.x" valueReference="136" description="Tool former_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.torque_inst.x" valueReference="138" description="Tool former_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque_inst.y" valueReference="137" description="Tool former_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.torque_inst.y" valueReference="139" description="Tool former_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque_inst.z" valueReference="138" description="Tool former_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.torque_inst.z" valueReference="140" description="Tool former_l: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force.x" valueReference="139" description="Tool former_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.force.x" valueReference="141" description="Tool former_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force.y" valueReference="140" description="Tool former_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.force.y" valueReference="142" description="Tool former_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force.z" valueReference="141" description="Tool former_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.force.z" valueReference="143" description="Tool former_r: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque.x" valueReference="142" description="Tool former_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.torque.x" valueReference="144" description="Tool former_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque.y" valueReference="143" description="Tool former_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.torque.y" valueReference="145" description="Tool former_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque.z" valueReference="144" description="Tool former_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.torque.z" valueReference="146" description="Tool former_r: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force_inst.x" valueReference="145" description="Tool former_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.force_inst.x" valueReference="147" description="Tool former_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force_inst.y" valueReference="146" description="Tool former_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.force_inst.y" valueReference="148" description="Tool former_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force_inst.z" valueReference="147" description="Tool former_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.force_inst.z" valueReference="149" description="Tool former_r: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque_inst.x" valueReference="148" description="Tool former_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.torque_inst.x" valueReference="150" description="Tool former_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque_inst.y" valueReference="149" description="Tool former_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.torque_inst.y" valueReference="151" description="Tool former_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque_inst.z" valueReference="150" description="Tool former_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.torque_inst.z" valueReference="152" description="Tool former_r: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.kinetic_energy" valueReference="151" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.kinetic_energy" valueReference="153" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.particle_count" valueReference="152" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.particle_count" valueReference="154" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed" valueReference="153" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed" valueReference="155" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.removed_count" valueReference="154" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.removed_count" valueReference="156" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bed.surface_z" valueReference="155" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bed.surface_z" valueReference="157" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed_peak" valueReference="156" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed_peak" valueReference="158" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.intact" valueReference="157" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.intact" valueReference="159" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.broken" valueReference="158" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.broken" valueReference="160" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_peak" valueReference="159" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_peak" valueReference="161" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_mean" valueReference="160" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_mean" valueReference="162" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_peak" valueReference="161" description="Tool wheel_l: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_peak" valueReference="163" description="Tool wheel_l: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_mean" valueReference="162" description="Tool wheel_l: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_mean" valueReference="164" description="Tool wheel_l: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_peak" valueReference="163" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_peak" valueReference="165" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_mean" valueReference="164" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_mean" valueReference="166" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_peak" valueReference="165" description="Tool wheel_r: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_peak" valueReference="167" description="Tool wheel_r: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_mean" valueReference="166" description="Tool wheel_r: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_mean" valueReference="168" description="Tool wheel_r: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force_peak" valueReference="167" description="Tool former_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.force_peak" valueReference="169" description="Tool former_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force_mean" valueReference="168" description="Tool former_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.force_mean" valueReference="170" description="Tool former_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque_peak" valueReference="169" description="Tool former_l: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.torque_peak" valueReference="171" description="Tool former_l: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque_mean" valueReference="170" description="Tool former_l: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.torque_mean" valueReference="172" description="Tool former_l: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force_peak" valueReference="171" description="Tool former_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.force_peak" valueReference="173" description="Tool former_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force_mean" valueReference="172" description="Tool former_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.force_mean" valueReference="174" description="Tool former_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque_peak" valueReference="173" description="Tool former_r: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.torque_peak" valueReference="175" description="Tool former_r: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque_mean" valueReference="174" description="Tool former_r: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.torque_mean" valueReference="176" description="Tool former_r: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
       <Unknown index="106" dependencies=""/>
       <Unknown index="107" dependencies=""/>
@@ -639,10 +643,10 @@
       <Unknown index="172" dependencies=""/>
       <Unknown index="173" dependencies=""/>
       <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
       <Unknown index="105"/>
       <Unknown index="106"/>
       <Unknown index="107"/>
@@ -713,6 +717,8 @@
       <Unknown index="172"/>
       <Unknown index="173"/>
       <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

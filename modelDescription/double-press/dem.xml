@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{158d02e0-c79c-5a1a-2cd8-a1025162215c}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{8de9d9f8-7781-142c-514e-c123bacc7710}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -255,1253 +255,1257 @@
     <ScalarVariable name="blade4.shape.flange_radius" valueReference="69" description="Tool `blade4` generated shape: flange_radius [m]" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.08" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.pos.x" valueReference="70" description="Tool groover: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="measure.snapshot_every" valueReference="70" description="VTK snapshot every N communication steps (0 = off) [1]" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0" min="0" max="9007199254740992"/>
+    </ScalarVariable>
+    <ScalarVariable name="measure.snapshot_interval" valueReference="71" description="VTK snapshot every T seconds of simulation time (0 = off) [s]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="groover.pos.x" valueReference="72" description="Tool groover: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.pos.y" valueReference="71" description="Tool groover: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="groover.pos.y" valueReference="73" description="Tool groover: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.1125"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.pos.z" valueReference="72" description="Tool groover: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="groover.pos.z" valueReference="74" description="Tool groover: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.quat.w" valueReference="73" description="Tool groover: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="groover.quat.w" valueReference="75" description="Tool groover: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.quat.x" valueReference="74" description="Tool groover: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="groover.quat.x" valueReference="76" description="Tool groover: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.quat.y" valueReference="75" description="Tool groover: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="groover.quat.y" valueReference="77" description="Tool groover: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.quat.z" valueReference="76" description="Tool groover: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="groover.quat.z" valueReference="78" description="Tool groover: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.vel.x" valueReference="77" description="Tool groover: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="groover.vel.x" valueReference="79" description="Tool groover: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.vel.y" valueReference="78" description="Tool groover: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="groover.vel.y" valueReference="80" description="Tool groover: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.vel.z" valueReference="79" description="Tool groover: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="groover.vel.z" valueReference="81" description="Tool groover: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.omega.x" valueReference="80" description="Tool groover: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="groover.omega.x" valueReference="82" description="Tool groover: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.omega.y" valueReference="81" description="Tool groover: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="groover.omega.y" valueReference="83" description="Tool groover: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.omega.z" valueReference="82" description="Tool groover: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="groover.omega.z" valueReference="84" description="Tool groover: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.pos.x" valueReference="83" description="Tool blade1: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.pos.x" valueReference="85" description="Tool blade1: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="-0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.pos.y" valueReference="84" description="Tool blade1: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.pos.y" valueReference="86" description="Tool blade1: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.1725"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.pos.z" valueReference="85" description="Tool blade1: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.pos.z" valueReference="87" description="Tool blade1: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.quat.w" valueReference="86" description="Tool blade1: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.quat.w" valueReference="88" description="Tool blade1: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.quat.x" valueReference="87" description="Tool blade1: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.quat.x" valueReference="89" description="Tool blade1: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.quat.y" valueReference="88" description="Tool blade1: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.quat.y" valueReference="90" description="Tool blade1: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.quat.z" valueReference="89" description="Tool blade1: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.quat.z" valueReference="91" description="Tool blade1: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.vel.x" valueReference="90" description="Tool blade1: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.vel.x" valueReference="92" description="Tool blade1: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.vel.y" valueReference="91" description="Tool blade1: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.vel.y" valueReference="93" description="Tool blade1: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.vel.z" valueReference="92" description="Tool blade1: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.vel.z" valueReference="94" description="Tool blade1: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.omega.x" valueReference="93" description="Tool blade1: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.omega.x" valueReference="95" description="Tool blade1: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.omega.y" valueReference="94" description="Tool blade1: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.omega.y" valueReference="96" description="Tool blade1: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.omega.z" valueReference="95" description="Tool blade1: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade1.omega.z" valueReference="97" description="Tool blade1: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.pos.x" valueReference="96" description="Tool blade2: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.pos.x" valueReference="98" description="Tool blade2: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="-0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.pos.y" valueReference="97" description="Tool blade2: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.pos.y" valueReference="99" description="Tool blade2: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.0525"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.pos.z" valueReference="98" description="Tool blade2: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.pos.z" valueReference="100" description="Tool blade2: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.quat.w" valueReference="99" description="Tool blade2: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.quat.w" valueReference="101" description="Tool blade2: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.quat.x" valueReference="100" description="Tool blade2: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.quat.x" valueReference="102" description="Tool blade2: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.quat.y" valueReference="101" description="Tool blade2: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.quat.y" valueReference="103" description="Tool blade2: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.quat.z" valueReference="102" description="Tool blade2: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.quat.z" valueReference="104" description="Tool blade2: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.vel.x" valueReference="103" description="Tool blade2: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.vel.x" valueReference="105" description="Tool blade2: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.vel.y" valueReference="104" description="Tool blade2: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.vel.y" valueReference="106" description="Tool blade2: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.vel.z" valueReference="105" description="Tool blade2: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.vel.z" valueReference="107" description="Tool blade2: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.omega.x" valueReference="106" description="Tool blade2: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.omega.x" valueReference="108" description="Tool blade2: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.omega.y" valueReference="107" description="Tool blade2: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.omega.y" valueReference="109" description="Tool blade2: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.omega.z" valueReference="108" description="Tool blade2: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade2.omega.z" valueReference="110" description="Tool blade2: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.pos.x" valueReference="109" description="Tool blade3: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.pos.x" valueReference="111" description="Tool blade3: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="-0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.pos.y" valueReference="110" description="Tool blade3: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.pos.y" valueReference="112" description="Tool blade3: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.1725"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.pos.z" valueReference="111" description="Tool blade3: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.pos.z" valueReference="113" description="Tool blade3: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.quat.w" valueReference="112" description="Tool blade3: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.quat.w" valueReference="114" description="Tool blade3: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.quat.x" valueReference="113" description="Tool blade3: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.quat.x" valueReference="115" description="Tool blade3: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.quat.y" valueReference="114" description="Tool blade3: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.quat.y" valueReference="116" description="Tool blade3: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.quat.z" valueReference="115" description="Tool blade3: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.quat.z" valueReference="117" description="Tool blade3: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.vel.x" valueReference="116" description="Tool blade3: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.vel.x" valueReference="118" description="Tool blade3: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.vel.y" valueReference="117" description="Tool blade3: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.vel.y" valueReference="119" description="Tool blade3: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.vel.z" valueReference="118" description="Tool blade3: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.vel.z" valueReference="120" description="Tool blade3: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.omega.x" valueReference="119" description="Tool blade3: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.omega.x" valueReference="121" description="Tool blade3: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.omega.y" valueReference="120" description="Tool blade3: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.omega.y" valueReference="122" description="Tool blade3: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.omega.z" valueReference="121" description="Tool blade3: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade3.omega.z" valueReference="123" description="Tool blade3: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.pos.x" valueReference="122" description="Tool blade4: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.pos.x" valueReference="124" description="Tool blade4: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="-0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.pos.y" valueReference="123" description="Tool blade4: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.pos.y" valueReference="125" description="Tool blade4: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.0525"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.pos.z" valueReference="124" description="Tool blade4: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.pos.z" valueReference="126" description="Tool blade4: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.quat.w" valueReference="125" description="Tool blade4: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.quat.w" valueReference="127" description="Tool blade4: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.quat.x" valueReference="126" description="Tool blade4: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.quat.x" valueReference="128" description="Tool blade4: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.quat.y" valueReference="127" description="Tool blade4: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.quat.y" valueReference="129" description="Tool blade4: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.quat.z" valueReference="128" description="Tool blade4: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.quat.z" valueReference="130" description="Tool blade4: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.vel.x" valueReference="129" description="Tool blade4: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.vel.x" valueReference="131" description="Tool blade4: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.vel.y" valueReference="130" description="Tool blade4: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.vel.y" valueReference="132" description="Tool blade4: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.vel.z" valueReference="131" description="Tool blade4: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.vel.z" valueReference="133" description="Tool blade4: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.omega.x" valueReference="132" description="Tool blade4: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.omega.x" valueReference="134" description="Tool blade4: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.omega.y" valueReference="133" description="Tool blade4: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.omega.y" valueReference="135" description="Tool blade4: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.omega.z" valueReference="134" description="Tool blade4: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="blade4.omega.z" valueReference="136" description="Tool blade4: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.pos.x" valueReference="135" description="Tool hood: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="hood.pos.x" valueReference="137" description="Tool hood: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="-0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.pos.y" valueReference="136" description="Tool hood: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="hood.pos.y" valueReference="138" description="Tool hood: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.1125"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.pos.z" valueReference="137" description="Tool hood: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="hood.pos.z" valueReference="139" description="Tool hood: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.quat.w" valueReference="138" description="Tool hood: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="hood.quat.w" valueReference="140" description="Tool hood: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.quat.x" valueReference="139" description="Tool hood: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="hood.quat.x" valueReference="141" description="Tool hood: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.quat.y" valueReference="140" description="Tool hood: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="hood.quat.y" valueReference="142" description="Tool hood: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.quat.z" valueReference="141" description="Tool hood: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="hood.quat.z" valueReference="143" description="Tool hood: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.vel.x" valueReference="142" description="Tool hood: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="hood.vel.x" valueReference="144" description="Tool hood: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.vel.y" valueReference="143" description="Tool hood: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="hood.vel.y" valueReference="145" description="Tool hood: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.vel.z" valueReference="144" description="Tool hood: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="hood.vel.z" valueReference="146" description="Tool hood: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.omega.x" valueReference="145" description="Tool hood: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="hood.omega.x" valueReference="147" description="Tool hood: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.omega.y" valueReference="146" description="Tool hood: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="hood.omega.y" valueReference="148" description="Tool hood: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.omega.z" valueReference="147" description="Tool hood: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="hood.omega.z" valueReference="149" description="Tool hood: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.pos.x" valueReference="148" description="Tool rear: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="rear.pos.x" valueReference="150" description="Tool rear: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="-0.55"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.pos.y" valueReference="149" description="Tool rear: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="rear.pos.y" valueReference="151" description="Tool rear: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="0.1125"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.pos.z" valueReference="150" description="Tool rear: Reference-point position, world frame" causality="input" variability="continuous">
+    <ScalarVariable name="rear.pos.z" valueReference="152" description="Tool rear: Reference-point position, world frame" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.quat.w" valueReference="151" description="Tool rear: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="rear.quat.w" valueReference="153" description="Tool rear: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.quat.x" valueReference="152" description="Tool rear: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="rear.quat.x" valueReference="154" description="Tool rear: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.quat.y" valueReference="153" description="Tool rear: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="rear.quat.y" valueReference="155" description="Tool rear: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.quat.z" valueReference="154" description="Tool rear: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
+    <ScalarVariable name="rear.quat.z" valueReference="156" description="Tool rear: Orientation, unit quaternion (w, x, y, z)" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.vel.x" valueReference="155" description="Tool rear: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="rear.vel.x" valueReference="157" description="Tool rear: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.vel.y" valueReference="156" description="Tool rear: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="rear.vel.y" valueReference="158" description="Tool rear: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.vel.z" valueReference="157" description="Tool rear: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="rear.vel.z" valueReference="159" description="Tool rear: Linear velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.omega.x" valueReference="158" description="Tool rear: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="rear.omega.x" valueReference="160" description="Tool rear: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.omega.y" valueReference="159" description="Tool rear: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="rear.omega.y" valueReference="161" description="Tool rear: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.omega.z" valueReference="160" description="Tool rear: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
+    <ScalarVariable name="rear.omega.z" valueReference="162" description="Tool rear: Angular velocity, world frame, held over the step" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force.x" valueReference="161" description="Tool groover: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force.x" valueReference="163" description="Tool groover: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force.y" valueReference="162" description="Tool groover: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force.y" valueReference="164" description="Tool groover: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force.z" valueReference="163" description="Tool groover: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force.z" valueReference="165" description="Tool groover: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque.x" valueReference="164" description="Tool groover: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque.x" valueReference="166" description="Tool groover: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque.y" valueReference="165" description="Tool groover: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque.y" valueReference="167" description="Tool groover: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque.z" valueReference="166" description="Tool groover: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque.z" valueReference="168" description="Tool groover: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force_inst.x" valueReference="167" description="Tool groover: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force_inst.x" valueReference="169" description="Tool groover: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force_inst.y" valueReference="168" description="Tool groover: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force_inst.y" valueReference="170" description="Tool groover: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force_inst.z" valueReference="169" description="Tool groover: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force_inst.z" valueReference="171" description="Tool groover: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque_inst.x" valueReference="170" description="Tool groover: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque_inst.x" valueReference="172" description="Tool groover: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque_inst.y" valueReference="171" description="Tool groover: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque_inst.y" valueReference="173" description="Tool groover: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque_inst.z" valueReference="172" description="Tool groover: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque_inst.z" valueReference="174" description="Tool groover: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force.x" valueReference="173" description="Tool blade1: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force.x" valueReference="175" description="Tool blade1: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force.y" valueReference="174" description="Tool blade1: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force.y" valueReference="176" description="Tool blade1: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force.z" valueReference="175" description="Tool blade1: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force.z" valueReference="177" description="Tool blade1: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque.x" valueReference="176" description="Tool blade1: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque.x" valueReference="178" description="Tool blade1: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque.y" valueReference="177" description="Tool blade1: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque.y" valueReference="179" description="Tool blade1: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque.z" valueReference="178" description="Tool blade1: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque.z" valueReference="180" description="Tool blade1: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force_inst.x" valueReference="179" description="Tool blade1: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force_inst.x" valueReference="181" description="Tool blade1: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force_inst.y" valueReference="180" description="Tool blade1: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force_inst.y" valueReference="182" description="Tool blade1: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force_inst.z" valueReference="181" description="Tool blade1: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force_inst.z" valueReference="183" description="Tool blade1: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque_inst.x" valueReference="182" description="Tool blade1: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque_inst.x" valueReference="184" description="Tool blade1: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque_inst.y" valueReference="183" description="Tool blade1: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque_inst.y" valueReference="185" description="Tool blade1: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque_inst.z" valueReference="184" description="Tool blade1: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque_inst.z" valueReference="186" description="Tool blade1: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force.x" valueReference="185" description="Tool blade2: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force.x" valueReference="187" description="Tool blade2: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force.y" valueReference="186" description="Tool blade2: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force.y" valueReference="188" description="Tool blade2: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force.z" valueReference="187" description="Tool blade2: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force.z" valueReference="189" description="Tool blade2: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque.x" valueReference="188" description="Tool blade2: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque.x" valueReference="190" description="Tool blade2: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque.y" valueReference="189" description="Tool blade2: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque.y" valueReference="191" description="Tool blade2: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque.z" valueReference="190" description="Tool blade2: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque.z" valueReference="192" description="Tool blade2: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force_inst.x" valueReference="191" description="Tool blade2: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force_inst.x" valueReference="193" description="Tool blade2: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force_inst.y" valueReference="192" description="Tool blade2: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force_inst.y" valueReference="194" description="Tool blade2: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force_inst.z" valueReference="193" description="Tool blade2: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force_inst.z" valueReference="195" description="Tool blade2: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque_inst.x" valueReference="194" description="Tool blade2: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque_inst.x" valueReference="196" description="Tool blade2: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque_inst.y" valueReference="195" description="Tool blade2: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque_inst.y" valueReference="197" description="Tool blade2: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque_inst.z" valueReference="196" description="Tool blade2: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque_inst.z" valueReference="198" description="Tool blade2: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force.x" valueReference="197" description="Tool blade3: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force.x" valueReference="199" description="Tool blade3: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force.y" valueReference="198" description="Tool blade3: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force.y" valueReference="200" description="Tool blade3: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force.z" valueReference="199" description="Tool blade3: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force.z" valueReference="201" description="Tool blade3: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque.x" valueReference="200" description="Tool blade3: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque.x" valueReference="202" description="Tool blade3: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque.y" valueReference="201" description="Tool blade3: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque.y" valueReference="203" description="Tool blade3: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque.z" valueReference="202" description="Tool blade3: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque.z" valueReference="204" description="Tool blade3: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force_inst.x" valueReference="203" description="Tool blade3: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force_inst.x" valueReference="205" description="Tool blade3: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force_inst.y" valueReference="204" description="Tool blade3: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force_inst.y" valueReference="206" description="Tool blade3: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force_inst.z" valueReference="205" description="Tool blade3: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force_inst.z" valueReference="207" description="Tool blade3: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque_inst.x" valueReference="206" description="Tool blade3: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque_inst.x" valueReference="208" description="Tool blade3: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque_inst.y" valueReference="207" description="Tool blade3: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque_inst.y" valueReference="209" description="Tool blade3: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque_inst.z" valueReference="208" description="Tool blade3: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque_inst.z" valueReference="210" description="Tool blade3: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force.x" valueReference="209" description="Tool blade4: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force.x" valueReference="211" description="Tool blade4: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force.y" valueReference="210" description="Tool blade4: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force.y" valueReference="212" description="Tool blade4: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force.z" valueReference="211" description="Tool blade4: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force.z" valueReference="213" description="Tool blade4: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque.x" valueReference="212" description="Tool blade4: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque.x" valueReference="214" description="Tool blade4: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque.y" valueReference="213" description="Tool blade4: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque.y" valueReference="215" description="Tool blade4: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque.z" valueReference="214" description="Tool blade4: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque.z" valueReference="216" description="Tool blade4: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force_inst.x" valueReference="215" description="Tool blade4: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force_inst.x" valueReference="217" description="Tool blade4: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force_inst.y" valueReference="216" description="Tool blade4: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force_inst.y" valueReference="218" description="Tool blade4: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force_inst.z" valueReference="217" description="Tool blade4: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force_inst.z" valueReference="219" description="Tool blade4: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque_inst.x" valueReference="218" description="Tool blade4: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque_inst.x" valueReference="220" description="Tool blade4: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque_inst.y" valueReference="219" description="Tool blade4: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque_inst.y" valueReference="221" description="Tool blade4: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque_inst.z" valueReference="220" description="Tool blade4: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque_inst.z" valueReference="222" description="Tool blade4: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force.x" valueReference="221" description="Tool hood: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force.x" valueReference="223" description="Tool hood: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force.y" valueReference="222" description="Tool hood: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force.y" valueReference="224" description="Tool hood: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force.z" valueReference="223" description="Tool hood: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force.z" valueReference="225" description="Tool hood: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque.x" valueReference="224" description="Tool hood: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque.x" valueReference="226" description="Tool hood: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque.y" valueReference="225" description="Tool hood: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque.y" valueReference="227" description="Tool hood: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque.z" valueReference="226" description="Tool hood: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque.z" valueReference="228" description="Tool hood: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force_inst.x" valueReference="227" description="Tool hood: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force_inst.x" valueReference="229" description="Tool hood: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force_inst.y" valueReference="228" description="Tool hood: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force_inst.y" valueReference="230" description="Tool hood: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force_inst.z" valueReference="229" description="Tool hood: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force_inst.z" valueReference="231" description="Tool hood: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque_inst.x" valueReference="230" description="Tool hood: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque_inst.x" valueReference="232" description="Tool hood: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque_inst.y" valueReference="231" description="Tool hood: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque_inst.y" valueReference="233" description="Tool hood: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque_inst.z" valueReference="232" description="Tool hood: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque_inst.z" valueReference="234" description="Tool hood: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force.x" valueReference="233" description="Tool rear: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force.x" valueReference="235" description="Tool rear: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force.y" valueReference="234" description="Tool rear: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force.y" valueReference="236" description="Tool rear: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force.z" valueReference="235" description="Tool rear: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force.z" valueReference="237" description="Tool rear: Contact force on the tool, averaged over the step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque.x" valueReference="236" description="Tool rear: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque.x" valueReference="238" description="Tool rear: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque.y" valueReference="237" description="Tool rear: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque.y" valueReference="239" description="Tool rear: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque.z" valueReference="238" description="Tool rear: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque.z" valueReference="240" description="Tool rear: Contact torque about the reference point, averaged over the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force_inst.x" valueReference="239" description="Tool rear: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force_inst.x" valueReference="241" description="Tool rear: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force_inst.y" valueReference="240" description="Tool rear: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force_inst.y" valueReference="242" description="Tool rear: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force_inst.z" valueReference="241" description="Tool rear: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force_inst.z" valueReference="243" description="Tool rear: Contact force on the tool at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque_inst.x" valueReference="242" description="Tool rear: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque_inst.x" valueReference="244" description="Tool rear: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque_inst.y" valueReference="243" description="Tool rear: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque_inst.y" valueReference="245" description="Tool rear: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque_inst.z" valueReference="244" description="Tool rear: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque_inst.z" valueReference="246" description="Tool rear: Contact torque about the reference point at the last sub-step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.kinetic_energy" valueReference="245" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.kinetic_energy" valueReference="247" description="Kinetic energy of the particles, translational + rotational" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.particle_count" valueReference="246" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.particle_count" valueReference="248" description="Number of particles in the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed" valueReference="247" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed" valueReference="249" description="Largest particle speed" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.removed_count" valueReference="248" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.removed_count" valueReference="250" description="Particles removed for leaving the domain" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bed.surface_z" valueReference="249" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bed.surface_z" valueReference="251" description="Bed surface height over the container (mean of column tops; the floor height without particles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="dem.max_speed_peak" valueReference="250" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="dem.max_speed_peak" valueReference="252" description="Largest particle speed since the start of the run" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.intact" valueReference="251" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.intact" valueReference="253" description="Intact bonds (straw, listed pairs)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="bonds.broken" valueReference="252" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bonds.broken" valueReference="254" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="zone.c1.mass" valueReference="253" description="Particle mass in zone c1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zone.c1.mass" valueReference="255" description="Particle mass in zone c1" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="zone.c1.count" valueReference="254" description="Particles in zone c1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zone.c1.count" valueReference="256" description="Particles in zone c1" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="zone.c2.mass" valueReference="255" description="Particle mass in zone c2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zone.c2.mass" valueReference="257" description="Particle mass in zone c2" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="zone.c2.count" valueReference="256" description="Particles in zone c2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zone.c2.count" valueReference="258" description="Particles in zone c2" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="zone.c3.mass" valueReference="257" description="Particle mass in zone c3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zone.c3.mass" valueReference="259" description="Particle mass in zone c3" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="zone.c3.count" valueReference="258" description="Particles in zone c3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zone.c3.count" valueReference="260" description="Particles in zone c3" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="zones.mass_mean" valueReference="259" description="Mean particle mass over the zones" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zones.mass_mean" valueReference="261" description="Mean particle mass over the zones" causality="output" variability="continuous" initial="calculated">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="zones.mass_cv" valueReference="260" description="Coefficient of variation of the zone masses [%] (sample std)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="zones.mass_cv" valueReference="262" description="Coefficient of variation of the zone masses [%] (sample std)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s1.x" valueReference="261" description="Tracked particle s1: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s1.x" valueReference="263" description="Tracked particle s1: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s1.y" valueReference="262" description="Tracked particle s1: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s1.y" valueReference="264" description="Tracked particle s1: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s1.z" valueReference="263" description="Tracked particle s1: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s1.z" valueReference="265" description="Tracked particle s1: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s1.dx" valueReference="264" description="Tracked particle s1: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s1.dx" valueReference="266" description="Tracked particle s1: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s1.dy" valueReference="265" description="Tracked particle s1: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s1.dy" valueReference="267" description="Tracked particle s1: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s1.dz" valueReference="266" description="Tracked particle s1: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s1.dz" valueReference="268" description="Tracked particle s1: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s1.depth" valueReference="267" description="Tracked particle s1: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s1.depth" valueReference="269" description="Tracked particle s1: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s1.depth_change" valueReference="268" description="Tracked particle s1: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s1.depth_change" valueReference="270" description="Tracked particle s1: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s2.x" valueReference="269" description="Tracked particle s2: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s2.x" valueReference="271" description="Tracked particle s2: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s2.y" valueReference="270" description="Tracked particle s2: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s2.y" valueReference="272" description="Tracked particle s2: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s2.z" valueReference="271" description="Tracked particle s2: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s2.z" valueReference="273" description="Tracked particle s2: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s2.dx" valueReference="272" description="Tracked particle s2: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s2.dx" valueReference="274" description="Tracked particle s2: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s2.dy" valueReference="273" description="Tracked particle s2: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s2.dy" valueReference="275" description="Tracked particle s2: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s2.dz" valueReference="274" description="Tracked particle s2: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s2.dz" valueReference="276" description="Tracked particle s2: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s2.depth" valueReference="275" description="Tracked particle s2: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s2.depth" valueReference="277" description="Tracked particle s2: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s2.depth_change" valueReference="276" description="Tracked particle s2: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s2.depth_change" valueReference="278" description="Tracked particle s2: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s3.x" valueReference="277" description="Tracked particle s3: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s3.x" valueReference="279" description="Tracked particle s3: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s3.y" valueReference="278" description="Tracked particle s3: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s3.y" valueReference="280" description="Tracked particle s3: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s3.z" valueReference="279" description="Tracked particle s3: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s3.z" valueReference="281" description="Tracked particle s3: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s3.dx" valueReference="280" description="Tracked particle s3: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s3.dx" valueReference="282" description="Tracked particle s3: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s3.dy" valueReference="281" description="Tracked particle s3: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s3.dy" valueReference="283" description="Tracked particle s3: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s3.dz" valueReference="282" description="Tracked particle s3: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s3.dz" valueReference="284" description="Tracked particle s3: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s3.depth" valueReference="283" description="Tracked particle s3: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s3.depth" valueReference="285" description="Tracked particle s3: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s3.depth_change" valueReference="284" description="Tracked particle s3: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s3.depth_change" valueReference="286" description="Tracked particle s3: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s4.x" valueReference="285" description="Tracked particle s4: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s4.x" valueReference="287" description="Tracked particle s4: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s4.y" valueReference="286" description="Tracked particle s4: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s4.y" valueReference="288" description="Tracked particle s4: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s4.z" valueReference="287" description="Tracked particle s4: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s4.z" valueReference="289" description="Tracked particle s4: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s4.dx" valueReference="288" description="Tracked particle s4: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s4.dx" valueReference="290" description="Tracked particle s4: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s4.dy" valueReference="289" description="Tracked particle s4: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s4.dy" valueReference="291" description="Tracked particle s4: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s4.dz" valueReference="290" description="Tracked particle s4: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s4.dz" valueReference="292" description="Tracked particle s4: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s4.depth" valueReference="291" description="Tracked particle s4: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s4.depth" valueReference="293" description="Tracked particle s4: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s4.depth_change" valueReference="292" description="Tracked particle s4: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s4.depth_change" valueReference="294" description="Tracked particle s4: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s5.x" valueReference="293" description="Tracked particle s5: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s5.x" valueReference="295" description="Tracked particle s5: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s5.y" valueReference="294" description="Tracked particle s5: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s5.y" valueReference="296" description="Tracked particle s5: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s5.z" valueReference="295" description="Tracked particle s5: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s5.z" valueReference="297" description="Tracked particle s5: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s5.dx" valueReference="296" description="Tracked particle s5: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s5.dx" valueReference="298" description="Tracked particle s5: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s5.dy" valueReference="297" description="Tracked particle s5: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s5.dy" valueReference="299" description="Tracked particle s5: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s5.dz" valueReference="298" description="Tracked particle s5: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s5.dz" valueReference="300" description="Tracked particle s5: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s5.depth" valueReference="299" description="Tracked particle s5: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s5.depth" valueReference="301" description="Tracked particle s5: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s5.depth_change" valueReference="300" description="Tracked particle s5: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s5.depth_change" valueReference="302" description="Tracked particle s5: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s6.x" valueReference="301" description="Tracked particle s6: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s6.x" valueReference="303" description="Tracked particle s6: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s6.y" valueReference="302" description="Tracked particle s6: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s6.y" valueReference="304" description="Tracked particle s6: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s6.z" valueReference="303" description="Tracked particle s6: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s6.z" valueReference="305" description="Tracked particle s6: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s6.dx" valueReference="304" description="Tracked particle s6: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s6.dx" valueReference="306" description="Tracked particle s6: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s6.dy" valueReference="305" description="Tracked particle s6: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s6.dy" valueReference="307" description="Tracked particle s6: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s6.dz" valueReference="306" description="Tracked particle s6: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s6.dz" valueReference="308" description="Tracked particle s6: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s6.depth" valueReference="307" description="Tracked particle s6: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s6.depth" valueReference="309" description="Tracked particle s6: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s6.depth_change" valueReference="308" description="Tracked particle s6: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s6.depth_change" valueReference="310" description="Tracked particle s6: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s7.x" valueReference="309" description="Tracked particle s7: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s7.x" valueReference="311" description="Tracked particle s7: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s7.y" valueReference="310" description="Tracked particle s7: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s7.y" valueReference="312" description="Tracked particle s7: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s7.z" valueReference="311" description="Tracked particle s7: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s7.z" valueReference="313" description="Tracked particle s7: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s7.dx" valueReference="312" description="Tracked particle s7: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s7.dx" valueReference="314" description="Tracked particle s7: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s7.dy" valueReference="313" description="Tracked particle s7: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s7.dy" valueReference="315" description="Tracked particle s7: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s7.dz" valueReference="314" description="Tracked particle s7: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s7.dz" valueReference="316" description="Tracked particle s7: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s7.depth" valueReference="315" description="Tracked particle s7: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s7.depth" valueReference="317" description="Tracked particle s7: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s7.depth_change" valueReference="316" description="Tracked particle s7: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s7.depth_change" valueReference="318" description="Tracked particle s7: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s8.x" valueReference="317" description="Tracked particle s8: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s8.x" valueReference="319" description="Tracked particle s8: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s8.y" valueReference="318" description="Tracked particle s8: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s8.y" valueReference="320" description="Tracked particle s8: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s8.z" valueReference="319" description="Tracked particle s8: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s8.z" valueReference="321" description="Tracked particle s8: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s8.dx" valueReference="320" description="Tracked particle s8: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s8.dx" valueReference="322" description="Tracked particle s8: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s8.dy" valueReference="321" description="Tracked particle s8: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s8.dy" valueReference="323" description="Tracked particle s8: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s8.dz" valueReference="322" description="Tracked particle s8: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s8.dz" valueReference="324" description="Tracked particle s8: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s8.depth" valueReference="323" description="Tracked particle s8: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s8.depth" valueReference="325" description="Tracked particle s8: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s8.depth_change" valueReference="324" description="Tracked particle s8: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s8.depth_change" valueReference="326" description="Tracked particle s8: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s9.x" valueReference="325" description="Tracked particle s9: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.x" valueReference="327" description="Tracked particle s9: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s9.y" valueReference="326" description="Tracked particle s9: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.y" valueReference="328" description="Tracked particle s9: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s9.z" valueReference="327" description="Tracked particle s9: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.z" valueReference="329" description="Tracked particle s9: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s9.dx" valueReference="328" description="Tracked particle s9: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.dx" valueReference="330" description="Tracked particle s9: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s9.dy" valueReference="329" description="Tracked particle s9: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.dy" valueReference="331" description="Tracked particle s9: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s9.dz" valueReference="330" description="Tracked particle s9: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.dz" valueReference="332" description="Tracked particle s9: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s9.depth" valueReference="331" description="Tracked particle s9: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.depth" valueReference="333" description="Tracked particle s9: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s9.depth_change" valueReference="332" description="Tracked particle s9: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s9.depth_change" valueReference="334" description="Tracked particle s9: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s10.x" valueReference="333" description="Tracked particle s10: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s10.x" valueReference="335" description="Tracked particle s10: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s10.y" valueReference="334" description="Tracked particle s10: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s10.y" valueReference="336" description="Tracked particle s10: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s10.z" valueReference="335" description="Tracked particle s10: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s10.z" valueReference="337" description="Tracked particle s10: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s10.dx" valueReference="336" description="Tracked particle s10: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s10.dx" valueReference="338" description="Tracked particle s10: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s10.dy" valueReference="337" description="Tracked particle s10: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s10.dy" valueReference="339" description="Tracked particle s10: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s10.dz" valueReference="338" description="Tracked particle s10: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s10.dz" valueReference="340" description="Tracked particle s10: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s10.depth" valueReference="339" description="Tracked particle s10: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s10.depth" valueReference="341" description="Tracked particle s10: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s10.depth_change" valueReference="340" description="Tracked particle s10: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s10.depth_change" valueReference="342" description="Tracked particle s10: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s11.x" valueReference="341" description="Tracked particle s11: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s11.x" valueReference="343" description="Tracked particle s11: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s11.y" valueReference="342" description="Tracked particle s11: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s11.y" valueReference="344" description="Tracked particle s11: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s11.z" valueReference="343" description="Tracked particle s11: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s11.z" valueReference="345" description="Tracked particle s11: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s11.dx" valueReference="344" description="Tracked particle s11: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s11.dx" valueReference="346" description="Tracked particle s11: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s11.dy" valueReference="345" description="Tracked particle s11: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s11.dy" valueReference="347" description="Tracked particle s11: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s11.dz" valueReference="346" description="Tracked particle s11: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s11.dz" valueReference="348" description="Tracked particle s11: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s11.depth" valueReference="347" description="Tracked particle s11: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s11.depth" valueReference="349" description="Tracked particle s11: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s11.depth_change" valueReference="348" description="Tracked particle s11: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s11.depth_change" valueReference="350" description="Tracked particle s11: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s12.x" valueReference="349" description="Tracked particle s12: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s12.x" valueReference="351" description="Tracked particle s12: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s12.y" valueReference="350" description="Tracked particle s12: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s12.y" valueReference="352" description="Tracked particle s12: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s12.z" valueReference="351" description="Tracked particle s12: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s12.z" valueReference="353" description="Tracked particle s12: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s12.dx" valueReference="352" description="Tracked particle s12: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s12.dx" valueReference="354" description="Tracked particle s12: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s12.dy" valueReference="353" description="Tracked particle s12: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s12.dy" valueReference="355" description="Tracked particle s12: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s12.dz" valueReference="354" description="Tracked particle s12: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s12.dz" valueReference="356" description="Tracked particle s12: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s12.depth" valueReference="355" description="Tracked particle s12: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s12.depth" valueReference="357" description="Tracked particle s12: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s12.depth_change" valueReference="356" description="Tracked particle s12: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s12.depth_change" valueReference="358" description="Tracked particle s12: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s13.x" valueReference="357" description="Tracked particle s13: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s13.x" valueReference="359" description="Tracked particle s13: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s13.y" valueReference="358" description="Tracked particle s13: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s13.y" valueReference="360" description="Tracked particle s13: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s13.z" valueReference="359" description="Tracked particle s13: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s13.z" valueReference="361" description="Tracked particle s13: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s13.dx" valueReference="360" description="Tracked particle s13: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s13.dx" valueReference="362" description="Tracked particle s13: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s13.dy" valueReference="361" description="Tracked particle s13: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s13.dy" valueReference="363" description="Tracked particle s13: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s13.dz" valueReference="362" description="Tracked particle s13: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s13.dz" valueReference="364" description="Tracked particle s13: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s13.depth" valueReference="363" description="Tracked particle s13: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s13.depth" valueReference="365" description="Tracked particle s13: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s13.depth_change" valueReference="364" description="Tracked particle s13: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s13.depth_change" valueReference="366" description="Tracked particle s13: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s14.x" valueReference="365" description="Tracked particle s14: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s14.x" valueReference="367" description="Tracked particle s14: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s14.y" valueReference="366" description="Tracked particle s14: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s14.y" valueReference="368" description="Tracked particle s14: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s14.z" valueReference="367" description="Tracked particle s14: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s14.z" valueReference="369" description="Tracked particle s14: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s14.dx" valueReference="368" description="Tracked particle s14: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s14.dx" valueReference="370" description="Tracked particle s14: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s14.dy" valueReference="369" description="Tracked particle s14: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s14.dy" valueReference="371" description="Tracked particle s14: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s14.dz" valueReference="370" description="Tracked particle s14: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s14.dz" valueReference="372" description="Tracked particle s14: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s14.depth" valueReference="371" description="Tracked particle s14: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s14.depth" valueReference="373" description="Tracked particle s14: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s14.depth_change" valueReference="372" description="Tracked particle s14: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s14.depth_change" valueReference="374" description="Tracked particle s14: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s15.x" valueReference="373" description="Tracked particle s15: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s15.x" valueReference="375" description="Tracked particle s15: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s15.y" valueReference="374" description="Tracked particle s15: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s15.y" valueReference="376" description="Tracked particle s15: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s15.z" valueReference="375" description="Tracked particle s15: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s15.z" valueReference="377" description="Tracked particle s15: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s15.dx" valueReference="376" description="Tracked particle s15: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s15.dx" valueReference="378" description="Tracked particle s15: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s15.dy" valueReference="377" description="Tracked particle s15: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s15.dy" valueReference="379" description="Tracked particle s15: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s15.dz" valueReference="378" description="Tracked particle s15: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s15.dz" valueReference="380" description="Tracked particle s15: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s15.depth" valueReference="379" description="Tracked particle s15: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s15.depth" valueReference="381" description="Tracked particle s15: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s15.depth_change" valueReference="380" description="Tracked particle s15: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s15.depth_change" valueReference="382" description="Tracked particle s15: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s16.x" valueReference="381" description="Tracked particle s16: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s16.x" valueReference="383" description="Tracked particle s16: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s16.y" valueReference="382" description="Tracked particle s16: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s16.y" valueReference="384" description="Tracked particle s16: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s16.z" valueReference="383" description="Tracked particle s16: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s16.z" valueReference="385" description="Tracked particle s16: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s16.dx" valueReference="384" description="Tracked particle s16: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s16.dx" valueReference="386" description="Tracked particle s16: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s16.dy" valueReference="385" description="Tracked particle s16: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s16.dy" valueReference="387" description="Tracked particle s16: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s16.dz" valueReference="386" description="Tracked particle s16: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s16.dz" valueReference="388" description="Tracked particle s16: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s16.depth" valueReference="387" description="Tracked particle s16: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s16.depth" valueReference="389" description="Tracked particle s16: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s16.depth_change" valueReference="388" description="Tracked particle s16: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s16.depth_change" valueReference="390" description="Tracked particle s16: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s17.x" valueReference="389" description="Tracked particle s17: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s17.x" valueReference="391" description="Tracked particle s17: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s17.y" valueReference="390" description="Tracked particle s17: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s17.y" valueReference="392" description="Tracked particle s17: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s17.z" valueReference="391" description="Tracked particle s17: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s17.z" valueReference="393" description="Tracked particle s17: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s17.dx" valueReference="392" description="Tracked particle s17: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s17.dx" valueReference="394" description="Tracked particle s17: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s17.dy" valueReference="393" description="Tracked particle s17: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s17.dy" valueReference="395" description="Tracked particle s17: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s17.dz" valueReference="394" description="Tracked particle s17: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s17.dz" valueReference="396" description="Tracked particle s17: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s17.depth" valueReference="395" description="Tracked particle s17: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s17.depth" valueReference="397" description="Tracked particle s17: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s17.depth_change" valueReference="396" description="Tracked particle s17: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s17.depth_change" valueReference="398" description="Tracked particle s17: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s18.x" valueReference="397" description="Tracked particle s18: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s18.x" valueReference="399" description="Tracked particle s18: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s18.y" valueReference="398" description="Tracked particle s18: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s18.y" valueReference="400" description="Tracked particle s18: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s18.z" valueReference="399" description="Tracked particle s18: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s18.z" valueReference="401" description="Tracked particle s18: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s18.dx" valueReference="400" description="Tracked particle s18: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s18.dx" valueReference="402" description="Tracked particle s18: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s18.dy" valueReference="401" description="Tracked particle s18: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s18.dy" valueReference="403" description="Tracked particle s18: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s18.dz" valueReference="402" description="Tracked particle s18: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s18.dz" valueReference="404" description="Tracked particle s18: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s18.depth" valueReference="403" description="Tracked particle s18: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s18.depth" valueReference="405" description="Tracked particle s18: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s18.depth_change" valueReference="404" description="Tracked particle s18: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s18.depth_change" valueReference="406" description="Tracked particle s18: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s19.x" valueReference="405" description="Tracked particle s19: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s19.x" valueReference="407" description="Tracked particle s19: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s19.y" valueReference="406" description="Tracked particle s19: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s19.y" valueReference="408" description="Tracked particle s19: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s19.z" valueReference="407" description="Tracked particle s19: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s19.z" valueReference="409" description="Tracked particle s19: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s19.dx" valueReference="408" description="Tracked particle s19: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s19.dx" valueReference="410" description="Tracked particle s19: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s19.dy" valueReference="409" description="Tracked particle s19: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s19.dy" valueReference="411" description="Tracked particle s19: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s19.dz" valueReference="410" description="Tracked particle s19: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s19.dz" valueReference="412" description="Tracked particle s19: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s19.depth" valueReference="411" description="Tracked particle s19: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s19.depth" valueReference="413" description="Tracked particle s19: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s19.depth_change" valueReference="412" description="Tracked particle s19: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s19.depth_change" valueReference="414" description="Tracked particle s19: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s20.x" valueReference="413" description="Tracked particle s20: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s20.x" valueReference="415" description="Tracked particle s20: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s20.y" valueReference="414" description="Tracked particle s20: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s20.y" valueReference="416" description="Tracked particle s20: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s20.z" valueReference="415" description="Tracked particle s20: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s20.z" valueReference="417" description="Tracked particle s20: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s20.dx" valueReference="416" description="Tracked particle s20: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s20.dx" valueReference="418" description="Tracked particle s20: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s20.dy" valueReference="417" description="Tracked particle s20: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s20.dy" valueReference="419" description="Tracked particle s20: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s20.dz" valueReference="418" description="Tracked particle s20: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s20.dz" valueReference="420" description="Tracked particle s20: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s20.depth" valueReference="419" description="Tracked particle s20: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s20.depth" valueReference="421" description="Tracked particle s20: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s20.depth_change" valueReference="420" description="Tracked particle s20: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s20.depth_change" valueReference="422" description="Tracked particle s20: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s21.x" valueReference="421" description="Tracked particle s21: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s21.x" valueReference="423" description="Tracked particle s21: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s21.y" valueReference="422" description="Tracked particle s21: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s21.y" valueReference="424" description="Tracked particle s21: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s21.z" valueReference="423" description="Tracked particle s21: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s21.z" valueReference="425" description="Tracked particle s21: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s21.dx" valueReference="424" description="Tracked particle s21: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s21.dx" valueReference="426" description="Tracked particle s21: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s21.dy" valueReference="425" description="Tracked particle s21: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s21.dy" valueReference="427" description="Tracked particle s21: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s21.dz" valueReference="426" description="Tracked particle s21: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s21.dz" valueReference="428" description="Tracked particle s21: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s21.depth" valueReference="427" description="Tracked particle s21: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s21.depth" valueReference="429" description="Tracked particle s21: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s21.depth_change" valueReference="428" description="Tracked particle s21: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s21.depth_change" valueReference="430" description="Tracked particle s21: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s22.x" valueReference="429" description="Tracked particle s22: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s22.x" valueReference="431" description="Tracked particle s22: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s22.y" valueReference="430" description="Tracked particle s22: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s22.y" valueReference="432" description="Tracked particle s22: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s22.z" valueReference="431" description="Tracked particle s22: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s22.z" valueReference="433" description="Tracked particle s22: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s22.dx" valueReference="432" description="Tracked particle s22: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s22.dx" valueReference="434" description="Tracked particle s22: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s22.dy" valueReference="433" description="Tracked particle s22: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s22.dy" valueReference="435" description="Tracked particle s22: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s22.dz" valueReference="434" description="Tracked particle s22: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s22.dz" valueReference="436" description="Tracked particle s22: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s22.depth" valueReference="435" description="Tracked particle s22: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s22.depth" valueReference="437" description="Tracked particle s22: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s22.depth_change" valueReference="436" description="Tracked particle s22: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s22.depth_change" valueReference="438" description="Tracked particle s22: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s23.x" valueReference="437" description="Tracked particle s23: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s23.x" valueReference="439" description="Tracked particle s23: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s23.y" valueReference="438" description="Tracked particle s23: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s23.y" valueReference="440" description="Tracked particle s23: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s23.z" valueReference="439" description="Tracked particle s23: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s23.z" valueReference="441" description="Tracked particle s23: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s23.dx" valueReference="440" description="Tracked particle s23: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s23.dx" valueReference="442" description="Tracked particle s23: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s23.dy" valueReference="441" description="Tracked particle s23: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s23.dy" valueReference="443" description="Tracked particle s23: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s23.dz" valueReference="442" description="Tracked particle s23: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s23.dz" valueReference="444" description="Tracked particle s23: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s23.depth" valueReference="443" description="Tracked particle s23: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s23.depth" valueReference="445" description="Tracked particle s23: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s23.depth_change" valueReference="444" description="Tracked particle s23: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s23.depth_change" valueReference="446" description="Tracked particle s23: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s24.x" valueReference="445" description="Tracked particle s24: x position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s24.x" valueReference="447" description="Tracked particle s24: x position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s24.y" valueReference="446" description="Tracked particle s24: y position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s24.y" valueReference="448" description="Tracked particle s24: y position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s24.z" valueReference="447" description="Tracked particle s24: z position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s24.z" valueReference="449" description="Tracked particle s24: z position" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s24.dx" valueReference="448" description="Tracked particle s24: x displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s24.dx" valueReference="450" description="Tracked particle s24: x displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s24.dy" valueReference="449" description="Tracked particle s24: y displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s24.dy" valueReference="451" description="Tracked particle s24: y displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s24.dz" valueReference="450" description="Tracked particle s24: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s24.dz" valueReference="452" description="Tracked particle s24: vertical displacement from the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s24.depth" valueReference="451" description="Tracked particle s24: depth below the local surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s24.depth" valueReference="453" description="Tracked particle s24: depth below the local surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.s24.depth_change" valueReference="452" description="Tracked particle s24: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.s24.depth_change" valueReference="454" description="Tracked particle s24: depth now minus depth at the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.depth_mean" valueReference="453" description="Mean depth of the tracked particles below the surface" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.depth_mean" valueReference="455" description="Mean depth of the tracked particles below the surface" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.depth_std" valueReference="454" description="Sample standard deviation of the tracked depths" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.depth_std" valueReference="456" description="Sample standard deviation of the tracked depths" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tracked.qualified" valueReference="455" description="Share of tracked particles with depth in measure.depth_band [%]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tracked.qualified" valueReference="457" description="Share of tracked particles with depth in measure.depth_band [%]" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force_peak" valueReference="456" description="Tool groover: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force_peak" valueReference="458" description="Tool groover: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.force_mean" valueReference="457" description="Tool groover: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.force_mean" valueReference="459" description="Tool groover: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque_peak" valueReference="458" description="Tool groover: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque_peak" valueReference="460" description="Tool groover: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="groover.torque_mean" valueReference="459" description="Tool groover: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="groover.torque_mean" valueReference="461" description="Tool groover: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force_peak" valueReference="460" description="Tool blade1: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force_peak" valueReference="462" description="Tool blade1: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.force_mean" valueReference="461" description="Tool blade1: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.force_mean" valueReference="463" description="Tool blade1: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque_peak" valueReference="462" description="Tool blade1: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque_peak" valueReference="464" description="Tool blade1: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.torque_mean" valueReference="463" description="Tool blade1: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade1.torque_mean" valueReference="465" description="Tool blade1: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force_peak" valueReference="464" description="Tool blade2: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force_peak" valueReference="466" description="Tool blade2: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.force_mean" valueReference="465" description="Tool blade2: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.force_mean" valueReference="467" description="Tool blade2: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque_peak" valueReference="466" description="Tool blade2: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque_peak" valueReference="468" description="Tool blade2: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade2.torque_mean" valueReference="467" description="Tool blade2: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade2.torque_mean" valueReference="469" description="Tool blade2: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force_peak" valueReference="468" description="Tool blade3: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force_peak" valueReference="470" description="Tool blade3: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.force_mean" valueReference="469" description="Tool blade3: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.force_mean" valueReference="471" description="Tool blade3: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque_peak" valueReference="470" description="Tool blade3: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque_peak" valueReference="472" description="Tool blade3: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade3.torque_mean" valueReference="471" description="Tool blade3: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade3.torque_mean" valueReference="473" description="Tool blade3: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force_peak" valueReference="472" description="Tool blade4: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force_peak" valueReference="474" description="Tool blade4: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.force_mean" valueReference="473" description="Tool blade4: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.force_mean" valueReference="475" description="Tool blade4: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque_peak" valueReference="474" description="Tool blade4: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque_peak" valueReference="476" description="Tool blade4: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade4.torque_mean" valueReference="475" description="Tool blade4: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="blade4.torque_mean" valueReference="477" description="Tool blade4: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force_peak" valueReference="476" description="Tool hood: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force_peak" valueReference="478" description="Tool hood: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.force_mean" valueReference="477" description="Tool hood: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.force_mean" valueReference="479" description="Tool hood: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque_peak" valueReference="478" description="Tool hood: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque_peak" valueReference="480" description="Tool hood: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hood.torque_mean" valueReference="479" description="Tool hood: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hood.torque_mean" valueReference="481" description="Tool hood: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force_peak" valueReference="480" description="Tool rear: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force_peak" valueReference="482" description="Tool rear: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.force_mean" valueReference="481" description="Tool rear: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.force_mean" valueReference="483" description="Tool rear: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque_peak" valueReference="482" description="Tool rear: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque_peak" valueReference="484" description="Tool rear: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rear.torque_mean" valueReference="483" description="Tool rear: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="rear.torque_mean" valueReference="485" description="Tool rear: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="161" dependencies=""/>
-      <Unknown index="162" dependencies=""/>
       <Unknown index="163" dependencies=""/>
       <Unknown index="164" dependencies=""/>
       <Unknown index="165" dependencies=""/>
@@ -1823,10 +1827,10 @@
       <Unknown index="481" dependencies=""/>
       <Unknown index="482" dependencies=""/>
       <Unknown index="483" dependencies=""/>
+      <Unknown index="484" dependencies=""/>
+      <Unknown index="485" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
       <Unknown index="163"/>
       <Unknown index="164"/>
       <Unknown index="165"/>
@@ -2148,6 +2152,8 @@
       <Unknown index="481"/>
       <Unknown index="482"/>
       <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
