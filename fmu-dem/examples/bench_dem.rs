@@ -275,11 +275,14 @@ fn run_ours(a: &Args, bed: &[[f64; 3]], c: [f64; 3]) -> Result<Ours, String> {
     let rep = w.advance(a.steps as f64 * DT).map_err(|e| e.to_string())?;
     let wall_s = t.elapsed().as_secs_f64();
     let (_, peak) = rss();
+    let (cand_pairs, cand_bodies) = w.neighbours().candidates();
     eprintln!(
-        "ours: {} steps, {} full rebuilds, {} body-only listings; stages (warm-up included): {}",
+        "ours: {} steps, {} full rebuilds, {} body-only listings, {cand_pairs} pair and {cand_bodies} body \
+         candidates, state hash {:016x}; stages (warm-up included): {}",
         rep.substeps,
         w.neighbours().rebuilds(),
         w.neighbours().body_rebuilds(),
+        state_hash(&w),
         w.stage_timings()
     );
     let (pairs, bodies) = w.contact_count();
@@ -292,6 +295,19 @@ fn run_ours(a: &Args, bed: &[[f64; 3]], c: [f64; 3]) -> Result<Ours, String> {
         bytes_per_particle: (peak - rss0) / n as f64,
         threads: rayon::current_num_threads(),
     })
+}
+
+/// FNV-1a hash of the bits of every position, velocity and angular velocity (to tell a
+/// bit-identical run from one that is not: thread counts, code changes meant to keep the bits).
+fn state_hash(w: &World) -> u64 {
+    let p = w.particles();
+    let mut h = 0xcbf2_9ce4_8422_2325_u64;
+    for v in p.positions().iter().chain(p.velocities()).chain(p.angular_velocities()) {
+        for c in v.iter() {
+            h = (h ^ c.to_bits()).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+    h
 }
 
 /// Write the LIGGGHTS version of the case: `data.bed` (the same settled spheres) and `in.bench`.
