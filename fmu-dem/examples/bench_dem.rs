@@ -206,6 +206,20 @@ fn rss() -> (f64, f64) {
     (field("VmRSS:"), field("VmHWM:"))
 }
 
+/// User + system CPU time of this process so far [s] (`/proc/self/stat`, clock ticks of 10 ms).
+fn cpu_seconds() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // Fields after the command name (which ends with the last ')'): utime and stime are the
+    // 12th and 13th.
+    let rest = stat.rsplit_once(')').map_or("", |(_, r)| r);
+    let f: Vec<f64> = rest.split_whitespace().skip(11).take(2).filter_map(|v| v.parse().ok()).collect();
+    if f.len() == 2 {
+        (f[0] + f[1]) / 100.0
+    } else {
+        f64::NAN
+    }
+}
+
 /// Centre of the disc tool at the start [m].
 fn disc_centre(bed: &[[f64; 3]]) -> [f64; 3] {
     let l = box_side(bed.len());
@@ -272,10 +286,17 @@ fn run_ours(a: &Args, bed: &[[f64; 3]], c: [f64; 3]) -> Result<Ours, String> {
     w.advance(warm as f64 * DT).map_err(|e| e.to_string())?;
     set_disc(&mut w)?;
     let t = Instant::now();
+    let cpu0 = cpu_seconds();
     let rep = w.advance(a.steps as f64 * DT).map_err(|e| e.to_string())?;
     let wall_s = t.elapsed().as_secs_f64();
+    let cpu_s = cpu_seconds() - cpu0;
     let (_, peak) = rss();
     let (cand_pairs, cand_bodies) = w.neighbours().candidates();
+    eprintln!(
+        "ours: timed steps used {cpu_s:.2} CPU s ({:.4e} particle steps per CPU s; on a shared machine \
+         less noisy than the wall time)",
+        w.particle_count() as f64 * rep.substeps as f64 / cpu_s
+    );
     eprintln!(
         "ours: {} steps, {} full rebuilds, {} body-only listings, {cand_pairs} pair and {cand_bodies} body \
          candidates, state hash {:016x}; stages (warm-up included): {}",
