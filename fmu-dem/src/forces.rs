@@ -1,7 +1,9 @@
 //! Stage "contacts": per-contact forces for every candidate particle pair and particle–body
-//! contact, in parallel (rayon), each written into its own slot of a per-contact buffer (no
-//! shared accumulation here, hence thread-count independent). Contact-point velocities include
-//! rotation: v_c = v + ω × (c − x).
+//! contact, in parallel (rayon). Pairs run through `gather.rs`'s block pass (each particle's own
+//! pairs summed in order, the partner's load kept in the pair's own slot); particle–body
+//! contacts are each written into their own slot of a per-contact buffer. No shared
+//! accumulation, hence thread-count independent. Contact-point velocities include rotation:
+//! v_c = v + ω × (c − x).
 //!
 //! Two kernels per pass, chosen once per pass by the step: the plain Hertz–Mindlin kernel
 //! (`pair_forces`, `body_forces`) when every material pair uses the plain laws, and the composed
@@ -15,6 +17,7 @@ use crate::contact::composed::RollingCoeffs;
 use crate::contact::rolling_cdt::rolling_torque_cdt;
 use crate::contact::rolling_epsd::{rolling_torque_epsd, EpsdInput};
 use crate::contact::{composed_force, contact_sphere_sphere, ContactKinematics, HertzMindlin};
+use crate::gather::{Block, PairGather, PairLoad, PartnerLoad};
 use crate::history::ContactHistory;
 use crate::material::MaterialTable;
 use crate::neighbour::split_body;
@@ -25,19 +28,6 @@ use crate::Vec3;
 
 /// Minimum contacts per rayon task.
 const MIN_LEN: usize = 512;
-
-/// Result of one particle–particle candidate.
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct PairOut {
-    /// Force on particle i [N] (j gets −force).
-    pub force: Vec3,
-    /// Torque on i about its centre [N·m].
-    pub torque_i: Vec3,
-    /// Torque on j about its centre [N·m].
-    pub torque_j: Vec3,
-    /// Whether the pair overlaps.
-    pub touching: bool,
-}
 
 /// Result of one particle–body candidate.
 #[derive(Clone, Copy, Debug, Default)]
@@ -61,41 +51,50 @@ pub(crate) struct ContactCtx<'a> {
     pub gap: f64,
 }
 
-/// Evaluate all particle pairs.
-pub(crate) fn pair_forces(ctx: &ContactCtx<'_>, pairs: &[[u32; 2]], spring: &mut [Vec3], out: &mut [PairOut]) {
+/// Evaluate all particle pairs and sum each particle's own pairs (`gather.rs`): `force`,
+/// `torque` get the own-pair sums, `partner` the partner loads; returns the touching count.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn pair_forces(
+    ctx: &ContactCtx<'_>,
+    pairs: &[[u32; 2]],
+    gather: &PairGather,
+    skip: &[bool],
+    spring: &mut [Vec3],
+    partner: &mut [PartnerLoad],
+    force: &mut [Vec3],
+    torque: &mut [Vec3],
+) -> usize {
     let p = ctx.particles;
-    pairs.par_iter().zip(spring.par_iter_mut()).zip(out.par_iter_mut()).with_min_len(MIN_LEN).for_each(
-        |((&[i, j], s), o)| {
-            let (i, j) = (i as usize, j as usize);
-            let (ri, rj) = (p.radius[i], p.radius[j]);
-            let Some(g) = contact_sphere_sphere(&p.pos[i], ri, &p.pos[j], rj) else {
-                *s = Vec3::zeros();
-                o.touching = false;
-                return;
-            };
-            let li = g.point - p.pos[i];
-            let lj = g.point - p.pos[j];
-            let vi = p.vel[i] + p.omega[i].cross(&li);
-            let vj = p.vel[j] + p.omega[j].cross(&lj);
-            let (mi, mj) = (p.mass[i], p.mass[j]);
-            let k = ContactKinematics {
-                normal: g.normal,
-                overlap: g.overlap,
-                rel_vel: vi - vj,
-                r_eff: ri * rj / (ri + rj),
-                m_eff: mi * mj / (mi + mj),
-            };
-            let c = ctx.materials.pair(p.material[i], p.material[j]);
-            let f = ctx.model.force(&k, c, s, ctx.dt);
-            let mut ti = li.cross(&f.force);
-            let mut tj = lj.cross(&(-f.force));
-            if c.rolling_friction > 0.0 {
-                ti += ctx.model.rolling_torque(c, f.normal_force, li.norm(), &p.omega[i]);
-                tj += ctx.model.rolling_torque(c, f.normal_force, lj.norm(), &p.omega[j]);
-            }
-            *o = PairOut { force: f.force, torque_i: ti, torque_j: tj, touching: true };
-        },
-    );
+    let eval = |b: &mut Block<&mut [Vec3]>, k: usize, i: usize, j: usize| {
+        let s = &mut b.state[k - b.offset];
+        let (ri, rj) = (p.radius[i], p.radius[j]);
+        let Some(g) = contact_sphere_sphere(&p.pos[i], ri, &p.pos[j], rj) else {
+            *s = Vec3::zeros();
+            return None;
+        };
+        let li = g.point - p.pos[i];
+        let lj = g.point - p.pos[j];
+        let vi = p.vel[i] + p.omega[i].cross(&li);
+        let vj = p.vel[j] + p.omega[j].cross(&lj);
+        let (mi, mj) = (p.mass[i], p.mass[j]);
+        let k = ContactKinematics {
+            normal: g.normal,
+            overlap: g.overlap,
+            rel_vel: vi - vj,
+            r_eff: ri * rj / (ri + rj),
+            m_eff: mi * mj / (mi + mj),
+        };
+        let c = ctx.materials.pair(p.material[i], p.material[j]);
+        let f = ctx.model.force(&k, c, s, ctx.dt);
+        let mut ti = li.cross(&f.force);
+        let mut tj = lj.cross(&(-f.force));
+        if c.rolling_friction > 0.0 {
+            ti += ctx.model.rolling_torque(c, f.normal_force, li.norm(), &p.omega[i]);
+            tj += ctx.model.rolling_torque(c, f.normal_force, lj.norm(), &p.omega[j]);
+        }
+        Some(PairLoad { force: f.force, torque_i: ti, torque_j: tj })
+    };
+    gather.evaluate(pairs, skip, spring, partner, force, torque, &eval)
 }
 
 /// Evaluate all particle–body candidates (walls are bodies 0..walls.len(), then tools).
@@ -154,88 +153,92 @@ pub(crate) fn body_forces(
 }
 
 /// Composed kernel for all particle pairs (any contact laws); uses the extended history.
+/// Outputs as [`pair_forces`].
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn pair_forces_composed(
     ctx: &ContactCtx<'_>,
     pairs: &[[u32; 2]],
+    gather: &PairGather,
+    skip: &[bool],
     hist: &mut ContactHistory,
-    out: &mut [PairOut],
-) {
+    partner: &mut [PartnerLoad],
+    force: &mut [Vec3],
+    torque: &mut [Vec3],
+) -> usize {
     let p = ctx.particles;
     let allow_tension = ctx.model.allow_tension;
     debug_assert!(hist.normal.len() == pairs.len() && hist.rolling.len() == pairs.len());
-    pairs
-        .par_iter()
-        .zip(hist.spring.par_iter_mut())
-        .zip(hist.normal.par_iter_mut())
-        .zip(hist.rolling.par_iter_mut())
-        .zip(out.par_iter_mut())
-        .with_min_len(MIN_LEN)
-        .for_each(|((((&[i, j], s), hn), hr), o)| {
-            let (i, j) = (i as usize, j as usize);
-            let (ri, rj) = (p.radius[i], p.radius[j]);
-            let (mat_i, mat_j) = (p.material[i], p.material[j]);
-            let model = ctx.materials.model(mat_i, mat_j);
-            let geom = if model.has_gap() {
-                let g = ctx.gap;
-                contact_sphere_sphere(&p.pos[i], ri + 0.5 * g, &p.pos[j], rj + 0.5 * g).map(|mut c| {
-                    c.overlap -= g;
-                    c
-                })
-            } else {
-                contact_sphere_sphere(&p.pos[i], ri, &p.pos[j], rj)
-            };
-            let reset = |s: &mut Vec3, hn: &mut f64, hr: &mut Vec3, o: &mut PairOut| {
-                *s = Vec3::zeros();
-                *hn = 0.0;
-                *hr = Vec3::zeros();
-                o.touching = false;
-            };
-            let Some(g) = geom else { return reset(s, hn, hr, o) };
-            let li = g.point - p.pos[i];
-            let lj = g.point - p.pos[j];
-            let vi = p.vel[i] + p.omega[i].cross(&li);
-            let vj = p.vel[j] + p.omega[j].cross(&lj);
-            let (mi, mj) = (p.mass[i], p.mass[j]);
-            let r_eff = ri * rj / (ri + rj);
-            let k = ContactKinematics {
-                normal: g.normal,
-                overlap: g.overlap,
-                rel_vel: vi - vj,
-                r_eff,
-                m_eff: mi * mj / (mi + mj),
-            };
-            let c = &model.coeffs;
-            let Some(f) = composed_force(model, allow_tension, &k, s, hn, ctx.dt) else { return reset(s, hn, hr, o) };
-            let mut ti = li.cross(&f.force);
-            let mut tj = lj.cross(&(-f.force));
-            match model.rolling {
-                RollingCoeffs::Cdt => {
-                    if c.rolling_friction > 0.0 {
-                        ti += rolling_torque_cdt(c.rolling_friction, f.support, li.norm(), &p.omega[i]);
-                        tj += rolling_torque_cdt(c.rolling_friction, f.support, lj.norm(), &p.omega[j]);
-                    }
-                }
-                RollingCoeffs::Epsd(damping) => {
-                    let ii = p.inertia[i] + mi * ri * ri;
-                    let ij = p.inertia[j] + mj * rj * rj;
-                    let input = EpsdInput {
-                        normal: g.normal,
-                        omega_rel: p.omega[i] - p.omega[j],
-                        kn: f.kn,
-                        mu_r: c.rolling_friction,
-                        r_roll: r_eff,
-                        inertia: ii * ij / (ii + ij),
-                        damping,
-                        normal_force: f.support,
-                        dt: ctx.dt,
-                    };
-                    let t = rolling_torque_epsd(hr, &input);
-                    ti += t;
-                    tj -= t;
+    type State<'s> = ((&'s mut [Vec3], &'s mut [f64]), &'s mut [Vec3]);
+    let eval = |b: &mut Block<State<'_>>, q: usize, i: usize, j: usize| {
+        let e = q - b.offset;
+        let ((spring, normal), rolling) = &mut b.state;
+        let (s, hn, hr) = (&mut spring[e], &mut normal[e], &mut rolling[e]);
+        let (ri, rj) = (p.radius[i], p.radius[j]);
+        let (mat_i, mat_j) = (p.material[i], p.material[j]);
+        let model = ctx.materials.model(mat_i, mat_j);
+        let geom = if model.has_gap() {
+            let g = ctx.gap;
+            contact_sphere_sphere(&p.pos[i], ri + 0.5 * g, &p.pos[j], rj + 0.5 * g).map(|mut c| {
+                c.overlap -= g;
+                c
+            })
+        } else {
+            contact_sphere_sphere(&p.pos[i], ri, &p.pos[j], rj)
+        };
+        let reset = |s: &mut Vec3, hn: &mut f64, hr: &mut Vec3| {
+            *s = Vec3::zeros();
+            *hn = 0.0;
+            *hr = Vec3::zeros();
+            None
+        };
+        let Some(g) = geom else { return reset(s, hn, hr) };
+        let li = g.point - p.pos[i];
+        let lj = g.point - p.pos[j];
+        let vi = p.vel[i] + p.omega[i].cross(&li);
+        let vj = p.vel[j] + p.omega[j].cross(&lj);
+        let (mi, mj) = (p.mass[i], p.mass[j]);
+        let r_eff = ri * rj / (ri + rj);
+        let k = ContactKinematics {
+            normal: g.normal,
+            overlap: g.overlap,
+            rel_vel: vi - vj,
+            r_eff,
+            m_eff: mi * mj / (mi + mj),
+        };
+        let c = &model.coeffs;
+        let Some(f) = composed_force(model, allow_tension, &k, s, hn, ctx.dt) else { return reset(s, hn, hr) };
+        let mut ti = li.cross(&f.force);
+        let mut tj = lj.cross(&(-f.force));
+        match model.rolling {
+            RollingCoeffs::Cdt => {
+                if c.rolling_friction > 0.0 {
+                    ti += rolling_torque_cdt(c.rolling_friction, f.support, li.norm(), &p.omega[i]);
+                    tj += rolling_torque_cdt(c.rolling_friction, f.support, lj.norm(), &p.omega[j]);
                 }
             }
-            *o = PairOut { force: f.force, torque_i: ti, torque_j: tj, touching: true };
-        });
+            RollingCoeffs::Epsd(damping) => {
+                let ii = p.inertia[i] + mi * ri * ri;
+                let ij = p.inertia[j] + mj * rj * rj;
+                let input = EpsdInput {
+                    normal: g.normal,
+                    omega_rel: p.omega[i] - p.omega[j],
+                    kn: f.kn,
+                    mu_r: c.rolling_friction,
+                    r_roll: r_eff,
+                    inertia: ii * ij / (ii + ij),
+                    damping,
+                    normal_force: f.support,
+                    dt: ctx.dt,
+                };
+                let t = rolling_torque_epsd(hr, &input);
+                ti += t;
+                tj -= t;
+            }
+        }
+        Some(PairLoad { force: f.force, torque_i: ti, torque_j: tj })
+    };
+    let state = ((&mut hist.spring[..], &mut hist.normal[..]), &mut hist.rolling[..]);
+    gather.evaluate(pairs, skip, state, partner, force, torque, &eval)
 }
 
 /// Composed kernel for all particle–body candidates (walls first, then tools).

@@ -1,17 +1,83 @@
-//! Parallel, deterministic summation of the pair contact loads onto particles: the pair list
-//! (ascending by (i, j), i < j) is indexed per particle once per neighbour build, so particle k
-//! can add its own contacts alone: first the pairs (i, k), i ascending (−F, torque on j), then
-//! the pairs (k, j), j ascending (+F, torque on i). That is exactly the order in which a
-//! sequential loop over the list adds into particle k, so the sums are bit-identical to it and
-//! independent of the thread count.
+//! Parallel, deterministic evaluation and summation of the pair contact loads onto particles.
+//! The pair list (ascending by (i, j), i < j) is indexed per particle once per neighbour build.
+//!
+//! Contact pass ([`PairGather::evaluate`]): particles are split into fixed blocks (a binary
+//! split of the index range down to [`BLOCK`] particles, the same for any thread count), run in
+//! parallel; for particle k the pass evaluates its own pairs (k, j), j ascending, adds the force
+//! F and the torque on k straight into force[k], torque[k] in that order, and writes the load on
+//! the partner (−F, torque on j) into the pair's own [`PartnerLoad`] slot. A pair that does not
+//! touch writes −0.0 in every component: x + (−0.0) = x exactly for every x (IEEE 754), so adding
+//! it changes no bit.
+//!
+//! Sum pass ([`PairGather::add_partners`]): particle k adds the partner loads of its pairs
+//! (i, k), i ascending, in parallel over particles.
+//!
+//! Each particle's sum thus runs in one fixed order (own pairs by partner, then the pairs where
+//! it is the partner, by the other index), independent of the thread count and of when the
+//! neighbour list was rebuilt (candidates that do not touch add exactly nothing). There is no
+//! per-pair record of the own-particle side and no gather pass over it: the own side is summed
+//! while the contacts are evaluated.
 
 use rayon::prelude::*;
 
-use crate::forces::PairOut;
 use crate::Vec3;
 
-/// Particles per parallel task.
+/// Particles per parallel task of the sum pass.
 const CHUNK: usize = 1024;
+/// Largest block of particles the contact pass evaluates in one task.
+const BLOCK: usize = 512;
+
+/// Loads of one touching pair (i, j) as the contact kernels return them.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PairLoad {
+    /// Force on particle i [N] (j gets −force).
+    pub force: Vec3,
+    /// Torque on i about its centre [N·m].
+    pub torque_i: Vec3,
+    /// Torque on j about its centre [N·m].
+    pub torque_j: Vec3,
+}
+
+/// Load on the partner j of a pair (i, j), kept until the sum pass.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PartnerLoad {
+    /// Force on j [N] (−F of the pair).
+    pub force: Vec3,
+    /// Torque on j about its centre [N·m].
+    pub torque: Vec3,
+}
+
+impl PartnerLoad {
+    /// The load of a pair that does not touch: −0.0 everywhere, the exact additive identity.
+    pub(crate) const NONE: Self = Self { force: Vec3::new(-0.0, -0.0, -0.0), torque: Vec3::new(-0.0, -0.0, -0.0) };
+}
+
+impl Default for PartnerLoad {
+    fn default() -> Self {
+        Self::NONE
+    }
+}
+
+/// Per-pair mutable state a contact kernel carries (history arrays aligned with the pair list),
+/// split along with the pair list for the parallel blocks.
+pub(crate) trait PairState: Send + Sized {
+    /// The first `mid` entries and the rest.
+    fn split_at(self, mid: usize) -> (Self, Self);
+}
+
+impl<T: Send> PairState for &mut [T] {
+    fn split_at(self, mid: usize) -> (Self, Self) {
+        self.split_at_mut(mid)
+    }
+}
+
+impl<A: PairState, B: PairState> PairState for (A, B) {
+    fn split_at(self, mid: usize) -> (Self, Self) {
+        let (a0, a1) = self.0.split_at(mid);
+        let (b0, b1) = self.1.split_at(mid);
+        ((a0, b0), (a1, b1))
+    }
+}
 
 /// Per-particle index of a pair list.
 #[derive(Clone, Debug, Default)]
@@ -56,25 +122,46 @@ impl PairGather {
         self.built_for = Some(key);
     }
 
-    /// force[k], torque[k] = the sums of particle k's touching pair contacts (overwritten).
-    pub(crate) fn sum_pairs(&self, out: &[PairOut], force: &mut [Vec3], torque: &mut [Vec3]) {
+    /// Contact pass: `eval(state, p, i, j)` evaluates pair `p` = (i, j) of `pairs` (`state`
+    /// holds the entries of this block's pairs, indexed by `p` − `offset`, the block's first
+    /// pair; see [`Block`]) and returns its loads, or `None` if it does not touch. Pairs with
+    /// `skip[p]` (bonded pairs; `skip` empty: none) are not evaluated and count as not touching.
+    /// Overwrites `force[k]`, `torque[k]` with the sums of particle k's own pairs and fills
+    /// `partner` (one entry per pair). Returns the number of touching pairs.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn evaluate<S, F>(
+        &self,
+        pairs: &[[u32; 2]],
+        skip: &[bool],
+        state: S,
+        partner: &mut [PartnerLoad],
+        force: &mut [Vec3],
+        torque: &mut [Vec3],
+        eval: &F,
+    ) -> usize
+    where
+        S: PairState,
+        F: Fn(&mut Block<S>, usize, usize, usize) -> Option<PairLoad> + Sync,
+    {
+        let n = force.len();
+        debug_assert_eq!(self.built_for.map(|b| (b.1, b.2)), Some((pairs.len(), n)), "index not updated");
+        debug_assert!(partner.len() == pairs.len() && torque.len() == n);
+        let task = Task { gather: self, pairs, skip };
+        task.run(0, n, Block { state, offset: 0 }, partner, force, torque, eval)
+    }
+
+    /// Sum pass: add to `force[k]`, `torque[k]` the partner loads of the pairs (i, k), i
+    /// ascending.
+    pub(crate) fn add_partners(&self, partner: &[PartnerLoad], force: &mut [Vec3], torque: &mut [Vec3]) {
         force.par_chunks_mut(CHUNK).zip(torque.par_chunks_mut(CHUNK)).enumerate().for_each(|(c, (fs, ts))| {
             for (off, (f, t)) in fs.iter_mut().zip(ts.iter_mut()).enumerate() {
                 let k = c * CHUNK + off;
-                let (mut fk, mut tk) = (Vec3::zeros(), Vec3::zeros());
                 let (s0, s1) = (self.second[k] as usize, self.second[k + 1] as usize);
+                let (mut fk, mut tk) = (*f, *t);
                 for &p in &self.second_idx[s0..s1] {
-                    let o = &out[p as usize];
-                    if o.touching {
-                        fk -= o.force;
-                        tk += o.torque_j;
-                    }
-                }
-                for o in &out[self.first[k] as usize..self.first[k + 1] as usize] {
-                    if o.touching {
-                        fk += o.force;
-                        tk += o.torque_i;
-                    }
+                    let o = &partner[p as usize];
+                    fk += o.force;
+                    tk += o.torque;
                 }
                 *f = fk;
                 *t = tk;
@@ -83,13 +170,87 @@ impl PairGather {
     }
 }
 
+/// The per-pair state of one block of the contact pass: entry `p − offset` belongs to pair `p`.
+pub(crate) struct Block<S> {
+    /// The block's slice(s) of the per-pair state.
+    pub state: S,
+    /// Index of the block's first pair in the pair list.
+    pub offset: usize,
+}
+
+/// What every block of one contact pass shares.
+struct Task<'a> {
+    gather: &'a PairGather,
+    pairs: &'a [[u32; 2]],
+    skip: &'a [bool],
+}
+
+impl Task<'_> {
+    /// Particles `lo..hi` (`force`, `torque` are their entries; `block` and `partner` hold their
+    /// pairs), halved until at most [`BLOCK`] and run in parallel.
+    #[allow(clippy::too_many_arguments)]
+    fn run<S, F>(
+        &self,
+        lo: usize,
+        hi: usize,
+        block: Block<S>,
+        partner: &mut [PartnerLoad],
+        force: &mut [Vec3],
+        torque: &mut [Vec3],
+        eval: &F,
+    ) -> usize
+    where
+        S: PairState,
+        F: Fn(&mut Block<S>, usize, usize, usize) -> Option<PairLoad> + Sync,
+    {
+        let first = &self.gather.first;
+        if hi - lo > BLOCK {
+            let mid = lo + (hi - lo) / 2;
+            let cut = (first[mid] - first[lo]) as usize;
+            let (s0, s1) = block.state.split_at(cut);
+            let (p0, p1) = partner.split_at_mut(cut);
+            let (f0, f1) = force.split_at_mut(mid - lo);
+            let (t0, t1) = torque.split_at_mut(mid - lo);
+            let b0 = Block { state: s0, offset: block.offset };
+            let b1 = Block { state: s1, offset: block.offset + cut };
+            let (a, b) =
+                rayon::join(|| self.run(lo, mid, b0, p0, f0, t0, eval), || self.run(mid, hi, b1, p1, f1, t1, eval));
+            return a + b;
+        }
+        let mut block = block;
+        let offset = block.offset;
+        let mut touching = 0;
+        for k in lo..hi {
+            let (mut fk, mut tk) = (Vec3::zeros(), Vec3::zeros());
+            for p in first[k] as usize..first[k + 1] as usize {
+                let load = if self.skip.get(p).copied().unwrap_or(false) {
+                    None
+                } else {
+                    eval(&mut block, p, k, self.pairs[p][1] as usize)
+                };
+                partner[p - offset] = match load {
+                    Some(l) => {
+                        touching += 1;
+                        fk += l.force;
+                        tk += l.torque_i;
+                        PartnerLoad { force: -l.force, torque: l.torque_j }
+                    }
+                    None => PartnerLoad::NONE,
+                };
+            }
+            force[k - lo] = fk;
+            torque[k - lo] = tk;
+        }
+        touching
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn sums_equal_the_sequential_loop_bit_for_bit() {
-        // 300 particles, pairs of a pseudo-random pattern, some not touching.
+    /// 300 particles, pairs of a pseudo-random pattern, some not touching; pair p's loads.
+    fn case() -> (usize, Vec<[u32; 2]>, impl Fn(usize) -> Option<PairLoad> + Sync) {
         let n = 300;
         let mut pairs = Vec::new();
         let mut s = 12345u64;
@@ -101,34 +262,99 @@ mod tests {
                 }
             }
         }
-        let out: Vec<PairOut> = (0..pairs.len())
-            .map(|p| {
-                let x = p as f64;
-                PairOut {
-                    touching: p % 7 != 3,
-                    force: Vec3::new(x.sin(), (0.3 * x).cos(), 1e-3 * x),
-                    torque_i: Vec3::new(1e-4 * x, x.cos(), -x.sin()),
-                    torque_j: Vec3::new((2.0 * x).sin(), 0.1, 1.0 / (1.0 + x)),
-                }
+        let load = |p: usize| {
+            let x = p as f64;
+            (p % 7 != 3).then(|| PairLoad {
+                force: Vec3::new(x.sin(), (0.3 * x).cos(), 1e-3 * x),
+                torque_i: Vec3::new(1e-4 * x, x.cos(), -x.sin()),
+                torque_j: Vec3::new((2.0 * x).sin(), 0.1, 1.0 / (1.0 + x)),
             })
-            .collect();
+        };
+        (n, pairs, load)
+    }
+
+    fn bits(v: &[Vec3]) -> Vec<u64> {
+        v.iter().flat_map(|x| x.iter().map(|c| c.to_bits()).collect::<Vec<_>>()).collect()
+    }
+
+    /// Both passes on `threads` threads; the spring state records which pair saw which index.
+    fn run(
+        threads: usize,
+        n: usize,
+        pairs: &[[u32; 2]],
+        skip: &[bool],
+        load: &(impl Fn(usize) -> Option<PairLoad> + Sync),
+    ) -> (Vec<Vec3>, Vec<Vec3>, usize, Vec<f64>) {
+        let mut g = PairGather::default();
+        g.update(pairs, n, 1);
+        let (mut f, mut t) = (vec![Vec3::repeat(9.0); n], vec![Vec3::repeat(9.0); n]);
+        let mut partner = vec![PartnerLoad::default(); pairs.len()];
+        let mut seen = vec![-1.0; pairs.len()];
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let touching = pool.install(|| {
+            let eval = |b: &mut Block<&mut [f64]>, p: usize, i: usize, j: usize| {
+                assert_eq!(pairs[p], [i as u32, j as u32]);
+                b.state[p - b.offset] = p as f64;
+                load(p)
+            };
+            let c = g.evaluate(pairs, skip, &mut seen[..], &mut partner, &mut f, &mut t, &eval);
+            g.add_partners(&partner, &mut f, &mut t);
+            c
+        });
+        (f, t, touching, seen)
+    }
+
+    #[test]
+    fn sums_equal_the_sequential_definition_bit_for_bit_on_any_thread_count() {
+        let (n, pairs, load) = case();
+        // The definition, sequentially: own pairs (k, j) by j, then pairs (i, k) by i.
         let (mut f0, mut t0) = (vec![Vec3::zeros(); n], vec![Vec3::zeros(); n]);
-        for (&[i, j], o) in pairs.iter().zip(&out) {
-            if o.touching {
-                let (i, j) = (i as usize, j as usize);
-                f0[i] += o.force;
-                f0[j] -= o.force;
-                t0[i] += o.torque_i;
-                t0[j] += o.torque_j;
+        for k in 0..n {
+            for (p, &[i, _]) in pairs.iter().enumerate() {
+                if i as usize == k {
+                    if let Some(l) = load(p) {
+                        f0[k] += l.force;
+                        t0[k] += l.torque_i;
+                    }
+                }
+            }
+            for (p, &[_, j]) in pairs.iter().enumerate() {
+                if j as usize == k {
+                    if let Some(l) = load(p) {
+                        f0[k] -= l.force;
+                        t0[k] += l.torque_j;
+                    }
+                }
             }
         }
-        let mut g = PairGather::default();
-        g.update(&pairs, n, 1);
-        let (mut f1, mut t1) = (vec![Vec3::repeat(9.0); n], vec![Vec3::repeat(9.0); n]);
-        g.sum_pairs(&out, &mut f1, &mut t1);
-        let bits =
-            |v: &[Vec3]| v.iter().flat_map(|x| x.iter().map(|c| c.to_bits()).collect::<Vec<_>>()).collect::<Vec<_>>();
+        let touching = (0..pairs.len()).filter(|&p| load(p).is_some()).count();
+        for threads in [1, 2, 3] {
+            let (f1, t1, c, seen) = run(threads, n, &pairs, &[], &load);
+            assert_eq!(bits(&f0), bits(&f1), "{threads} threads");
+            assert_eq!(bits(&t0), bits(&t1), "{threads} threads");
+            assert_eq!(c, touching);
+            // Every pair evaluated once, with its own state entry.
+            assert!(seen.iter().enumerate().all(|(p, &s)| s == p as f64));
+        }
+    }
+
+    #[test]
+    fn skipped_pairs_are_not_evaluated_and_add_nothing() {
+        let (n, pairs, load) = case();
+        let skip: Vec<bool> = (0..pairs.len()).map(|p| p % 5 == 1).collect();
+        let masked = |p: usize| if skip[p] { None } else { load(p) };
+        let (f0, t0, c0, _) = run(1, n, &pairs, &[], &masked);
+        let (f1, t1, c1, seen) = run(2, n, &pairs, &skip, &load);
         assert_eq!(bits(&f0), bits(&f1));
         assert_eq!(bits(&t0), bits(&t1));
+        assert_eq!(c0, c1);
+        assert!(seen.iter().enumerate().all(|(p, &s)| (s == p as f64) != skip[p]));
+    }
+
+    #[test]
+    fn negative_zero_is_the_additive_identity() {
+        for x in [0.0, -0.0, 1.5, -2.0e-300, f64::MIN_POSITIVE, f64::INFINITY] {
+            assert_eq!((x + -0.0f64).to_bits(), x.to_bits());
+        }
     }
 }

@@ -1,25 +1,24 @@
 //! The step pipeline, one stage after the other: (1) neighbours: rebuild the Verlet list if
 //! needed (`neighbour.rs`); (2) contacts: per-contact forces in parallel (`forces.rs`), the
 //! plain Hertz–Mindlin kernel if every material pair uses the plain laws, else the composed
-//! kernel (one choice per pass);
-//! (3) accumulate: zero the particle forces, then add every touching contact in list order
-//! (pairs ascending by (i, j), then particle–body contacts ascending by (particle, body)), a
-//! fixed order that makes the sums independent of the thread count: the pair sums run in
-//! parallel over particles, each particle adding its contacts in that same list order
-//! (`gather.rs`); body loads are summed sequentially; (4) integrate (`integrate.rs`; with
-//! clumps, free spheres there and rigid clumps in `clump.rs`) with blow-up detection;
-//! (5) remove particles (whole clumps) outside the domain. Bonds (`bond.rs`): scheduled bonds
-//! form before (1); the contacts of bonded pairs are masked after (2); bond loads are added in
-//! (3) after the contacts. Scratch buffers are reused, so no allocation after warm-up except
-//! when the neighbour list grows.
+//! kernel (one choice per pass); the pair pass runs over blocks of particles and sums each
+//! particle's own pairs (k, j), j ascending, as it goes, keeping the partner's load per pair
+//! (`gather.rs`); (3) accumulate: each particle adds the partner loads of its pairs (i, k), i
+//! ascending (parallel over particles), then bond loads in bond order, then particle–body
+//! contacts in list order (ascending by (particle, body)), sequentially, with the body loads.
+//! Every particle's sum thus has one fixed order, independent of the thread count and of when
+//! the list was rebuilt. (4) integrate (`integrate.rs`; with clumps, free spheres there and
+//! rigid clumps in `clump.rs`) with blow-up detection; (5) remove particles (whole clumps)
+//! outside the domain. Bonds (`bond.rs`): scheduled bonds form before (1); the candidate pairs
+//! an intact bond joins are masked before (2) (history cleared, not evaluated); bond loads are
+//! added in (3) after the pair contacts. Scratch buffers are reused, so no allocation after
+//! warm-up except when the neighbour list grows.
 
 use std::time::Instant;
 
 use crate::error::DemError;
-use crate::forces::{
-    body_forces, body_forces_composed, pair_forces, pair_forces_composed, BodyOut, ContactCtx, PairOut,
-};
-use crate::gather::PairGather;
+use crate::forces::{body_forces, body_forces_composed, pair_forces, pair_forces_composed, BodyOut, ContactCtx};
+use crate::gather::{PairGather, PartnerLoad};
 use crate::integrate::{integrate, integrate_free, join, IntegrateCtx};
 use crate::timers::StageTimers;
 use crate::world::World;
@@ -30,10 +29,15 @@ use crate::Vec3;
 pub(crate) struct StepBuffers {
     pub force: Vec<Vec3>,
     pub torque: Vec<Vec3>,
-    pub pair_out: Vec<PairOut>,
+    /// Load on the partner j of each candidate pair (i, j), for (3).
+    pub partner: Vec<PartnerLoad>,
     pub body_out: Vec<BodyOut>,
-    /// Per-particle index of the pair list, for the parallel sums of (3).
+    /// Per-particle index of the pair list, for the parallel sums of (2) and (3).
     pub gather: PairGather,
+    /// Candidate pairs joined by an intact bond (empty when there are none).
+    pub bonded: Vec<bool>,
+    /// Touching particle pairs of the last step.
+    pub touching_pairs: usize,
 }
 
 impl World {
@@ -56,12 +60,24 @@ impl World {
         }
         StageTimers::lap(&mut clock, &mut self.timers.neighbours);
 
-        // (2) Contacts.
+        // (2) Contacts; each particle's own pairs are summed here (gather.rs).
         let n = self.particles.len();
         let buf = &mut self.buffers;
         let nl = &mut self.neighbours;
-        buf.pair_out.resize(nl.pairs.len(), PairOut::default());
+        buf.gather.update(&nl.pairs, n, nl.rebuilds);
+        buf.partner.resize(nl.pairs.len(), PartnerLoad::NONE);
         buf.body_out.resize(nl.bodies.len(), BodyOut::default());
+        buf.force.resize(n, Vec3::zeros());
+        buf.torque.resize(n, Vec3::zeros());
+        // Bonded pairs: no contact law while the bond holds (bond.rs); their history is cleared
+        // and they are not evaluated.
+        buf.bonded.clear();
+        let (hist, bonded) = (&mut nl.pair_hist, &mut buf.bonded);
+        self.bonds.mask_contacts(&self.particles, &nl.pairs, |k| {
+            bonded.resize(nl.pairs.len(), false);
+            bonded[k] = true;
+            hist.clear_entry(k);
+        });
         let ctx = ContactCtx {
             particles: &self.particles,
             materials: &self.materials,
@@ -69,28 +85,22 @@ impl World {
             dt,
             gap: nl.gap,
         };
+        let (g, skip) = (&buf.gather, &buf.bonded[..]);
+        buf.touching_pairs = if plain {
+            let spring = &mut nl.pair_hist.spring;
+            pair_forces(&ctx, &nl.pairs, g, skip, spring, &mut buf.partner, &mut buf.force, &mut buf.torque)
+        } else {
+            pair_forces_composed(&ctx, &nl.pairs, g, skip, hist, &mut buf.partner, &mut buf.force, &mut buf.torque)
+        };
         if plain {
-            pair_forces(&ctx, &nl.pairs, &mut nl.pair_hist.spring, &mut buf.pair_out);
             body_forces(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist.spring, &mut buf.body_out);
         } else {
-            pair_forces_composed(&ctx, &nl.pairs, &mut nl.pair_hist, &mut buf.pair_out);
             body_forces_composed(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist, &mut buf.body_out);
         }
-        // Bonded pairs: no contact law while the bond holds (bond.rs).
-        let hist = &mut nl.pair_hist;
-        self.bonds.mask_contacts(&self.particles, &nl.pairs, |k| {
-            buf.pair_out[k].touching = false;
-            hist.clear_entry(k);
-        });
         StageTimers::lap(&mut clock, &mut self.timers.contacts);
 
-        // (3) Accumulate in list order.
-        buf.force.clear();
-        buf.force.resize(n, Vec3::zeros());
-        buf.torque.clear();
-        buf.torque.resize(n, Vec3::zeros());
-        buf.gather.update(&nl.pairs, n, nl.rebuilds);
-        buf.gather.sum_pairs(&buf.pair_out, &mut buf.force, &mut buf.torque);
+        // (3) Accumulate in a fixed order: the partner sides of the pairs.
+        buf.gather.add_partners(&buf.partner, &mut buf.force, &mut buf.torque);
         // Bond loads after the contacts, in bond order.
         self.bonds.apply(&self.particles, dt, self.time + dt, &mut buf.force, &mut buf.torque);
         for w in &mut self.walls {

@@ -686,10 +686,7 @@ impl World {
     /// Number of touching (particle–particle, particle–body) contacts in the last step.
     #[must_use]
     pub fn contact_count(&self) -> (usize, usize) {
-        (
-            self.buffers.pair_out.iter().filter(|o| o.touching).count(),
-            self.buffers.body_out.iter().filter(|o| o.touching).count(),
-        )
+        (self.buffers.touching_pairs, self.buffers.body_out.iter().filter(|o| o.touching).count())
     }
 
     /// Per-stage timers.
