@@ -44,6 +44,9 @@ pub struct DiagnoseArgs {
     /// Simulations at once (default: the number of cores).
     #[arg(long, short)]
     pub jobs: Option<usize>,
+    /// The surrogate of the effects' changes: response surfaces or Gaussian processes.
+    #[arg(long, value_enum, default_value_t = super::SurrogateKind::Rsm)]
+    pub surrogate: super::SurrogateKind,
     /// The run cache (default DIR/cache).
     #[arg(long)]
     pub cache: Option<PathBuf>,
@@ -55,7 +58,7 @@ pub fn run(a: DiagnoseArgs) -> Result<ExitCode, DiagnoseError> {
     let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get));
     let cache = a.cache.clone().unwrap_or_else(|| a.out.join("cache"));
     let sim = FmuSimulator::new(catalog.clone(), &cache, jobs, &PackOptions { quiet: true, ..PackOptions::default() })?;
-    let mut options = Options { seed: a.seed, ..Options::default() };
+    let mut options = Options { seed: a.seed, surrogate: a.surrogate, ..Options::default() };
     if a.benchmark {
         if a.measured.is_some() || a.holdout.is_some() {
             return Err(DiagnoseError::Arguments(

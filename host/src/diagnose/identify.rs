@@ -142,8 +142,8 @@ pub(crate) fn predict(
     }
     let fit = &surrogates.effects[e].fits[frame.index[j]];
     let top = catalog.effects[e].prior[0].abs().max(catalog.effects[e].prior[1].abs());
-    let u = fit.cv_rmse * s.abs() / top;
-    (base.0 + fit.predict(&frame.conditions[i], s), base.1 + u * u)
+    let c = &frame.conditions[i];
+    (base.0 + fit.predict(c, s), base.1 + fit.variance(c, s, top))
 }
 
 /// ln p(D_rows | s) over the rows, summed over responses.

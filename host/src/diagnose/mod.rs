@@ -21,6 +21,7 @@ pub mod cli;
 pub mod error;
 pub mod frame;
 pub mod gap;
+pub mod gp;
 pub mod holdout;
 pub mod identify;
 pub mod locate;
@@ -42,7 +43,7 @@ pub use identify::{Which, WhichSettings};
 pub use locate::Where;
 pub use measured::Measured;
 pub use simulator::{FmuSimulator, Simulator};
-pub use surrogate::Surrogates;
+pub use surrogate::{SurrogateKind, Surrogates};
 
 /// Settings of a diagnosis.
 #[derive(Clone, Debug, Serialize)]
@@ -62,6 +63,8 @@ pub struct Options {
     pub bootstrap: usize,
     /// WHICH settings.
     pub which: WhichSettings,
+    /// The surrogate of the effects' changes.
+    pub surrogate: SurrogateKind,
 }
 
 impl Default for Options {
@@ -74,6 +77,7 @@ impl Default for Options {
             permutations: 999,
             bootstrap: 1000,
             which: WhichSettings::default(),
+            surrogate: SurrogateKind::default(),
         }
     }
 }
@@ -107,7 +111,7 @@ pub fn diagnose(
     options: &Options,
 ) -> Result<(Diagnosis, Frame), DiagnoseError> {
     let catalog = sim.catalog();
-    let surrogates = Surrogates::build(sim)?;
+    let surrogates = Surrogates::build_with(sim, options.surrogate)?;
     let frame = Frame::build(sim, &surrogates, measured, options.holdout.as_ref())?;
     if frame.calibration().is_empty() {
         return Err(DiagnoseError::Arguments(format!(

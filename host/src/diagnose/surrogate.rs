@@ -6,23 +6,44 @@
 //! every monomial of degree ≤ 3 whose power of each condition is ≤ 2 (falling back to the
 //! full quadratic when the design cannot estimate it), and predicted as
 //! Δ̂(c, s) − Δ̂(c, 0), so a strength of zero is exactly the baseline. Its numerical
-//! uncertainty is the leave-one-out (PRESS) root-mean-square error of the fit. The baseline
+//! uncertainty is the leave-one-out (PRESS) root-mean-square error of the fit, growing with
+//! |s| as cv_rmse·|s|/max|prior|. With [`SurrogateKind::Gp`] the change is a Gaussian process
+//! instead ([`super::gp`], Matérn 5/2 with per-factor length scales fitted by maximum marginal
+//! likelihood), predicted as the posterior of f(c, s) − f(c, 0) with its own variance (small
+//! near the design, growing between and beyond it). The baseline
 //! itself is fitted over the conditions (quadratic) for the gradients of the input
 //! uncertainty; the runs at each calibrated parameter's step give its sensitivity signature.
 
 use super::catalog::{Catalog, Point};
 use super::error::DiagnoseError;
+use super::gp::{GaussianProcess, Kernel};
 use super::simulator::Simulator;
 use crate::doe::{Dataset, Design, DoeError, Factor, ModelOrder, ResponseSurface, SumOfSquares, Term};
 
 /// Strength levels of an effect in the design (zero excluded: the baseline runs).
 pub const STRENGTH_LEVELS: usize = 5;
 
+/// Which surrogate the effects' changes Δ get.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum SurrogateKind {
+    /// Least-squares response surfaces (the default).
+    #[default]
+    Rsm,
+    /// Gaussian processes, Matérn 5/2 kernel.
+    Gp,
+    /// Gaussian processes, squared-exponential kernel.
+    GpSe,
+}
+
 /// One fitted change Δ of one response under one effect.
 #[derive(Clone, Debug)]
 pub struct DeltaFit {
-    /// The fit, or `None` when the change is zero at every design point.
+    /// The response-surface fit, or `None` when the change is zero at every design point (or
+    /// a Gaussian process holds the fit).
     pub surface: Option<ResponseSurface>,
+    /// The Gaussian-process fit ([`SurrogateKind::Gp`]).
+    pub gp: Option<GaussianProcess>,
     /// The leave-one-out root-mean-square error \[response unit\].
     pub cv_rmse: f64,
     /// The largest |Δ| over the design \[response unit\].
@@ -85,12 +106,32 @@ pub struct Surrogates {
     pub points: usize,
 }
 
-fn fit_delta(catalog: &Catalog, e: usize, r: usize, x: &[Vec<f64>], y: &[f64]) -> Result<DeltaFit, DiagnoseError> {
+fn fit_delta(
+    catalog: &Catalog,
+    kind: SurrogateKind,
+    e: usize,
+    r: usize,
+    x: &[Vec<f64>],
+    y: &[f64],
+) -> Result<DeltaFit, DiagnoseError> {
     let max_change = y.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     let effect = &catalog.effects[e];
     let response = &catalog.responses[r].name;
     if max_change == 0.0 {
-        return Ok(DeltaFit { surface: None, cv_rmse: 0.0, max_change });
+        return Ok(DeltaFit { surface: None, gp: None, cv_rmse: 0.0, max_change });
+    }
+    if kind != SurrogateKind::Rsm {
+        let kernel = if kind == SurrogateKind::Gp { Kernel::Matern52 } else { Kernel::SquaredExponential };
+        let mut ranges: Vec<[f64; 2]> = catalog.conditions.iter().map(|c| c.range).collect();
+        ranges.push(effect.prior);
+        let gp = GaussianProcess::fit(kernel, x, y, &ranges).map_err(|er| DiagnoseError::Surrogate {
+            effect: effect.name.clone(),
+            response: response.clone(),
+            message: er.to_string(),
+        })?;
+        let loo = gp.loo_residuals();
+        let cv_rmse = (loo.iter().map(|v| v * v).sum::<f64>() / loo.len() as f64).sqrt();
+        return Ok(DeltaFit { surface: None, gp: Some(gp), cv_rmse, max_change });
     }
     let mut names = catalog.condition_names();
     names.push(format!("{}_strength", effect.name));
@@ -119,7 +160,9 @@ fn fit_delta(catalog: &Catalog, e: usize, r: usize, x: &[Vec<f64>], y: &[f64]) -
             ResponseSurface::fit_order(&data, &factors, ModelOrder::Quadratic, SumOfSquares::Partial)
                 .map_err(|er| surr(e, r, catalog, er))?
         }
-        Err(DoeError::ConstantResponse { .. }) => return Ok(DeltaFit { surface: None, cv_rmse: 0.0, max_change }),
+        Err(DoeError::ConstantResponse { .. }) => {
+            return Ok(DeltaFit { surface: None, gp: None, cv_rmse: 0.0, max_change })
+        }
         Err(er) => return Err(surr(e, r, catalog, er)),
     };
     let n = y.len() as f64;
@@ -127,7 +170,7 @@ fn fit_delta(catalog: &Catalog, e: usize, r: usize, x: &[Vec<f64>], y: &[f64]) -
         Some(p) => (p / n).sqrt(),
         None => (surface.residuals().iter().map(|v| v * v).sum::<f64>() / n).sqrt(),
     };
-    Ok(DeltaFit { surface: Some(surface), cv_rmse, max_change })
+    Ok(DeltaFit { surface: Some(surface), gp: None, cv_rmse, max_change })
 }
 
 fn surr(e: usize, r: usize, catalog: &Catalog, er: DoeError) -> DiagnoseError {
@@ -141,6 +184,9 @@ fn surr(e: usize, r: usize, catalog: &Catalog, er: DoeError) -> DiagnoseError {
 impl DeltaFit {
     /// Δ̂(c, s) − Δ̂(c, 0).
     pub fn predict(&self, conditions: &[f64], s: f64) -> f64 {
+        if let Some(gp) = &self.gp {
+            return self.gp_difference(gp, conditions, s).0;
+        }
         match &self.surface {
             None => 0.0,
             Some(f) => {
@@ -154,9 +200,38 @@ impl DeltaFit {
     }
 }
 
+impl DeltaFit {
+    fn gp_difference(&self, gp: &GaussianProcess, conditions: &[f64], s: f64) -> (f64, f64) {
+        let mut a = conditions.to_vec();
+        a.push(s);
+        let mut b = conditions.to_vec();
+        b.push(0.0);
+        gp.predict_difference(&a, &b)
+    }
+
+    /// The variance of the surrogate's Δ̂(c, s) − Δ̂(c, 0) [response unit²]: a response
+    /// surface's (cv_rmse·|s|/top)², `top` the largest |strength| of the prior; a Gaussian
+    /// process's posterior variance of the difference.
+    pub fn variance(&self, conditions: &[f64], s: f64, top: f64) -> f64 {
+        match &self.gp {
+            Some(gp) => self.gp_difference(gp, conditions, s).1,
+            None => {
+                let u = self.cv_rmse * s.abs() / top;
+                u * u
+            }
+        }
+    }
+}
+
 impl Surrogates {
-    /// Runs the design on the simulator and fits every surrogate.
+    /// Runs the design on the simulator and fits every surrogate (response surfaces).
     pub fn build(sim: &dyn Simulator) -> Result<Self, DiagnoseError> {
+        Self::build_with(sim, SurrogateKind::Rsm)
+    }
+
+    /// Runs the design on the simulator and fits every surrogate, the effects' changes with
+    /// `kind`.
+    pub fn build_with(sim: &dyn Simulator, kind: SurrogateKind) -> Result<Self, DiagnoseError> {
         let catalog = sim.catalog();
         let factors: Vec<Factor> = catalog
             .conditions
@@ -225,7 +300,7 @@ impl Surrogates {
                     at += 1;
                 }
             }
-            let fits = (0..nr).map(|r| fit_delta(catalog, e, r, &x, &ys[r])).collect::<Result<Vec<_>, _>>()?;
+            let fits = (0..nr).map(|r| fit_delta(catalog, kind, e, r, &x, &ys[r])).collect::<Result<Vec<_>, _>>()?;
             let mut all = vec![0.0];
             all.extend(levels);
             effects.push(EffectSurrogate { fits, levels: all, signature: strongest });

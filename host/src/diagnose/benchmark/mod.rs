@@ -83,6 +83,8 @@ pub struct Benchmark {
     pub seed: u64,
     /// The multiplier of every response's noise.
     pub noise_scale: f64,
+    /// The surrogate of the effects' changes.
+    pub surrogate: super::SurrogateKind,
     /// The summary.
     pub summary: Summary,
     /// Each campaign.
@@ -159,7 +161,7 @@ pub fn run(
         });
     }
     let summary = summarize(&scores, catalog);
-    let b = Benchmark { seed, noise_scale, summary, campaigns: scores };
+    let b = Benchmark { seed, noise_scale, surrogate: options.surrogate, summary, campaigns: scores };
     let jp = out.join("benchmark.json");
     std::fs::write(&jp, serde_json::to_string_pretty(&b).expect("serializes") + "\n").map_err(io(&jp))?;
     let mp = out.join("benchmark.md");
@@ -217,8 +219,8 @@ fn markdown(b: &Benchmark) -> String {
     let pct = |(r, n): (f64, usize)| if n == 0 { "- (0)".to_owned() } else { format!("{:.0} % ({n})", 100.0 * r) };
     let _ = writeln!(
         t,
-        "# Blind benchmark of the gap diagnosis\n\n{} campaigns, seed {}, noise x {}.\n",
-        s.campaigns, b.seed, b.noise_scale
+        "# Blind benchmark of the gap diagnosis\n\n{} campaigns, seed {}, noise x {}, surrogate {:?}.\n",
+        s.campaigns, b.seed, b.noise_scale, b.surrogate
     );
     let _ = writeln!(t, "| figure | measured | target |\n|---|---|---|");
     let _ = writeln!(t, "| top-1, held-out SNR >= 1.5 | {} | >= 90 % |", pct(s.top1_snr_high));
