@@ -134,6 +134,33 @@ pub struct RoadContact {
     pub offset: f64,
     /// The road profile h(s).
     pub profile: crate::road::Profile,
+    /// Multiplier of the profile's heights (1: as given, 0: flat; an ISO 8608 profile's
+    /// G_d scales by its square, one class per factor 2) [-].
+    pub scale: f64,
+    /// Diameter d of the particles the surface is made of [m] (0: a continuum); see
+    /// [`grain_height`].
+    pub grain: f64,
+    /// Radius R of the wheel rolling over the particles [m] (for `grain`).
+    pub wheel_radius: f64,
+}
+
+/// The height [m] and slope [-] of the path of a wheel centre of radius `r` [m] rolling over a
+/// row of touching spheres of diameter `d` [m] centred at s = k d, relative to the path over
+/// their tops. With ρ = d/2 the centre lies R + ρ from the nearest sphere's centre: 0 on a top,
+/// −Δ midway between two, Δ = (R+ρ) − √((R+ρ)² − ρ²) ≈ ρ²/(2(R+ρ)). The exact path has cusps
+/// where the wheel passes from one sphere to the next (a slope jump the contact damping turns
+/// into a force jump, and the Newton iteration of a stiff contact fails on); this is its first
+/// harmonic through the same top and midway heights, h = −(Δ/2)(1 − cos 2πs/d): the surface of
+/// a coarse-grained particle bed, as a rolling wheel sees it, at its particle frequency v/d.
+pub fn grain_height(s: f64, d: f64, r: f64) -> (f64, f64) {
+    if d <= 0.0 {
+        return (0.0, 0.0);
+    }
+    let (a, rho) = (r + 0.5 * d, 0.5 * d);
+    let dip = a - (a * a - rho * rho).sqrt();
+    let k = std::f64::consts::TAU / d;
+    let (sn, cs) = (k * s).sin_cos();
+    (-0.5 * dip * (1.0 - cs), -0.5 * dip * k * sn)
 }
 
 /// State of a road contact.
@@ -169,7 +196,9 @@ impl RoadContact {
             }
             Travel::Speed(v) => (self.offset + v * t, *v),
         };
-        let (height, slope) = self.profile.eval(distance);
+        let (h, dh) = self.profile.eval(distance);
+        let (hg, dhg) = grain_height(distance, self.grain, self.wheel_radius);
+        let (height, slope) = (self.scale * h + hg, self.scale * dh + dhg);
         let penetration = height + self.free_height - fw.p.z;
         let rate_pen = slope * rate - fw.velocity(vel).z;
         let raw = self.stiffness * penetration + self.damping * rate_pen;

@@ -109,6 +109,9 @@
 //! # profile = { type = "table", points = [[0.0, 0.0], [0.5, 0.01], [1.0, 0.0]] }  # [m] → [m], cubic
 //! # profile = { type = "harmonic", amplitude = 0.01, wavelength = 2.0, phase = 0.0 }  # [m], [m], [rad]
 //! # (band [cycles/m] and length [m], the period, are optional; see `road`)
+//! # FMU parameters NAME.scale (profile height multiplier, 1), NAME.grain (particle diameter of
+//! #   the surface [m], 0: a continuum; see `force::grain_height`) and NAME.wheel_radius [m]
+//! #   (default free_height) are set after reading, not in the file
 //! [[force]]
 //! name = "push"
 //! at = "arm"                         # marker where the force acts (on a moving body)
@@ -746,6 +749,30 @@ fn road_params(r: &RoadContact, p: &mut dyn FnMut(String, Option<&'static str>, 
         inf,
     );
     p(format!("{n}.offset"), Some("m"), format!("travel distance on road {n} at the start"), r.offset, -inf, inf);
+    p(
+        format!("{n}.scale"),
+        None,
+        format!("multiplier of the profile heights of road {n} (1: as given, 0: flat)"),
+        r.scale,
+        -inf,
+        inf,
+    );
+    p(
+        format!("{n}.grain"),
+        Some("m"),
+        format!("diameter of the particles of road {n}'s surface (0: a continuum)"),
+        r.grain,
+        0.0,
+        inf,
+    );
+    p(
+        format!("{n}.wheel_radius"),
+        Some("m"),
+        format!("radius of the wheel rolling over the particles of road {n}"),
+        r.wheel_radius,
+        0.0,
+        inf,
+    );
     if let Travel::Speed(v) = r.travel {
         p(
             format!("{n}.speed"),
@@ -804,6 +831,9 @@ fn set_road_param(r: &mut RoadContact, field: &str, value: f64) -> Result<(), St
         ("damping", _, _) => r.damping = value,
         ("free_height", _, _) => r.free_height = value,
         ("offset", _, _) => r.offset = value,
+        ("scale", _, _) => r.scale = value,
+        ("grain", _, _) => r.grain = value,
+        ("wheel_radius", _, _) => r.wheel_radius = value,
         ("speed", _, Travel::Speed(v)) => *v = value,
         ("amplitude", ProfileKind::Harmonic { amplitude, .. }, _) => *amplitude = value,
         ("wavelength", ProfileKind::Harmonic { wavelength, .. }, _) => *wavelength = value,
@@ -1529,6 +1559,9 @@ impl Model {
                 direction,
                 offset,
                 profile,
+                scale: 1.0,
+                grain: 0.0,
+                wheel_radius: free_height.max(0.0),
             });
         }
 

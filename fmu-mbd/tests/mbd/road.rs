@@ -360,3 +360,55 @@ free_length = 0.3
     let e = Model::from_toml_str(&bad).unwrap_err().to_string();
     assert!(e.contains("joint 'rig'") && e.contains("prescribes the position"), "{e}");
 }
+
+/// `road.scale` multiplies the profile: an ISO 8608 class C road at scale 2 is class D (4 times
+/// the PSD, twice the heights, the same phases), so the wheel moves the same; at scale 0 the
+/// road is flat and the wheel rests at z_free − m g/k.
+#[test]
+fn road_scale_multiplies_the_profile_one_iso_class_per_factor_two() {
+    let iso = |class: &str| {
+        format!("name = \"road\"\nat = \"wheel\"\nstiffness = 4e4\ndamping = 200.0\nfree_height = 0.3\nprofile = {{ type = \"iso8608\", class = \"{class}\", seed = 3, length = 200.0 }}\n")
+    };
+    let run = |class: &str, scale: f64, t: f64| {
+        let mut model = Model::from_toml_str(&guided_mass(&iso(class), false)).unwrap();
+        assert_eq!(model.param("road.scale").unwrap(), 1.0);
+        model.set_param("road.scale", scale).unwrap();
+        let mut sys = System::new(model).unwrap();
+        sys.advance(t).unwrap();
+        (sys.road_height(0), sys.body_pose(0).0[2])
+    };
+    let (hc, zc) = run("C", 2.0, 0.4);
+    let (hd, zd) = run("D", 1.0, 0.4);
+    assert!(hd.abs() > 1e-4, "class D height {hd}");
+    assert!((hc - hd).abs() < 1e-12 && (zc - zd).abs() < 1e-9, "C x 2: {hc} {zc}; D: {hd} {zd}");
+    let (h0, z0) = run("D", 0.0, 3.0);
+    let expect = 0.3 - 10.0 * 9.81 / 4e4;
+    assert!(h0 == 0.0 && (z0 - expect).abs() < 1e-6, "flat: {h0}, rest {z0} vs {expect}");
+}
+
+/// `road.grain` = d makes the surface a row of touching spheres of diameter d under a wheel of
+/// radius `road.wheel_radius` = R: the wheel centre sits R + d/2 from the nearest sphere's
+/// centre, so the road height is 0 on a sphere top and √((R+ρ)² − ρ²) − (R+ρ) midway between
+/// two (ρ = d/2), and a mass at rest there sinks by that much more; a quarter of the way the
+/// first harmonic of the path is half way down.
+#[test]
+fn road_grain_is_the_path_of_a_wheel_over_a_row_of_spheres() {
+    let (d, r) = (0.02f64, 0.25f64);
+    let flat = "name = \"road\"\nat = \"wheel\"\nstiffness = 4e4\ndamping = 400.0\nfree_height = 0.3\nprofile = { type = \"table\", points = [[0.0, 0.0], [1.0, 0.0]] }\n";
+    let dip = ((r + d / 2.0).powi(2) - (d / 2.0).powi(2)).sqrt() - (r + d / 2.0);
+    for (offset, want) in [(3.0 * d, 0.0), (3.5 * d, dip), (3.25 * d, 0.5 * dip)] {
+        let text = guided_mass(&flat.replace("free_height", &format!("offset = {offset}\nfree_height")), false)
+            .replace("speed = 5.0", "speed = 0.0");
+        let mut model = Model::from_toml_str(&text).unwrap();
+        assert_eq!((model.param("road.grain").unwrap(), model.param("road.wheel_radius").unwrap()), (0.0, 0.3));
+        model.set_param("road.grain", d).unwrap();
+        model.set_param("road.wheel_radius", r).unwrap();
+        assert!(model.set_param("road.grain", -0.01).is_err());
+        let mut sys = System::new(model).unwrap();
+        sys.advance(2.0).unwrap();
+        assert!((sys.road_height(0) - want).abs() < 1e-12, "at {offset}: {} vs {want}", sys.road_height(0));
+        let z = sys.body_pose(0).0[2];
+        let expect = want + 0.3 - 10.0 * 9.81 / 4e4;
+        assert!((z - expect).abs() < 1e-9, "rest at {offset}: {z} vs {expect}");
+    }
+}

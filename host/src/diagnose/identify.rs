@@ -1,8 +1,9 @@
 //! WHICH unmodelled effect: each catalog effect is added in turn and its strength s calibrated
 //! on the calibration trials through its surrogate, on a grid over the prior range (uniform
 //! prior): the likelihood is Gaussian with the block covariance of [`super::frame::block_loglik`]
-//! and per-row variance u_D² + u_num² + u_input² + (u_surr·|s|/max|prior|)², u_surr the
-//! surrogate's cross-validated error. From the grid: the posterior mean and 90 % interval of s,
+//! and per-row variance u_D² + u_num² + u_input² + u_surr², u_surr² the surrogate's
+//! variance of the change at (c, s): (cv_rmse·|s|/max|prior|)² for a response surface (its
+//! cross-validated error), the posterior variance for a Gaussian process. From the grid: the posterior mean and 90 % interval of s,
 //! the marginal likelihood (mean of the likelihood over the grid) and the Bayes factor against
 //! the baseline (s = 0). Candidates are ranked by the leave-one-condition-out predictive score
 //! Σ_g ln p(D_g | D_−g) (each condition's trials predicted from the posterior of the others).
@@ -19,8 +20,13 @@
 //! "confounded": no effect can be told from recalibrating the baseline on these data.
 //!
 //! Verdict: a candidate is supported when its score beats the baseline's by at least
-//! `min_score_gain`, ln BF ≥ `min_log_bf` and its interval excludes zero (the interval's end
-//! nearest 0 more than one grid step from it). None supported: "none" when the baseline passes
+//! `min_score_gain`, its posterior odds against the baseline are at least `min_log_odds`, and
+//! its interval excludes zero (the interval's end nearest 0 more than one grid step from it).
+//! The posterior odds count every candidate tried: the baseline ("nothing missing") has prior
+//! probability ½ and the K candidates share the other ½, so the odds of candidate e against
+//! the baseline are BF_e / K (ln: ln BF − ln K). Without that, the best of K candidates fitted
+//! to pure noise reaches a Bayes factor of about K by chance, and at a low signal-to-noise ratio
+//! the diagnosis would claim an effect where the data hold none. None supported: "none" when the baseline passes
 //! a χ² test at 1 % on the calibration data, else "undecidable". The best supported flagged
 //! not identifiable: "confounded". A second supported candidate within 1 of the score and ln 3
 //! of the Bayes factor: "undecidable". Else "identified".
@@ -40,15 +46,16 @@ pub struct WhichSettings {
     pub grid: usize,
     /// Least gain of the predictive score over the baseline [nats].
     pub min_score_gain: f64,
-    /// Least ln Bayes factor.
-    pub min_log_bf: f64,
+    /// Least ln posterior odds of a candidate against the baseline, ln BF − ln K (K the
+    /// number of candidates).
+    pub min_log_odds: f64,
     /// Signature cosine above which an effect is not identifiable.
     pub confound: f64,
 }
 
 impl Default for WhichSettings {
     fn default() -> Self {
-        Self { grid: 61, min_score_gain: 2.0, min_log_bf: 10f64.ln(), confound: 0.95 }
+        Self { grid: 61, min_score_gain: 2.0, min_log_odds: 10f64.ln(), confound: 0.95 }
     }
 }
 
@@ -65,6 +72,9 @@ pub struct Candidate {
     pub score_gain: f64,
     /// ln Bayes factor against the baseline.
     pub log_bayes_factor: f64,
+    /// ln posterior odds against the baseline, ln BF − ln K (K candidates, the baseline's prior
+    /// probability ½).
+    pub log_odds: f64,
     /// Posterior mean of the strength.
     pub strength: f64,
     /// Its 90 % posterior interval.
@@ -201,6 +211,7 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
         .collect();
     let mut candidates = Vec::new();
     let ne = catalog.effects.len();
+    let log_k = ((ne + catalog.baseline.len()) as f64).ln();
     for e in 0..ne + catalog.baseline.len() {
         let recal = e >= ne;
         let prior = if recal { recalibration_prior(&catalog.baseline[e - ne]) } else { catalog.effects[e].prior };
@@ -235,7 +246,8 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
             let terms: Vec<f64> = lr.iter().zip(&all).map(|(r, a)| (r - lr_lse) + (a - r)).collect();
             score += log_sum_exp(&terms);
         }
-        let supported = score - base_score >= settings.min_score_gain && log_bf >= settings.min_log_bf && excludes_zero;
+        let supported =
+            score - base_score >= settings.min_score_gain && log_bf - log_k >= settings.min_log_odds && excludes_zero;
         if recal {
             let b = &catalog.baseline[e - ne];
             candidates.push(Candidate {
@@ -244,6 +256,7 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
                 score,
                 score_gain: score - base_score,
                 log_bayes_factor: log_bf,
+                log_odds: log_bf - log_k,
                 strength: mean,
                 interval,
                 excludes_zero,
@@ -298,13 +311,15 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
                 format!("measure at {} (where it differs most from a recalibration)", at.join(", "))
             }
         };
-        let supported = score - base_score >= settings.min_score_gain && log_bf >= settings.min_log_bf && excludes_zero;
+        let supported =
+            score - base_score >= settings.min_score_gain && log_bf - log_k >= settings.min_log_odds && excludes_zero;
         candidates.push(Candidate {
             effect: effect.name.clone(),
             through: catalog.through(effect),
             score,
             score_gain: score - base_score,
             log_bayes_factor: log_bf,
+            log_odds: log_bf - log_k,
             strength: mean,
             interval,
             excludes_zero,

@@ -6,7 +6,8 @@
 //!    against each factor with permutation p-values and Benjamini–Hochberg control;
 //! 2. WHICH unmodelled effect causes it ([`identify`]): each catalog effect calibrated in turn
 //!    through a surrogate of the simulator ([`surrogate`], built from a design of experiments
-//!    on the real simulator, [`simulator`]), ranked by leave-one-condition-out predictive
+//!    on the real simulator, [`simulator`]; response surfaces by default, Gaussian processes
+//!    [`gp`] with `--surrogate gp`), ranked by leave-one-condition-out predictive
 //!    score, with the Bayes factor, the strength's posterior interval, and an identifiability
 //!    flag against the baseline's calibrated parameters;
 //! 3. HOW FAR the gap shrinks on held-out conditions ([`gap`]).

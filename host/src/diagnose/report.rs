@@ -153,16 +153,17 @@ fn markdown(d: &Diagnosis, figures: &[(String, String)]) -> String {
         h.baseline_score,
         h.baseline_p
     );
-    let _ = writeln!(s, "| rank | effect | through | score gain | ln BF | strength | 90 % interval | excludes 0 | identifiable | closest parameter (cos) | supported |\n|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "| rank | effect | through | score gain | ln BF | ln odds | strength | 90 % interval | excludes 0 | identifiable | closest parameter (cos) | supported |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (k, c) in h.candidates.iter().enumerate() {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.2} | {:.2} | {} | [{}, {}] | {} | {} | {} ({:.3}) | {} |",
+            "| {} | {} | {} | {:.2} | {:.2} | {:.2} | {} | [{}, {}] | {} | {} | {} ({:.3}) | {} |",
             k + 1,
             c.effect,
             if c.through.is_empty() { "-".into() } else { c.through.join(", ") },
             c.score_gain,
             c.log_bayes_factor,
+            c.log_odds,
             g(c.strength),
             g(c.interval[0]),
             g(c.interval[1]),
