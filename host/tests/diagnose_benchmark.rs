@@ -1,6 +1,6 @@
 //! The blind benchmark of the gap diagnosis at small size on the real simulator: the
 //! sprung-wheel machine (examples/sprung-wheel, the multibody unit packed into an FMU and run
-//! by the host) with one campaign per case (nothing hidden, each of the five catalog effects,
+//! by the host) with one campaign per case (nothing hidden, each of the seven catalog effects,
 //! a rescaled calibrated parameter). Every campaign whose held-out signal is at least 1.5
 //! times the noise must be answered right: the hidden identifiable effect identified, a
 //! confounded truth flagged, no claim when nothing is missing; WHERE must name the factor the
