@@ -26,7 +26,7 @@
 //! name = "roughness"
 //! prior = [0.0, 0.5]                     # physical range of the strength; must hold 0 (off)
 //! through = ["speed"]                    # optional: default the `per` factors of `acts`
-//! acts = [{ parameter = "mbd.road_lift.scale", form = "absolute", per = "speed" }]
+//! acts = [{ parameter = "mbd.soil.scale", form = "absolute" }]
 //! ```
 //!
 //! A parameter's value at conditions c and strengths s: its base (the model description's
