@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-mbd multibody dynamics" guid="{ecc0e049-c667-d588-8102-83982ad0d720}" description="Rigid multibody dynamics (joints, drivers, spring-dampers; generalized-alpha index-3) with coupled bodies taking external loads" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-mbd multibody dynamics" guid="{61d4760d-5026-3cfd-314d-57ecceb3ac37}" description="Rigid multibody dynamics (joints, drivers, spring-dampers; generalized-alpha index-3) with coupled bodies taking external loads" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_mbd" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -108,318 +108,324 @@
     <ScalarVariable name="guide.offset" valueReference="20" description="travel distance on road guide at the start" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="axle.efficiency" valueReference="21" description="efficiency of coupler axle (driven side)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="guide.scale" valueReference="21" description="multiplier of the profile heights of road guide (1: as given, 0: flat)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="guide.grain" valueReference="22" description="diameter of the particles of road guide's surface (0: a continuum)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="guide.wheel_radius" valueReference="23" description="radius of the wheel rolling over the particles of road guide" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.312" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle.efficiency" valueReference="24" description="efficiency of coupler axle (driven side)" causality="parameter" variability="tunable" initial="exact">
       <Real start="1" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="chain_l.efficiency" valueReference="22" description="efficiency of coupler chain_l (driven side)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="chain_l.efficiency" valueReference="25" description="efficiency of coupler chain_l (driven side)" causality="parameter" variability="tunable" initial="exact">
       <Real start="1" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="chain_r.efficiency" valueReference="23" description="efficiency of coupler chain_r (driven side)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="chain_r.efficiency" valueReference="26" description="efficiency of coupler chain_r (driven side)" causality="parameter" variability="tunable" initial="exact">
       <Real start="1" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gear_l.efficiency" valueReference="24" description="efficiency of coupler gear_l (driven side)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gear_l.efficiency" valueReference="27" description="efficiency of coupler gear_l (driven side)" causality="parameter" variability="tunable" initial="exact">
       <Real start="1" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="gear_r.efficiency" valueReference="25" description="efficiency of coupler gear_r (driven side)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="gear_r.efficiency" valueReference="28" description="efficiency of coupler gear_r (driven side)" causality="parameter" variability="tunable" initial="exact">
       <Real start="1" min="0" max="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.x" valueReference="26" description="external force on wheel_l at its centre of mass, world x" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.force.x" valueReference="29" description="external force on wheel_l at its centre of mass, world x" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.y" valueReference="27" description="external force on wheel_l at its centre of mass, world y" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.force.y" valueReference="30" description="external force on wheel_l at its centre of mass, world y" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force.z" valueReference="28" description="external force on wheel_l at its centre of mass, world z" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.force.z" valueReference="31" description="external force on wheel_l at its centre of mass, world z" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.x" valueReference="29" description="external torque on wheel_l, world x" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.torque.x" valueReference="32" description="external torque on wheel_l, world x" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.y" valueReference="30" description="external torque on wheel_l, world y" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.torque.y" valueReference="33" description="external torque on wheel_l, world y" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque.z" valueReference="31" description="external torque on wheel_l, world z" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_l.torque.z" valueReference="34" description="external torque on wheel_l, world z" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.x" valueReference="32" description="external force on wheel_r at its centre of mass, world x" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.force.x" valueReference="35" description="external force on wheel_r at its centre of mass, world x" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.y" valueReference="33" description="external force on wheel_r at its centre of mass, world y" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.force.y" valueReference="36" description="external force on wheel_r at its centre of mass, world y" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force.z" valueReference="34" description="external force on wheel_r at its centre of mass, world z" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.force.z" valueReference="37" description="external force on wheel_r at its centre of mass, world z" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.x" valueReference="35" description="external torque on wheel_r, world x" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.torque.x" valueReference="38" description="external torque on wheel_r, world x" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.y" valueReference="36" description="external torque on wheel_r, world y" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.torque.y" valueReference="39" description="external torque on wheel_r, world y" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque.z" valueReference="37" description="external torque on wheel_r, world z" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_r.torque.z" valueReference="40" description="external torque on wheel_r, world z" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force.x" valueReference="38" description="external force on former_l at its centre of mass, world x" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.force.x" valueReference="41" description="external force on former_l at its centre of mass, world x" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force.y" valueReference="39" description="external force on former_l at its centre of mass, world y" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.force.y" valueReference="42" description="external force on former_l at its centre of mass, world y" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.force.z" valueReference="40" description="external force on former_l at its centre of mass, world z" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.force.z" valueReference="43" description="external force on former_l at its centre of mass, world z" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque.x" valueReference="41" description="external torque on former_l, world x" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.torque.x" valueReference="44" description="external torque on former_l, world x" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque.y" valueReference="42" description="external torque on former_l, world y" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.torque.y" valueReference="45" description="external torque on former_l, world y" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.torque.z" valueReference="43" description="external torque on former_l, world z" causality="input" variability="continuous">
+    <ScalarVariable name="former_l.torque.z" valueReference="46" description="external torque on former_l, world z" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force.x" valueReference="44" description="external force on former_r at its centre of mass, world x" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.force.x" valueReference="47" description="external force on former_r at its centre of mass, world x" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force.y" valueReference="45" description="external force on former_r at its centre of mass, world y" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.force.y" valueReference="48" description="external force on former_r at its centre of mass, world y" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.force.z" valueReference="46" description="external force on former_r at its centre of mass, world z" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.force.z" valueReference="49" description="external force on former_r at its centre of mass, world z" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque.x" valueReference="47" description="external torque on former_r, world x" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.torque.x" valueReference="50" description="external torque on former_r, world x" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque.y" valueReference="48" description="external torque on former_r, world y" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.torque.y" valueReference="51" description="external torque on former_r, world y" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.torque.z" valueReference="49" description="external torque on former_r, world z" causality="input" variability="continuous">
+    <ScalarVariable name="former_r.torque.z" valueReference="52" description="external torque on former_r, world z" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.x" valueReference="50" description="position of the centre of mass of wheel_l, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.pos.x" valueReference="53" description="position of the centre of mass of wheel_l, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.y" valueReference="51" description="position of the centre of mass of wheel_l, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.pos.y" valueReference="54" description="position of the centre of mass of wheel_l, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.pos.z" valueReference="52" description="position of the centre of mass of wheel_l, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.pos.z" valueReference="55" description="position of the centre of mass of wheel_l, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.w" valueReference="53" description="orientation quaternion of wheel_l (body to world), w" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.quat.w" valueReference="56" description="orientation quaternion of wheel_l (body to world), w" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.x" valueReference="54" description="orientation quaternion of wheel_l (body to world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.quat.x" valueReference="57" description="orientation quaternion of wheel_l (body to world), x" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.y" valueReference="55" description="orientation quaternion of wheel_l (body to world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.quat.y" valueReference="58" description="orientation quaternion of wheel_l (body to world), y" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.quat.z" valueReference="56" description="orientation quaternion of wheel_l (body to world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.quat.z" valueReference="59" description="orientation quaternion of wheel_l (body to world), z" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.x" valueReference="57" description="velocity of the centre of mass of wheel_l, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.vel.x" valueReference="60" description="velocity of the centre of mass of wheel_l, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.y" valueReference="58" description="velocity of the centre of mass of wheel_l, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.vel.y" valueReference="61" description="velocity of the centre of mass of wheel_l, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.vel.z" valueReference="59" description="velocity of the centre of mass of wheel_l, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.vel.z" valueReference="62" description="velocity of the centre of mass of wheel_l, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.x" valueReference="60" description="angular velocity of wheel_l, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.omega.x" valueReference="63" description="angular velocity of wheel_l, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.y" valueReference="61" description="angular velocity of wheel_l, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.omega.y" valueReference="64" description="angular velocity of wheel_l, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.omega.z" valueReference="62" description="angular velocity of wheel_l, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.omega.z" valueReference="65" description="angular velocity of wheel_l, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.x" valueReference="63" description="position of the centre of mass of wheel_r, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.pos.x" valueReference="66" description="position of the centre of mass of wheel_r, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.y" valueReference="64" description="position of the centre of mass of wheel_r, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.pos.y" valueReference="67" description="position of the centre of mass of wheel_r, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.pos.z" valueReference="65" description="position of the centre of mass of wheel_r, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.pos.z" valueReference="68" description="position of the centre of mass of wheel_r, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.w" valueReference="66" description="orientation quaternion of wheel_r (body to world), w" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.quat.w" valueReference="69" description="orientation quaternion of wheel_r (body to world), w" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.x" valueReference="67" description="orientation quaternion of wheel_r (body to world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.quat.x" valueReference="70" description="orientation quaternion of wheel_r (body to world), x" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.y" valueReference="68" description="orientation quaternion of wheel_r (body to world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.quat.y" valueReference="71" description="orientation quaternion of wheel_r (body to world), y" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.quat.z" valueReference="69" description="orientation quaternion of wheel_r (body to world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.quat.z" valueReference="72" description="orientation quaternion of wheel_r (body to world), z" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.x" valueReference="70" description="velocity of the centre of mass of wheel_r, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.vel.x" valueReference="73" description="velocity of the centre of mass of wheel_r, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.y" valueReference="71" description="velocity of the centre of mass of wheel_r, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.vel.y" valueReference="74" description="velocity of the centre of mass of wheel_r, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.vel.z" valueReference="72" description="velocity of the centre of mass of wheel_r, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.vel.z" valueReference="75" description="velocity of the centre of mass of wheel_r, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.x" valueReference="73" description="angular velocity of wheel_r, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.omega.x" valueReference="76" description="angular velocity of wheel_r, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.y" valueReference="74" description="angular velocity of wheel_r, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.omega.y" valueReference="77" description="angular velocity of wheel_r, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.omega.z" valueReference="75" description="angular velocity of wheel_r, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.omega.z" valueReference="78" description="angular velocity of wheel_r, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.pos.x" valueReference="76" description="position of the centre of mass of former_l, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.pos.x" valueReference="79" description="position of the centre of mass of former_l, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.pos.y" valueReference="77" description="position of the centre of mass of former_l, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.pos.y" valueReference="80" description="position of the centre of mass of former_l, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.pos.z" valueReference="78" description="position of the centre of mass of former_l, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.pos.z" valueReference="81" description="position of the centre of mass of former_l, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.quat.w" valueReference="79" description="orientation quaternion of former_l (body to world), w" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.quat.w" valueReference="82" description="orientation quaternion of former_l (body to world), w" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.quat.x" valueReference="80" description="orientation quaternion of former_l (body to world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.quat.x" valueReference="83" description="orientation quaternion of former_l (body to world), x" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.quat.y" valueReference="81" description="orientation quaternion of former_l (body to world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.quat.y" valueReference="84" description="orientation quaternion of former_l (body to world), y" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.quat.z" valueReference="82" description="orientation quaternion of former_l (body to world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.quat.z" valueReference="85" description="orientation quaternion of former_l (body to world), z" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.vel.x" valueReference="83" description="velocity of the centre of mass of former_l, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.vel.x" valueReference="86" description="velocity of the centre of mass of former_l, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.vel.y" valueReference="84" description="velocity of the centre of mass of former_l, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.vel.y" valueReference="87" description="velocity of the centre of mass of former_l, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.vel.z" valueReference="85" description="velocity of the centre of mass of former_l, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.vel.z" valueReference="88" description="velocity of the centre of mass of former_l, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.omega.x" valueReference="86" description="angular velocity of former_l, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.omega.x" valueReference="89" description="angular velocity of former_l, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.omega.y" valueReference="87" description="angular velocity of former_l, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.omega.y" valueReference="90" description="angular velocity of former_l, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_l.omega.z" valueReference="88" description="angular velocity of former_l, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_l.omega.z" valueReference="91" description="angular velocity of former_l, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.pos.x" valueReference="89" description="position of the centre of mass of former_r, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.pos.x" valueReference="92" description="position of the centre of mass of former_r, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.pos.y" valueReference="90" description="position of the centre of mass of former_r, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.pos.y" valueReference="93" description="position of the centre of mass of former_r, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.pos.z" valueReference="91" description="position of the centre of mass of former_r, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.pos.z" valueReference="94" description="position of the centre of mass of former_r, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.quat.w" valueReference="92" description="orientation quaternion of former_r (body to world), w" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.quat.w" valueReference="95" description="orientation quaternion of former_r (body to world), w" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.quat.x" valueReference="93" description="orientation quaternion of former_r (body to world), x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.quat.x" valueReference="96" description="orientation quaternion of former_r (body to world), x" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.quat.y" valueReference="94" description="orientation quaternion of former_r (body to world), y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.quat.y" valueReference="97" description="orientation quaternion of former_r (body to world), y" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.quat.z" valueReference="95" description="orientation quaternion of former_r (body to world), z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.quat.z" valueReference="98" description="orientation quaternion of former_r (body to world), z" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.vel.x" valueReference="96" description="velocity of the centre of mass of former_r, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.vel.x" valueReference="99" description="velocity of the centre of mass of former_r, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.vel.y" valueReference="97" description="velocity of the centre of mass of former_r, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.vel.y" valueReference="100" description="velocity of the centre of mass of former_r, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.vel.z" valueReference="98" description="velocity of the centre of mass of former_r, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.vel.z" valueReference="101" description="velocity of the centre of mass of former_r, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.omega.x" valueReference="99" description="angular velocity of former_r, world x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.omega.x" valueReference="102" description="angular velocity of former_r, world x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.omega.y" valueReference="100" description="angular velocity of former_r, world y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.omega.y" valueReference="103" description="angular velocity of former_r, world y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="former_r.omega.z" valueReference="101" description="angular velocity of former_r, world z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="former_r.omega.z" valueReference="104" description="angular velocity of former_r, world z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="travel.q" valueReference="102" description="coordinate of prismatic joint travel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="travel.q" valueReference="105" description="coordinate of prismatic joint travel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="lift.q" valueReference="103" description="coordinate of prismatic joint lift" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="lift.q" valueReference="106" description="coordinate of prismatic joint lift" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="axle_l.q" valueReference="104" description="coordinate of revolute joint axle_l" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle_l.q" valueReference="107" description="coordinate of revolute joint axle_l" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="axle_l.effort" valueReference="105" description="force or torque the driver of axle_l applies along its axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle_l.effort" valueReference="108" description="force or torque the driver of axle_l applies along its axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="axle_r.q" valueReference="106" description="coordinate of revolute joint axle_r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle_r.q" valueReference="109" description="coordinate of revolute joint axle_r" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="input.q" valueReference="107" description="coordinate of revolute joint input" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.q" valueReference="110" description="coordinate of revolute joint input" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="input.effort" valueReference="108" description="force or torque the driver of input applies along its axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="input.effort" valueReference="111" description="force or torque the driver of input applies along its axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge_l.q" valueReference="109" description="coordinate of revolute joint hinge_l" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge_l.q" valueReference="112" description="coordinate of revolute joint hinge_l" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="hinge_r.q" valueReference="110" description="coordinate of revolute joint hinge_r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge_r.q" valueReference="113" description="coordinate of revolute joint hinge_r" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="pin_l.q" valueReference="111" description="coordinate of revolute joint pin_l" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pin_l.q" valueReference="114" description="coordinate of revolute joint pin_l" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="pin_r.q" valueReference="112" description="coordinate of revolute joint pin_r" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pin_r.q" valueReference="115" description="coordinate of revolute joint pin_r" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="axle.effort" valueReference="113" description="generalized force of coupler axle on its output joint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="axle.effort" valueReference="116" description="generalized force of coupler axle on its output joint" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="chain_l.effort" valueReference="114" description="generalized force of coupler chain_l on its output joint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chain_l.effort" valueReference="117" description="generalized force of coupler chain_l on its output joint" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="chain_r.effort" valueReference="115" description="generalized force of coupler chain_r on its output joint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chain_r.effort" valueReference="118" description="generalized force of coupler chain_r on its output joint" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="gear_l.effort" valueReference="116" description="generalized force of coupler gear_l on its output joint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gear_l.effort" valueReference="119" description="generalized force of coupler gear_l on its output joint" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="gear_r.effort" valueReference="117" description="generalized force of coupler gear_r on its output joint" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gear_r.effort" valueReference="120" description="generalized force of coupler gear_r on its output joint" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="guide.height" valueReference="118" description="height of road guide under the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="guide.height" valueReference="121" description="height of road guide under the wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="guide.force" valueReference="119" description="vertical contact force of road guide on the wheel (up positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="guide.force" valueReference="122" description="vertical contact force of road guide on the wheel (up positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="guide.distance" valueReference="120" description="travel distance on road guide" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="guide.distance" valueReference="123" description="travel distance on road guide" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="mbd.energy" valueReference="121" description="mechanical energy: kinetic + gravitational + spring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mbd.energy" valueReference="124" description="mechanical energy: kinetic + gravitational + spring" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="mbd.drift" valueReference="122" description="largest constraint violation |Φ| (m or rad)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mbd.drift" valueReference="125" description="largest constraint violation |Φ| (m or rad)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
@@ -490,11 +496,11 @@
       <Unknown index="120" dependencies=""/>
       <Unknown index="121" dependencies=""/>
       <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -565,6 +571,9 @@
       <Unknown index="120"/>
       <Unknown index="121"/>
       <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

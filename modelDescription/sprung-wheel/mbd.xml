@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-mbd multibody dynamics" guid="{8d029cdf-b49e-934a-6ec4-91dddb147392}" description="Rigid multibody dynamics (joints, drivers, spring-dampers; generalized-alpha index-3) with coupled bodies taking external loads" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-mbd multibody dynamics" guid="{e2646ba9-f0c2-e1dc-3c7c-b8995a7b961e}" description="Rigid multibody dynamics (joints, drivers, spring-dampers; generalized-alpha index-3) with coupled bodies taking external loads" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_mbd" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -31,6 +31,9 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -64,16 +67,16 @@
       <Real unit="kg" start="20" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="wheel.mass" valueReference="7" description="mass of body wheel" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="12" min="0"/>
+      <Real unit="kg" start="11.5" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="road.mass" valueReference="8" description="mass of body road" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1" min="0"/>
+    <ScalarVariable name="roller.mass" valueReference="8" description="mass of body roller" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="0.5" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="travel.speed" valueReference="9" description="driven speed of joint travel after its ramp" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="road_lift.scale" valueReference="10" description="multiplier of the prescribed velocity of joint road_lift" causality="parameter" variability="tunable" initial="exact">
-      <Real start="1"/>
+    <ScalarVariable name="spin.speed" valueReference="10" description="driven speed of joint spin after its ramp" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" start="6.666666666666667"/>
     </ScalarVariable>
     <ScalarVariable name="press.stiffness" valueReference="11" description="stiffness of spring-damper press" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="4000" min="0"/>
@@ -87,95 +90,108 @@
     <ScalarVariable name="press.preload" valueReference="14" description="preload of spring-damper press (positive = tension)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="soil.stiffness" valueReference="15" description="stiffness of spring-damper soil" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N/m" start="150000" min="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="soil.damping" valueReference="16" description="damping of spring-damper soil" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N.s/m" start="800" min="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="soil.free_length" valueReference="17" description="free length of spring-damper soil" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="10.0021" min="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="soil.preload" valueReference="18" description="preload of spring-damper soil (positive = tension)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="drag.stiffness" valueReference="19" description="stiffness of spring-damper drag" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="drag.stiffness" valueReference="15" description="stiffness of spring-damper drag" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="0" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.damping" valueReference="20" description="damping of spring-damper drag" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="drag.damping" valueReference="16" description="damping of spring-damper drag" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="60" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.free_length" valueReference="21" description="free length of spring-damper drag" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="drag.free_length" valueReference="17" description="free length of spring-damper drag" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="100.35" min="0"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.preload" valueReference="22" description="preload of spring-damper drag (positive = tension)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="drag.preload" valueReference="18" description="preload of spring-damper drag (positive = tension)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="residue.force.x" valueReference="23" description="constant force residue, world x" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="residue.force.x" valueReference="19" description="constant force residue, world x" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="residue.force.y" valueReference="24" description="constant force residue, world y" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="residue.force.y" valueReference="20" description="constant force residue, world y" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="residue.force.z" valueReference="25" description="constant force residue, world z" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="residue.force.z" valueReference="21" description="constant force residue, world z" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="residue.torque.x" valueReference="26" description="constant torque residue, world x" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="residue.torque.x" valueReference="22" description="constant torque residue, world x" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="residue.torque.y" valueReference="27" description="constant torque residue, world y" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="residue.torque.y" valueReference="23" description="constant torque residue, world y" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="residue.torque.z" valueReference="28" description="constant torque residue, world z" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="residue.torque.z" valueReference="24" description="constant torque residue, world z" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="press.length" valueReference="29" description="length of spring-damper press" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="soil.stiffness" valueReference="25" description="vertical contact stiffness of road soil" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" start="150000" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.damping" valueReference="26" description="vertical contact damping of road soil" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" start="800" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.free_height" valueReference="27" description="height of the wheel marker above road soil at zero contact force" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.1521"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.offset" valueReference="28" description="travel distance on road soil at the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.scale" valueReference="29" description="multiplier of the profile heights of road soil (1: as given, 0: flat)" causality="parameter" variability="tunable" initial="exact">
+      <Real start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.grain" valueReference="30" description="diameter of the particles of road soil's surface (0: a continuum)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.wheel_radius" valueReference="31" description="radius of the wheel rolling over the particles of road soil" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.1521" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.class" valueReference="32" description="ISO 8608 class of road soil: 1 = A (G_d(n0) = 16e-6 m3) ... 8 = H, x4 per class" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1" min="1" max="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.seed" valueReference="33" description="seed of the random phases of road soil (whole number)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1" min="0" max="9007199254740992"/>
+    </ScalarVariable>
+    <ScalarVariable name="press.length" valueReference="34" description="length of spring-damper press" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="press.force" valueReference="30" description="force of spring-damper press (tension positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="press.force" valueReference="35" description="force of spring-damper press (tension positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="soil.length" valueReference="31" description="length of spring-damper soil" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drag.length" valueReference="36" description="length of spring-damper drag" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="soil.force" valueReference="32" description="force of spring-damper soil (tension positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drag.force" valueReference="37" description="force of spring-damper drag (tension positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.length" valueReference="33" description="length of spring-damper drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="travel.q" valueReference="38" description="coordinate of prismatic joint travel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="drag.force" valueReference="34" description="force of spring-damper drag (tension positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="travel.effort" valueReference="39" description="force or torque the driver of travel applies along its axis" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="travel.q" valueReference="35" description="coordinate of prismatic joint travel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="travel.effort" valueReference="36" description="force or torque the driver of travel applies along its axis" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="hinge.q" valueReference="37" description="coordinate of revolute joint hinge" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="hinge.q" valueReference="40" description="coordinate of revolute joint hinge" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <ScalarVariable name="road_lift.q" valueReference="38" description="coordinate of prismatic joint road_lift" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="spin.q" valueReference="41" description="coordinate of revolute joint spin" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="spin.effort" valueReference="42" description="force or torque the driver of spin applies along its axis" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="soil.height" valueReference="43" description="height of road soil under the wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="road_lift.effort" valueReference="39" description="force or torque the driver of road_lift applies along its axis" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="soil.force" valueReference="44" description="vertical contact force of road soil on the wheel (up positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="mbd.energy" valueReference="40" description="mechanical energy: kinetic + gravitational + spring" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="soil.distance" valueReference="45" description="travel distance on road soil" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="mbd.energy" valueReference="46" description="mechanical energy: kinetic + gravitational + spring" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="mbd.drift" valueReference="41" description="largest constraint violation |Φ| (m or rad)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="mbd.drift" valueReference="47" description="largest constraint violation |Φ| (m or rad)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
@@ -184,13 +200,14 @@
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
@@ -199,6 +216,12 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
