@@ -19,10 +19,7 @@
 mod support;
 
 use fmu_mbd::{Model, System as MbdSystem};
-use host::master::{run_system, RunOptions};
-use host::pack::{pack, PackOptions};
 use host::results::Run;
-use host::system::System;
 use support::workspace;
 
 /// Traction wheel radius R_w [m] (mbd/model.toml).
@@ -132,16 +129,7 @@ const T0: f64 = 0.3;
 
 /// Pack `examples/cavity-planter/<file>` and run it at water content `moisture` [%].
 fn run(file: &str, moisture: f64) -> Run {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let system =
-        System::load(&workspace().join("examples/cavity-planter").join(file)).unwrap_or_else(|e| panic!("{e}"));
-    let mut s = pack(&system, dir.path(), &PackOptions { quiet: true, ..PackOptions::default() })
-        .unwrap_or_else(|e| panic!("{e}"))
-        .system;
-    s.experiment.stop = STOP;
-    let c = s.components.iter_mut().find(|c| c.name == "dem").expect("component");
-    c.parameters.insert("soil.moisture".to_owned(), moisture);
-    run_system(&s, &RunOptions::default()).unwrap_or_else(|e| panic!("{e}"))
+    support::run_example("cavity-planter", file, STOP, &[("dem.soil.moisture", moisture)])
 }
 
 /// Slip of the traction wheels 1 − v/(ω_w R_w) over t ≥ T0, and the entry resistance: the

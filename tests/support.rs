@@ -52,6 +52,23 @@ pub fn run_variant(algorithm: AlgorithmKind, step: f64, stop: f64, overrides: &[
     run_system(&s, &RunOptions::default()).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Pack `examples/<example>/<file>` into a temporary folder and run it to `stop` [s] with
+/// parameter overrides (`component.parameter`).
+pub fn run_example(example: &str, file: &str, stop: f64, overrides: &[(&str, f64)]) -> Run {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let system = System::load(&workspace().join("examples").join(example).join(file)).unwrap_or_else(|e| panic!("{e}"));
+    let mut s = pack(&system, dir.path(), &PackOptions { quiet: true, ..PackOptions::default() })
+        .unwrap_or_else(|e| panic!("{e}"))
+        .system;
+    s.experiment.stop = stop;
+    for (name, value) in overrides {
+        let (comp, param) = name.split_once('.').expect("component.parameter");
+        let c = s.components.iter_mut().find(|c| c.name == comp).expect("component");
+        c.parameters.insert(param.to_owned(), *value);
+    }
+    run_system(&s, &RunOptions::default()).unwrap_or_else(|e| panic!("{e}"))
+}
+
 /// A recorded signal.
 pub fn signal(run: &Run, name: &str) -> Vec<f64> {
     run.signal(name).unwrap_or_else(|| panic!("signal {name} not recorded; have {:?}", run.signals))

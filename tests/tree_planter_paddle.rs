@@ -10,11 +10,7 @@
 #[path = "support.rs"]
 mod support;
 
-use host::master::{run_system, RunOptions};
-use host::pack::{pack, PackOptions};
 use host::results::Run;
-use host::system::System;
-use support::workspace;
 
 /// Working speed 3 km/h [m/s].
 const SPEED_3KMH: f64 = 3.0 / 3.6;
@@ -24,18 +20,12 @@ const STOP: f64 = 0.6;
 
 /// Pack `examples/tree-planter-paddle/<file>` and run it at `moisture` [%] and `speed` [m/s].
 fn run(file: &str, moisture: f64, speed: f64) -> Run {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let system =
-        System::load(&workspace().join("examples/tree-planter-paddle").join(file)).unwrap_or_else(|e| panic!("{e}"));
-    let mut s = pack(&system, dir.path(), &PackOptions { quiet: true, ..PackOptions::default() })
-        .unwrap_or_else(|e| panic!("{e}"))
-        .system;
-    s.experiment.stop = STOP;
-    for (comp, param, value) in [("dem", "soil.moisture", moisture), ("mbd", "travel.speed", speed)] {
-        let c = s.components.iter_mut().find(|c| c.name == comp).expect("component");
-        c.parameters.insert(param.to_owned(), value);
-    }
-    run_system(&s, &RunOptions::default()).unwrap_or_else(|e| panic!("{e}"))
+    support::run_example(
+        "tree-planter-paddle",
+        file,
+        STOP,
+        &[("dem.soil.moisture", moisture), ("mbd.travel.speed", speed)],
+    )
 }
 
 /// Peak |F| and mean |F| after first contact of the wheel's step-averaged soil force [N].
