@@ -136,8 +136,14 @@ impl EepaCoeffs {
         } else {
             let k2 = k1 * self.k2_over_k1;
             let unload = k2 * (dn - *dp_n);
-            let (_, _, k_adh) = self.adhesive_branch(r_eff, *dp_n);
-            unload.max(-k_adh * overlap.powf(self.tensile_exponent))
+            if unload >= 0.0 {
+                // The adhesive branch -k_adh δ^X is never positive, so it cannot win the max:
+                // skip its roots and powers (most unloading contacts of a loaded bed are here).
+                unload
+            } else {
+                let (_, _, k_adh) = self.adhesive_branch(r_eff, *dp_n);
+                unload.max(-k_adh * overlap.powf(self.tensile_exponent))
+            }
         };
         EepaForce { force: self.pull_off_force + f, sn, k_secant }
     }
