@@ -218,6 +218,61 @@ fn catalog_errors_name_the_entry() {
     bad("uncertainty = 0.0", "uncertainty = 0.0\ncolour = 1", "unknown field `colour`");
     bad("expression = \"mean(m.y1)\"", "expression = \"avg(m.y1)\"", "[[response]] #1 ('y1')");
     bad("form = \"equal\"", "form = \"same\"", "unknown variant `same`");
+    let trend = "acts = [{ parameter = \"m.a\", form = \"absolute\" }]";
+    bad(trend, &format!("{trend}\nlevels = 2"), "[[effect]] #1 ('trend'): levels must be at least 3");
+    let stop = "[stop]\ncondition = \"speed\"\ntime = 0.2\ndistance = 1.0";
+    let with_stop = |s: &str| format!("system = \"none.toml\"\n{s}\n");
+    bad(
+        "system = \"none.toml\"\n",
+        &with_stop(&stop.replace("speed", "pace")),
+        "[stop]: condition 'pace' is not a condition",
+    );
+    bad(
+        "system = \"none.toml\"\n",
+        &with_stop(&format!("{stop}\ngain = -1.0")),
+        "[stop]: the speed gain x speed must be > 0",
+    );
+    bad("system = \"none.toml\"\n", &with_stop(&stop.replace("1.0", "0.0")), "[stop]: distance 0 must be");
+    bad("system = \"none.toml\"\n", &with_stop(&format!("{stop}\nwhen = 1")), "unknown field `when`");
+    bad(
+        "system = \"none.toml\"\n",
+        "system = \"none.toml\"\nset = { \"m.p\" = 1.0 }\n",
+        "set: 'm.p' is also a [[baseline]]",
+    );
+    bad(
+        "system = \"none.toml\"\n",
+        "system = \"none.toml\"\nset = { \"mp\" = 1.0 }\n",
+        "set: parameter 'mp' is not component.parameter",
+    );
+}
+
+#[test]
+fn a_stop_by_travel_and_strength_levels_follow_the_catalog() {
+    let text = CATALOG.replace(
+        "system = \"none.toml\"\n",
+        "system = \"none.toml\"\n[stop]\ncondition = \"speed\"\ngain = 0.5\ntime = 0.2\ndistance = 1.5\n",
+    );
+    let text = text.replace(
+        "acts = [{ parameter = \"m.c\", form = \"absolute\" }]",
+        "acts = [{ parameter = \"m.c\", form = \"absolute\" }]\nlevels = 3",
+    );
+    let text = text.replace("system = \"none.toml\"\n", "system = \"none.toml\"\nset = { \"m.k\" = 300.0 }\n");
+    let c = Catalog::from_toml(&text, Path::new("/x/effects.toml")).unwrap();
+    let base: BTreeMap<String, f64> = [("m.speed", 0.0), ("m.k", 200.0), ("m.a", 0.0), ("m.b", 0.0), ("m.c", 1.0)]
+        .iter()
+        .map(|(k, v)| (k.to_string(), *v))
+        .collect();
+    // `set` replaces the model's value, before the conditions' terms act on it.
+    let v = c.values(&c.point(vec![1.0, 20.0]), &base).unwrap();
+    assert!((v["m.k"] - 300.0 * (1.0 - 0.01 * 5.0)).abs() < 1e-12);
+    // 0.2 s + 1.5 m / (0.5 * 1.5 m/s); a speed below the range stops as its low end (0.5).
+    let at = |speed: f64| c.stop_time(&Point { conditions: vec![speed, 15.0], ..c.point(vec![speed, 15.0]) });
+    assert_eq!(at(1.5), Some(0.2 + 1.5 / 0.75));
+    assert_eq!(at(0.1), at(0.5));
+    assert_eq!(catalog().stop_time(&catalog().point(vec![1.0, 15.0])), None);
+    // Default 5 levels over [0, 2] without the zero; 3 over [-3, 3]: -3 and 3.
+    assert_eq!(c.effects[0].design_levels(), vec![0.5, 1.0, 1.5, 2.0]);
+    assert_eq!(c.effects[2].design_levels(), vec![-3.0, 3.0]);
 }
 
 #[test]
@@ -252,4 +307,19 @@ fn holdout_expressions() {
     assert!(e.contains("--holdout 'depth>1'") && e.contains("not a condition"), "{e}");
     assert!(Holdout::parse("speed 1", &names).is_err());
     assert!(Holdout::parse("speed>=fast", &names).is_err());
+}
+
+#[test]
+fn every_example_catalog_reads() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples");
+    let mut read = 0;
+    for entry in std::fs::read_dir(&examples).unwrap() {
+        let path = entry.unwrap().path().join("effects.toml");
+        if path.exists() {
+            let c = Catalog::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            assert!(c.system.exists(), "{}: system file {} is missing", path.display(), c.system.display());
+            read += 1;
+        }
+    }
+    assert!(read >= 2, "the sprung-wheel and double-press catalogs");
 }

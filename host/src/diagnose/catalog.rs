@@ -5,9 +5,15 @@
 //!
 //! ```toml
 //! system = "system.toml"                 # beside the catalog (default)
+//! set = { "dem.simulation.dt" = 2e-4 }   # optional: values every run gets (not calibrated)
 //! [numerical]                            # optional: u_num of a run by refinement
 //! parameter = "mbd.mbd.dt_max"           #   the step parameter, multiplied by `factor`
 //! factor = 0.5
+//! [stop]                                 # optional: each run's stop time [s], by travel:
+//! condition = "speed"                    #   time + distance / (gain · speed), so a slow run
+//! gain = 1.0                             #   travels as far as a fast one (gain: to m/s)
+//! time = 0.2
+//! distance = 1.35
 //! [[condition]]
 //! name = "speed"                         # the CSV column of the measurements
 //! unit = "m/s"
@@ -27,11 +33,12 @@
 //! prior = [0.0, 0.5]                     # physical range of the strength; must hold 0 (off)
 //! through = ["speed"]                    # optional: default the `per` factors of `acts`
 //! acts = [{ parameter = "mbd.soil.scale", form = "absolute" }]
+//! levels = 5                             # optional: strength levels in the surrogates' design
 //! ```
 //!
 //! A parameter's value at conditions c and strengths s: its base (the model description's
-//! start value, the system file's value, the `[[baseline]]` value, in that order of precedence
-//! upwards) is replaced by `gain·c` for `form = "equal"`, multiplied by `1 + gain·x` for each
+//! start value, the system file's value, `set`, the `[[baseline]]` value, in that order of
+//! precedence upwards) is replaced by `gain·c` for `form = "equal"`, multiplied by `1 + gain·x` for each
 //! `relative` entry and increased by `gain·x` for each `absolute` entry, where x is
 //! `c − reference` for a condition and `s` (or `s·(c_per − reference)` with `per`) for an
 //! effect. At s = 0 every effect term vanishes: off is the baseline.
@@ -151,6 +158,40 @@ pub struct Effect {
     pub through: Vec<String>,
     /// The parameters it changes.
     pub acts: Vec<Term>,
+    /// Strength levels of the surrogates' design over the prior, zero among them when it is
+    /// an end or the middle (default [`DEFAULT_STRENGTH_LEVELS`]; at least 3, so the change
+    /// can bend with the strength).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub levels: Option<usize>,
+}
+
+/// Strength levels of an effect in the surrogates' design when its `levels` is not given.
+pub const DEFAULT_STRENGTH_LEVELS: usize = 5;
+
+impl Effect {
+    /// The strength levels of the surrogates' design: `levels` evenly over the prior, zero
+    /// left out (the baseline runs hold it).
+    pub fn design_levels(&self) -> Vec<f64> {
+        let n = self.levels.unwrap_or(DEFAULT_STRENGTH_LEVELS);
+        let [lo, hi] = self.prior;
+        (0..n).map(|k| lo + (hi - lo) * k as f64 / (n - 1) as f64).filter(|v| v.abs() > 1e-12 * (hi - lo)).collect()
+    }
+}
+
+/// Each run's stop time from the distance travelled: `time + distance / (gain · c)` [s] for
+/// the condition c (a forward speed; `gain` converts its unit to m/s).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stop {
+    /// The speed condition.
+    pub condition: String,
+    /// Its unit in m/s (default 1).
+    #[serde(default = "one")]
+    pub gain: f64,
+    /// Time before and after the travel (ramp, settling) [s].
+    pub time: f64,
+    /// Distance the run must travel [m].
+    pub distance: f64,
 }
 
 /// The refinement giving the numerical uncertainty of a run.
@@ -174,7 +215,11 @@ struct Raw {
     #[serde(default)]
     system: Option<PathBuf>,
     #[serde(default)]
+    set: BTreeMap<String, f64>,
+    #[serde(default)]
     numerical: Option<Numerical>,
+    #[serde(default)]
+    stop: Option<Stop>,
     #[serde(default)]
     condition: Vec<Condition>,
     #[serde(default)]
@@ -192,8 +237,12 @@ pub struct Catalog {
     pub path: PathBuf,
     /// The system file (absolute, or relative to the working folder).
     pub system: PathBuf,
+    /// Parameter values every run gets, `component.parameter` → value (not calibrated).
+    pub set: BTreeMap<String, f64>,
     /// The refinement for u_num.
     pub numerical: Option<Numerical>,
+    /// The stop time by travel (else the system file's).
+    pub stop: Option<Stop>,
     /// The condition factors.
     pub conditions: Vec<Condition>,
     /// The calibrated baseline parameters.
@@ -234,7 +283,9 @@ impl Catalog {
         let c = Self {
             path: path.to_owned(),
             system,
+            set: raw.set,
             numerical: raw.numerical,
+            stop: raw.stop,
             conditions: raw.condition,
             baseline: raw.baseline,
             responses: raw.response,
@@ -344,6 +395,9 @@ impl Catalog {
                     }
                 }
             }
+            if e.levels.is_some_and(|l| l < 3) {
+                return Err(format!("{what}: levels must be at least 3 (zero and two strengths, for a curved change)"));
+            }
             for t in &e.through {
                 if !self.conditions.iter().any(|c| &c.name == t) {
                     return Err(format!(
@@ -353,13 +407,53 @@ impl Catalog {
                 }
             }
         }
+        for (p, v) in &self.set {
+            param(p, "set")?;
+            finite(*v, &format!("set: '{p}'"))?;
+            if self.baseline.iter().any(|b| &b.parameter == p) {
+                return Err(format!("set: '{p}' is also a [[baseline]] parameter; give its value there"));
+            }
+        }
         if let Some(n) = &self.numerical {
             param(&n.parameter, "[numerical]")?;
             if !(n.factor > 0.0 && n.factor < 1.0) {
                 return Err(format!("[numerical]: factor {} must be in (0, 1)", n.factor));
             }
         }
+        if let Some(st) = &self.stop {
+            let Some(c) = self.conditions.iter().find(|c| c.name == st.condition) else {
+                return Err(format!(
+                    "[stop]: condition '{}' is not a condition ({})",
+                    st.condition,
+                    self.condition_names().join(", ")
+                ));
+            };
+            finite(st.gain, "[stop]: gain")?;
+            if !(st.time >= 0.0 && st.time.is_finite()) {
+                return Err(format!("[stop]: time {} must be a finite number >= 0 [s]", st.time));
+            }
+            if !(st.distance > 0.0 && st.distance.is_finite()) {
+                return Err(format!("[stop]: distance {} must be a finite number > 0 [m]", st.distance));
+            }
+            if !(st.gain * c.range[0] > 0.0 && st.gain * c.range[1] > 0.0) {
+                return Err(format!(
+                    "[stop]: the speed gain x {} must be > 0 over its range [{}, {}]",
+                    c.name, c.range[0], c.range[1]
+                ));
+            }
+        }
         Ok(())
+    }
+
+    /// The stop time of a run at `point` [s], when the catalog sets it by travel. A condition
+    /// outside the range gives the stop of its nearest end at most (a measured speed below the
+    /// range would otherwise ask for a longer run than the system file allows for).
+    pub fn stop_time(&self, point: &Point) -> Option<f64> {
+        let st = self.stop.as_ref()?;
+        let k = self.conditions.iter().position(|c| c.name == st.condition)?;
+        let [lo, _] = self.conditions[k].range;
+        let c = point.conditions[k].max(lo);
+        Some(st.time + st.distance / (st.gain * c))
     }
 
     /// The condition names, in order.
@@ -400,6 +494,7 @@ impl Catalog {
         s.extend(self.effects.iter().flat_map(|e| e.acts.iter().map(|t| t.parameter.clone())));
         s.extend(self.baseline.iter().map(|b| b.parameter.clone()));
         s.extend(self.numerical.iter().map(|n| n.parameter.clone()));
+        s.extend(self.set.keys().cloned());
         s
     }
 
@@ -410,7 +505,10 @@ impl Catalog {
         for p in self.parameters() {
             let mut v = match self.baseline.iter().position(|b| b.parameter == p) {
                 Some(k) => self.baseline[k].value + point.baseline.get(k).copied().unwrap_or(0.0),
-                None => *base.get(&p).ok_or_else(|| format!("parameter '{p}' has no value in the model"))?,
+                None => match self.set.get(&p) {
+                    Some(v) => *v,
+                    None => *base.get(&p).ok_or_else(|| format!("parameter '{p}' has no value in the model"))?,
+                },
             };
             let cond = |name: &str| -> f64 {
                 self.conditions.iter().position(|c| c.name == name).map(|k| point.conditions[k]).unwrap_or(0.0)

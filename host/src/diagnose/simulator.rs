@@ -91,8 +91,25 @@ impl FmuSimulator {
         }
         let responses = catalog.sweep_responses();
         let mut signals = Vec::new();
+        // The shortest run: the system's stop, or by travel the stop at the highest speed.
+        let shortest = catalog
+            .stop
+            .as_ref()
+            .and_then(|st| {
+                let mut p = catalog.point(catalog.conditions.iter().map(|c| c.range[0]).collect());
+                let k = catalog.conditions.iter().position(|c| c.name == st.condition)?;
+                p.conditions[k] = catalog.conditions[k].range[1];
+                catalog.stop_time(&p)
+            })
+            .unwrap_or(runnable.experiment.stop);
+        if shortest <= runnable.experiment.start {
+            return Err(bad(format!(
+                "[stop]: the run at the highest speed would stop at {shortest} s, not after the start {} s",
+                runnable.experiment.start
+            )));
+        }
         for r in &responses {
-            r.check_window(runnable.experiment.start, runnable.experiment.stop).map_err(|e| bad(e.to_string()))?;
+            r.check_window(runnable.experiment.start, shortest).map_err(|e| bad(e.to_string()))?;
             let recorded = runnable.recorded_signals().iter().any(|s| s.to_string() == r.signal);
             if !recorded && !signals.contains(&r.signal) {
                 signals.push(r.signal.clone());
@@ -141,6 +158,11 @@ impl FmuSimulator {
         for s in &self.signals {
             h.feed(s.as_bytes());
         }
+        let stop = self.catalog.stop_time(point);
+        if let Some(t) = stop {
+            h.feed(b"stop");
+            h.feed(&t.to_bits().to_le_bytes());
+        }
         Ok(RunSpec {
             format: crate::sweep::spec::SPEC_FORMAT.into(),
             run: 1,
@@ -150,6 +172,7 @@ impl FmuSimulator {
             seed: 0,
             inputs: self.inputs.clone(),
             out: self.cache.join("runs").join(format!("{:016x}", h.0)),
+            stop,
         })
     }
 

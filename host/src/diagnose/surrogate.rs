@@ -1,8 +1,8 @@
 //! The surrogate of the simulator over (conditions × effect strength), built from a design of
 //! experiments so a diagnosis costs tens of simulations: the conditions on a 3-level full
 //! factorial over the catalog's ranges (`crate::doe::Design`), each effect's strength at five
-//! levels over its prior (plus 0, the baseline). For each effect and response the change
-//! Δ(c, s) = S(c, s) − S(c, 0) is fitted by least squares (`crate::doe::ResponseSurface`) with
+//! levels (or its catalog `levels`) over its prior (plus 0, the baseline). For each effect and
+//! response the change Δ(c, s) = S(c, s) − S(c, 0) is fitted by least squares (`crate::doe::ResponseSurface`) with
 //! every monomial of degree ≤ 3 whose power of each condition is ≤ 2 (falling back to the
 //! full quadratic when the design cannot estimate it), and predicted as
 //! Δ̂(c, s) − Δ̂(c, 0), so a strength of zero is exactly the baseline. Its numerical
@@ -19,9 +19,6 @@ use super::error::DiagnoseError;
 use super::gp::{GaussianProcess, Kernel};
 use super::simulator::Simulator;
 use crate::doe::{Dataset, Design, DoeError, Factor, ModelOrder, ResponseSurface, SumOfSquares, Term};
-
-/// Strength levels of an effect in the design (zero excluded: the baseline runs).
-pub const STRENGTH_LEVELS: usize = 5;
 
 /// Which surrogate the effects' changes Δ get.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
@@ -246,11 +243,7 @@ impl Surrogates {
         let mut points: Vec<Point> = conditions.iter().map(|c| catalog.point(c.clone())).collect();
         let mut levels_of = Vec::new();
         for (e, effect) in catalog.effects.iter().enumerate() {
-            let [lo, hi] = effect.prior;
-            let levels: Vec<f64> = (0..STRENGTH_LEVELS)
-                .map(|k| lo + (hi - lo) * k as f64 / (STRENGTH_LEVELS - 1) as f64)
-                .filter(|v| v.abs() > 1e-12 * (hi - lo))
-                .collect();
+            let levels = effect.design_levels();
             for &s in &levels {
                 for c in &conditions {
                     let mut p = catalog.point(c.clone());

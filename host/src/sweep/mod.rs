@@ -502,6 +502,7 @@ impl Sweep {
                 seed,
                 inputs: inputs.clone(),
                 out: out.join(RUNS_DIR).join(format!("{run:0width$}")),
+                stop: None,
             });
         }
         // The parameters and signals against the model descriptions, as a run would check them,

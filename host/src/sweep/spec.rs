@@ -69,6 +69,9 @@ pub struct RunSpec {
     pub inputs: String,
     /// The output folder (absolute).
     pub out: PathBuf,
+    /// The run's stop time \[s\], replacing the system file's (a diagnosis run per condition).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop: Option<f64>,
 }
 
 /// What [`COMPLETE_MARKER`] holds.
@@ -138,6 +141,9 @@ impl RunSpec {
             });
         }
         sys.apply_overrides(&self.overrides()?)?;
+        if let Some(stop) = self.stop {
+            sys.experiment.stop = stop;
+        }
         for s in &self.signals {
             if !sys.output.signals.contains(s) {
                 sys.output.signals.push(s.clone());
@@ -247,6 +253,7 @@ mod tests {
             seed: 7,
             inputs: "fnv1a64:0000000000000000".into(),
             out: "/s/runs/003".into(),
+            stop: Some(1.25),
         };
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join(SPEC_JSON);
