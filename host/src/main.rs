@@ -7,6 +7,7 @@
 //! seedsim validate <FMU | EXAMPLE_DIR | system.toml>
 //! seedsim sweep <EXAMPLE_DIR | system.toml> --design ccd|bbd|full|single|lhs --factor comp.param=low:high... [--response NAME=FUNC(SIGNAL[, T0, T1])]... --out DIR [--jobs J] [--quiet] [--plan-only]
 //! seedsim plot <RUN_DIR> [--signals a,b,...]
+//! seedsim plot --csv FILE --x COL --y COL[,COL...] [--group COL[,COL...]] [--kind line|points] --out FILE.png
 //! seedsim diagnose <MACHINE> --measured F.csv [--holdout EXPR] --out DIR | diagnose [MACHINE] --benchmark --campaigns K --out DIR
 //! seedsim run-spec <SPEC.json> [--quiet]      (hidden: one run of a sweep, as a scheduler runs it)
 //! ```
@@ -96,14 +97,8 @@ enum Command {
     },
     /// Run a design of experiments over parameters: one child process per run (resumable), DIR/results.csv and the response-surface ANOVA of each response.
     Sweep(Box<SweepArgs>),
-    /// Write PNG plots of a run's signals into RUN_DIR/plots/.
-    Plot {
-        /// The run's output folder (holding signals.csv).
-        run_dir: PathBuf,
-        /// Signals to plot, comma-separated (default: the system's [output] signals).
-        #[arg(long, value_delimiter = ',')]
-        signals: Vec<String>,
-    },
+    /// Write PNG plots of a run's signals into RUN_DIR/plots/, or (--csv) one chart of a CSV's columns.
+    Plot(Box<PlotArgs>),
     /// Run one run spec of a sweep (DIR/runs/NNN/spec.json) and mark it complete.
     #[command(name = "run-spec", hide = true)]
     RunSpec {
@@ -240,6 +235,44 @@ fn message(e: &anyhow::Error) -> String {
     out
 }
 
+/// `seedsim plot`: a run's signals (RUN_DIR), or a chart of a CSV's columns (--csv).
+#[derive(clap::Args)]
+struct PlotArgs {
+    /// The run's output folder (holding signals.csv).
+    #[arg(required_unless_present = "csv", conflicts_with = "csv")]
+    run_dir: Option<PathBuf>,
+    /// Signals to plot, comma-separated (default: the system's [output] signals).
+    #[arg(long, value_delimiter = ',', conflicts_with = "csv")]
+    signals: Vec<String>,
+    /// A CSV file (header row) to chart instead of a run: needs --x, --y and --out.
+    #[arg(long, value_name = "FILE", requires_all = ["x", "y", "out"])]
+    csv: Option<PathBuf>,
+    /// The x column (its header, e.g. "speed [m/s]"; the unit in brackets labels the axis).
+    #[arg(long, value_name = "COL", requires = "csv")]
+    x: Option<String>,
+    /// The y columns, comma-separated: one series each (a colour each, or with --group one line style each).
+    #[arg(long, value_name = "COL,...", value_delimiter = ',', requires = "csv")]
+    y: Vec<String>,
+    /// Columns whose values split the rows into series (a colour per group).
+    #[arg(long, value_name = "COL,...", value_delimiter = ',', requires = "csv")]
+    group: Vec<String>,
+    /// Lines through the points in the order of x (with markers), or markers only.
+    #[arg(long, value_enum, default_value = "line", requires = "csv")]
+    kind: host::plot::chart::ChartKind,
+    /// The PNG to write.
+    #[arg(long, value_name = "FILE.png", requires = "csv")]
+    out: Option<PathBuf>,
+    /// Title (default: the CSV's file name without extension).
+    #[arg(long, requires = "csv")]
+    title: Option<String>,
+    /// x-axis label (default: the x column's header).
+    #[arg(long, requires = "csv")]
+    xlabel: Option<String>,
+    /// y-axis label (default: the y columns' names and units).
+    #[arg(long, requires = "csv")]
+    ylabel: Option<String>,
+}
+
 fn dispatch(command: Command) -> Result<ExitCode> {
     match command {
         Command::Pack { system, out, quiet, ssp } => pack(&system, &out, quiet, ssp),
@@ -251,7 +284,7 @@ fn dispatch(command: Command) -> Result<ExitCode> {
         }
         Command::Info { fmu } => info(&fmu),
         Command::Sweep(args) => sweep(*args),
-        Command::Plot { run_dir, signals } => plot(&run_dir, &signals),
+        Command::Plot(args) => plot(*args),
         Command::RunSpec { spec, quiet: _, verbose } => run_spec(&spec, verbose),
         Command::Validate { path } => validate(&path),
         Command::Bench(BenchCommand::Dem { particles, steps, mesh, peer, cache, quiet }) => {
@@ -392,9 +425,25 @@ fn sweep(a: SweepArgs) -> Result<ExitCode> {
     Ok(if collected.excluded.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
 }
 
-fn plot(run_dir: &Path, signals: &[String]) -> Result<ExitCode> {
-    let chosen = (!signals.is_empty()).then_some(signals);
-    for p in host::plot::plot_run_dir(run_dir, chosen)? {
+fn plot(a: PlotArgs) -> Result<ExitCode> {
+    if let Some(csv) = a.csv {
+        let (Some(x), Some(out)) = (a.x, a.out) else { anyhow::bail!("plot --csv: give --x COL and --out FILE.png") };
+        let spec = host::plot::csv_chart::CsvChart {
+            x,
+            y: a.y,
+            group: a.group,
+            kind: a.kind,
+            title: a.title,
+            x_label: a.xlabel,
+            y_label: a.ylabel,
+        };
+        host::plot::csv_chart::plot_csv(&csv, &spec, &out)?;
+        println!("{}", out.display());
+        return Ok(ExitCode::SUCCESS);
+    }
+    let run_dir = a.run_dir.context("plot: give a RUN_DIR or --csv FILE")?;
+    let chosen = (!a.signals.is_empty()).then_some(&a.signals[..]);
+    for p in host::plot::plot_run_dir(&run_dir, chosen)? {
         println!("{}", p.display());
     }
     Ok(ExitCode::SUCCESS)

@@ -6,12 +6,19 @@
 //! instead from the 8×8 public-domain glyphs of the `font8x8` crate, pixel by pixel, so a
 //! machine without any font renders the same picture. The output is a pure function of the
 //! data: the same samples give byte-identical PNGs.
+//!
+//! Every chart is drawn by [`chart::draw`]; [`csv_chart`] makes one from any CSV's columns
+//! (`seedsim plot --csv`, used by the examples' sweep scripts for their comparison tables).
+
+pub mod chart;
+pub mod csv_chart;
 
 use std::path::{Path, PathBuf};
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use self::chart::{Chart, ChartKind, Series};
 use crate::results::{read_csv, ResultsError, RUN_JSON, SIGNALS_CSV, SIGNALS_PARTIAL_CSV};
 
 /// The folder under a run folder that plots go to.
@@ -239,84 +246,20 @@ pub(crate) fn draw_text<DB: DrawingBackend>(
 /// Writes the PNG of one signal `values` against `times` \[s\] to `path`. Non-finite values
 /// break the line.
 pub fn plot_signal(path: &Path, name: &str, times: &[f64], values: &[f64]) -> Result<(), PlotError> {
-    draw_signal(path, name, times, values).map_err(|message| PlotError::Draw { path: path.to_owned(), message })
-}
-
-fn draw_signal(path: &Path, name: &str, times: &[f64], values: &[f64]) -> Result<(), String> {
-    let e = |e: DrawingAreaErrorKind<_>| e.to_string();
-    let (w, h) = (SIZE.0 as i32, SIZE.1 as i32);
-    let finite = |v: &&f64| v.is_finite();
-    let (t0, t1) = (
-        times.iter().filter(finite).copied().fold(f64::INFINITY, f64::min),
-        times.iter().filter(finite).copied().fold(f64::NEG_INFINITY, f64::max),
-    );
-    let (v0, v1) = (
-        values.iter().filter(finite).copied().fold(f64::INFINITY, f64::min),
-        values.iter().filter(finite).copied().fold(f64::NEG_INFINITY, f64::max),
-    );
-    let xt = Ticks::new(t0, t1, 8, false);
-    let xt = if xt.values.len() < 2 { Ticks::new(t0, t1, 8, true) } else { xt };
-    let yt = Ticks::new(v0, v1, 6, true);
-    let ylabels: Vec<String> = yt.values.iter().map(|&v| yt.label(v)).collect();
-    let left = 16 + ylabels.iter().map(|l| text_width(l, 1)).max().unwrap_or(0) + 8;
-    let (top, right, bottom) = (40, 24, 48);
-
-    let root = BitMapBackend::new(path, SIZE).into_drawing_area();
-    root.fill(&WHITE).map_err(e)?;
-    let black = RGBColor(0, 0, 0);
-    let grid = RGBColor(225, 225, 225);
-    let line = RGBColor(31, 119, 180);
-    let title = if name.len() > 46 { format!("{}...", &name[..43]) } else { name.to_owned() };
-    draw_text(&root, &title, ((w - text_width(&title, 2)) / 2, 12), 2, &black)?;
-
-    let mut chart = ChartBuilder::on(&root)
-        .margin_top(top)
-        .margin_left(left)
-        .margin_right(right)
-        .margin_bottom(bottom)
-        .build_cartesian_2d(xt.lo..xt.hi, yt.lo..yt.hi)
-        .map_err(e)?;
-    let (ax0, ay1) = chart.backend_coord(&(xt.lo, yt.lo));
-    let (ax1, ay0) = chart.backend_coord(&(xt.hi, yt.hi));
-    let xpx: Vec<i32> = xt.values.iter().map(|&v| chart.backend_coord(&(v, yt.lo)).0).collect();
-    let ypx: Vec<i32> = yt.values.iter().map(|&v| chart.backend_coord(&(xt.lo, v)).1).collect();
-    for &v in &xt.values {
-        chart.draw_series(std::iter::once(PathElement::new(vec![(v, yt.lo), (v, yt.hi)], grid))).map_err(e)?;
-    }
-    for &v in &yt.values {
-        chart.draw_series(std::iter::once(PathElement::new(vec![(xt.lo, v), (xt.hi, v)], grid))).map_err(e)?;
-    }
-    let mut segment: Vec<(f64, f64)> = Vec::new();
-    let mut segments = Vec::new();
-    for (&t, &v) in times.iter().zip(values) {
-        if t.is_finite() && v.is_finite() {
-            segment.push((t, v));
-        } else if !segment.is_empty() {
-            segments.push(std::mem::take(&mut segment));
-        }
-    }
-    segments.push(segment);
-    for s in segments.into_iter().filter(|s| !s.is_empty()) {
-        if s.len() == 1 {
-            chart.draw_series(std::iter::once(Circle::new(s[0], 2, line.filled()))).map_err(e)?;
-        } else {
-            chart.draw_series(LineSeries::new(s, line.stroke_width(2))).map_err(e)?;
-        }
-    }
-    root.draw(&Rectangle::new([(ax0, ay0), (ax1, ay1)], black)).map_err(e)?;
-    for (&v, &x) in xt.values.iter().zip(&xpx) {
-        root.draw(&PathElement::new(vec![(x, ay1), (x, ay1 + 5)], black)).map_err(e)?;
-        let l = xt.label(v);
-        draw_text(&root, &l, (x - text_width(&l, 1) / 2, ay1 + 9), 1, &black)?;
-    }
-    for (&y, l) in ypx.iter().zip(&ylabels) {
-        root.draw(&PathElement::new(vec![(ax0 - 5, y), (ax0, y)], black)).map_err(e)?;
-        draw_text(&root, l, (ax0 - 8 - text_width(l, 1), y - 4), 1, &black)?;
-    }
-    let xl = "time [s]";
-    draw_text(&root, xl, ((ax0 + ax1 - text_width(xl, 1)) / 2, h - 18), 1, &black)?;
-    root.present().map_err(e)?;
-    Ok(())
+    let chart = Chart {
+        title: name.to_owned(),
+        x_label: "time [s]".to_owned(),
+        y_label: String::new(),
+        series: vec![Series {
+            label: name.to_owned(),
+            points: times.iter().copied().zip(values.iter().copied()).collect(),
+            color: 0,
+            style: 0,
+        }],
+        kind: ChartKind::Line,
+        markers: false,
+    };
+    chart::write_png(path, &chart)
 }
 
 #[cfg(test)]
