@@ -11,7 +11,10 @@ resistance of seed 003 Section 3.5 (their "average value of the maximum resistan
 the per-insertion maxima), the depth reached and the tip's horizontal ground travel while in the
 soil (0 for a perfectly vertical insertion). Prints Markdown tables with the paper's values
 (/work/shared/data/seeds/003_*.csv or SEED_DATA) and the relative differences, then the trend
-directions the paper states. Usage: python3 table.py OUT_DIR
+directions the paper states. Writes the tables as OUT_DIR/compare-entry.csv (per soil and water
+content: entry resistance left and right, ours beside the paper's) and OUT_DIR/compare-speed.csv
+(mean speed ours beside the paper's, slip, sinkage), units in the headers and an empty cell where
+a value is missing, for sweep.sh's plots. Usage: python3 table.py OUT_DIR
 """
 import csv
 import glob
@@ -101,14 +104,33 @@ def rel(a, b):
     return f"{(a - b) / abs(b):+.0%}" if b else "-"
 
 
+def cell(v):
+    """A CSV cell: empty for a missing value."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return ""
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([cell(v) for v in r])
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/cavity-planter-sweep"
     entry, speed = paper()
     ours = {s: load(out, s, "dem.soil.moisture") for s in SOILS}
     print("| soil | water [%] | side | insertions | entry resistance ours [N] | paper [N] | diff | depth [mm] | tip x drift / machine travel in soil [mm] |")
     print("|---|---|---|---|---|---|---|---|---|")
+    entry_rows, speed_rows = [], []
     for s in SOILS:
         for m in sorted(ours[s]):
+            o = ours[s][m]
+            entry_rows.append([SOILS[s], m, mean(o["l"]["f"]), entry.get((s, "left", m)), mean(o["r"]["f"]), entry.get((s, "right", m)),
+                               o["l"]["n"], o["r"]["n"], 1e3 * mean(o["l"]["depth"] + o["r"]["depth"])])
             for side, name in (("l", "left"), ("r", "right")):
                 o = ours[s][m][side]
                 f = mean(o["f"])
@@ -121,8 +143,17 @@ def main():
         for m in sorted(ours[s]):
             o = ours[s][m]
             p = speed.get((s, m))
+            speed_rows.append([SOILS[s], m, 1e3 * o["speed"], abs(p) if p else None, o["slip"], 1e3 * o["sinkage"]])
             # The paper's speeds are negative (its x axis points backward).
             print(f"| {SOILS[s]} | {m:g} | {1e3 * o['speed']:.1f} | {p if p else '-'} | {rel(1e3 * o['speed'], abs(p)) if p else '-'} | {o['slip']:.3f} | {1e3 * o['sinkage']:.1f} |")
+    if os.path.isdir(out):
+        write_csv(os.path.join(out, "compare-entry.csv"),
+                  ["soil", "water content [%]", "entry_resistance_left_ours [N]", "entry_resistance_left_paper [N]",
+                   "entry_resistance_right_ours [N]", "entry_resistance_right_paper [N]", "insertions_left", "insertions_right",
+                   "depth_ours [mm]"], entry_rows)
+        write_csv(os.path.join(out, "compare-speed.csv"),
+                  ["soil", "water content [%]", "speed_ours [mm/s]", "speed_paper [mm/s]", "slip_ours [-]", "sinkage_ours [mm]"],
+                  speed_rows)
     print()
     print("Trends the paper states:")
     def say(label, ok, detail):

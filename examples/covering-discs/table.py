@@ -14,7 +14,10 @@ mbd.travel.scale = forward speed [m/s]; its signals.csv). Per run and seed (the 
   / 1.96 m/s at 0.75 / 1.11 / 1.47 m/s (open angle not stated; compared at every angle);
 - heaped soil: the largest soil mass above the ridge tops during the run (`zone.heap.mass`), and
   the largest soil mass moved onto the seed row (`zone.row.mass` above its start value).
-Prints a Markdown table and the trend directions seed 000 states. Usage:
+Prints a Markdown table and the trend directions seed 000 states, and writes the table as
+OUT_DIR/compare.csv (one row per opening angle and speed; units in the headers; `_paper`
+columns where seed 000 prints a number: the largest soil particle speed and the 30-50 mm sowing
+depth range; its displacements are in figures only) for sweep.sh's plots. Usage:
 python3 table.py OUT_DIR   (a sweep folder)   or   python3 table.py RUN_DIR   (one run)
 """
 import csv
@@ -121,12 +124,48 @@ def collect(out):
     return runs
 
 
+# The columns of compare.csv, in order: (header, key of the row dict).
+CSV_COLUMNS = [
+    ("opening angle [deg]", "angle"),
+    ("speed [m/s]", "speed"),
+    ("seeds", "seeds"),
+    ("vertical_after_covering_ours [mm]", "v_cov"),
+    ("horizontal_after_covering_ours [mm]", "h_cov"),
+    ("vertical_change_by_compaction_ours [mm]", "v_comp"),
+    ("horizontal_change_by_compaction_ours [mm]", "h_comp"),
+    ("height_change_by_compaction_ours [mm]", "z_comp"),
+    ("sowing_depth_ours [mm]", "depth"),
+    ("sowing_depth_paper_min [mm]", "depth_min"),
+    ("sowing_depth_paper_max [mm]", "depth_max"),
+    ("max_soil_speed_ours [m/s]", "max_speed"),
+    ("max_soil_speed_paper [m/s]", "max_speed_paper"),
+    ("heaped_soil_ours [kg]", "heap"),
+    ("soil_onto_row_ours [kg]", "row"),
+]
+
+
+def cell(v):
+    """A CSV cell: empty for a missing value."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return ""
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
+
+
+def write_csv(path, columns, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow([h for h, _ in columns])
+        for r in rows:
+            w.writerow([cell(r.get(k)) for _, k in columns])
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/covering-discs-sweep"
     runs = collect(out)
     print("| opening angle [deg] | speed [m/s] | seeds | vertical after covering [mm] | horizontal after covering [mm] | vertical change by compaction [mm] | horizontal change by compaction [mm] | height change by compaction [mm] | sowing depth [mm] (paper 30-50) | max soil speed ours [m/s] | paper [m/s] | diff | heaped soil [kg] | soil onto the row [kg] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     agg = {}
+    csv_rows = []
     for key in sorted(runs, key=str):
         m = runs[key]
         sd = m["seeds"].values()
@@ -135,7 +174,11 @@ def main():
         p = PAPER_MAX_SPEED.get(key[1])
         diff = f"{(m['max_speed'] - p) / p:+.0%}" if p else "-"
         seeds = f"{len(m['seeds'])}" + (" (run stopped after its measures)" if m.get("partial") else "")
+        csv_rows.append(dict(row, angle=key[0], speed=key[1], seeds=len(m["seeds"]), depth_min=SOWING_RANGE[0],
+                             depth_max=SOWING_RANGE[1], max_speed=m["max_speed"], max_speed_paper=p, heap=m["heap"], row=m["row"]))
         print(f"| {key[0]} | {key[1]} | {seeds} | {fmt(row['v_cov'])} | {fmt(row['h_cov'])} | {fmt(row['v_comp'])} | {fmt(row['h_comp'])} | {fmt(row['z_comp'])} | {fmt(row['depth'])} | {fmt(m['max_speed'], 2)} | {fmt(p, 2)} | {diff} | {fmt(m['heap'], 3)} | {fmt(m['row'], 3)} |")
+    if os.path.isdir(out):
+        write_csv(os.path.join(out, "compare.csv"), CSV_COLUMNS, csv_rows)
     print()
     print("Trends seed 000 states (lowest against highest level of the other factor held):")
     angles = sorted({k[0] for k in agg if k[0] != "?"})

@@ -14,6 +14,9 @@
 #             the zones are columns over the furrow that the roller's compaction leaves, see README).
 # One centre point each (the paper has 5 and 5: our runs are deterministic, replicates repeat
 # the same bits). system-sweep.toml is system.toml with the stop of the slowest speed (3.45 s).
+# table.py also writes OUT_DIR/compare-{ccd,bbd,field}.csv, and the charts of them go to
+# OUT_DIR/plots/*.png (see README.md). SKIP_SWEEP=1 redraws the tables and plots from an
+# existing OUT_DIR.
 set -e
 EX=examples/double-press
 SYS=$EX/system-sweep.toml
@@ -28,6 +31,7 @@ V238=$(python3 -c "print(2.38*$KMH)"); V662=$(python3 -c "print(6.62*$KMH)")
 V15=$(python3 -c "print(1.5*$KMH)"); V75=$(python3 -c "print(7.5*$KMH)")
 N250=$(python3 -c "import math; print(250*math.pi/30)"); N350=$(python3 -c "import math; print(350*math.pi/30)")
 N353=$(python3 -c "import math; print(353*math.pi/30)")
+if [ "${SKIP_SWEEP:-0}" = 0 ]; then
 $SEEDSIM sweep "$SYS" --design ccd --alpha 1.414 --centre-points 1 \
   --factor dem.groover.shape.protrusion_height=0.0275:0.0325 --factor mbd.travel.speed=$V238:$V662 \
   --set mbd.lift.scale=0 --set mbd.depth.scale=0.005 --set mbd.spin.speed=$N350 \
@@ -40,4 +44,28 @@ $SEEDSIM sweep "$SYS" --design single --levels 5 --factor mbd.travel.speed=$V15:
   --set mbd.lift.scale=0 --set mbd.depth.scale=0.005 --set mbd.spin.speed=$N353 \
   --set dem.groover.shape.protrusion_height=0.029 \
   $RESP --out "$OUT/field" --jobs "$JOBS" --quiet
+fi
 python3 $EX/table.py "$OUT"
+# Charts: ours beside the paper's (Tables 6 and 9) and the field's (Table 12).
+P=$OUT/plots
+chart() { $SEEDSIM plot "$@" > /dev/null; }
+F=$OUT/compare-field.csv
+chart --csv "$F" --x "V [km/h]" --y "B_ours [mm],B_field [mm]" --ylabel "seeding depth B [mm]" \
+  --title "Table 12: seeding depth against speed" --out "$P/field_depth.png"
+chart --csv "$F" --x "V [km/h]" --y "Q_ours [%],Q_field [%]" --ylabel "qualified rate (25 +- 5 mm) [%]" \
+  --title "Table 12: qualified rate against speed" --out "$P/field_qualified.png"
+chart --csv "$F" --x "V [km/h]" --y "M_ours [g],M_field [g]" --ylabel "covering mass M [g]" \
+  --title "Table 12: covering mass against speed" --out "$P/field_mass.png"
+chart --csv "$F" --x "V [km/h]" --y "CV_ours [%],CV_field [%]" --ylabel "CV of covering mass [%]" \
+  --title "Table 12: CV of covering mass against speed" --out "$P/field_cv.png"
+C=$OUT/compare-ccd.csv
+chart --csv "$C" --x "H [mm]" --group "V [km/h]" --y "B_ours [mm],B_paper [mm]" --ylabel "seeding depth B [mm]" \
+  --title "Table 6: seeding depth against H" --out "$P/ccd_depth_vs_H.png"
+chart --csv "$C" --x "V [km/h]" --group "H [mm]" --y "B_ours [mm],B_paper [mm]" --ylabel "seeding depth B [mm]" \
+  --title "Table 6: seeding depth against V" --out "$P/ccd_depth_vs_V.png"
+B=$OUT/compare-bbd.csv
+chart --csv "$B" --x "V [km/h]" --group "L [mm],N [r/min]" --y "M_ours [g],M_paper [g]" --ylabel "covering mass M [g]" \
+  --title "Table 9: covering mass against V" --out "$P/bbd_mass_vs_V.png"
+chart --csv "$B" --x "V [km/h]" --group "L [mm],N [r/min]" --y "CV_ours [%],CV_paper [%]" --ylabel "CV of covering mass [%]" \
+  --title "Table 9: CV of covering mass against V" --out "$P/bbd_cv_vs_V.png"
+echo "plots: $P/{field_depth,field_qualified,field_mass,field_cv,ccd_depth_vs_H,ccd_depth_vs_V,bbd_mass_vs_V,bbd_cv_vs_V}.png"

@@ -6,7 +6,10 @@ Reads OUT/{ccd,bbd,field}/results.csv (factors dem.groover.shape.protrusion_heig
 mbd.travel.speed [m/s], mbd.depth.scale [m] = L - 50 mm, mbd.spin.speed [rad/s]; responses
 B = mean seed depth [m], Q = qualified rate [%], M = mean covering mass per zone [kg], CV [%])
 and the paper's CSVs (/work/shared/data/seeds or SEED_DATA). Prints Markdown tables: our value,
-the paper's, the relative difference, and '>30 %' where it exceeds 30 % (README.md says why).
+the paper's, the relative difference, and '>30 %' where it exceeds 30 % (README.md says why). Writes the
+three tables as OUT_DIR/compare-ccd.csv, compare-bbd.csv and compare-field.csv (units in the
+headers; `_ours` beside `_paper`, or `_field` for Table 12's field values; an empty cell where
+a value is missing) for sweep.sh's plots.
 Usage: python3 table.py OUT_DIR
 """
 import csv
@@ -72,6 +75,25 @@ def trend(label, pairs, key):
             print(f"- {label} {what}: {lo[key]:.2f} -> {hi[key]:.2f}: {'agrees' if ok else 'DISAGREES'}")
 
 
+def cell(v):
+    """A CSV cell: empty for a missing value."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return ""
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([cell(v) for v in r])
+
+
+def get(o, k):
+    return o[k] if o else None
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/double-press-sweep"
     ccd, bbd, field = (ours_rows(out, n) for n in ("ccd", "bbd", "field"))
@@ -80,11 +102,13 @@ def main():
     print("| run | H [mm] | V [km/h] | paper B | ours B | diff | ours Q [%] |")
     print("|---|---|---|---|---|---|---|")
     seen = set()
+    rows_ccd, rows_bbd, rows_field = [], [], []
     for p in read(os.path.join(DATA, "001_T6_CCD_design_results.csv")):
         h, v, b = float(p["protrusion_height_H_mm"]), float(p["forward_speed_V_km_per_h"]), float(p["seeding_depth_B_mm"])
         o = find(ccd, H=h, V=v)
         rep = (h, v) in seen
         seen.add((h, v))
+        rows_ccd.append([p["run"], h, v, get(o, "B"), b, get(o, "Q")])
         if o:
             print(f"| {p['run']} | {h:g} | {v:g} | {b:g} | {o['B']:.1f}{' (same run)' if rep else ''} | {rel(o['B'], b)} | {o['Q']:.0f} |")
         else:
@@ -97,6 +121,7 @@ def main():
         l, n, v = float(p["working_depth_L_mm"]), float(p["rotational_speed_N_r_per_min"]), float(p["forward_speed_V_km_per_h"])
         m, cv = float(p["covering_soil_mass_M_g"]), float(p["coefficient_of_variation_CV_percent"])
         o = find(bbd, L=l, N=n, V=v)
+        rows_bbd.append([p["run"], l, n, v, get(o, "M"), m, get(o, "CV"), cv])
         if o:
             print(f"| {p['run']} | {l:g} | {n:g} | {v:g} | {m:g} | {o['M']:.1f} | {rel(o['M'], m)} | {cv:g} | {o['CV']:.1f} | {rel(o['CV'], cv)} |")
         else:
@@ -110,10 +135,20 @@ def main():
         b, q = float(p["average_seeding_depth_mm"]), float(p["qualified_rate_of_seeding_depth_percent"])
         m, cv = float(p["soil_covering_mass_g"]), float(p["coefficient_of_variation_percent"])
         o = find(field, V=v)
+        rows_field.append([v, get(o, "B"), b, get(o, "Q"), q, get(o, "M"), m, get(o, "CV"), cv])
         if o:
             print(f"| {v:g} | {b:g} | {o['B']:.1f} | {rel(o['B'], b)} | {q:g} | {o['Q']:.0f} | {m:g} | {o['M']:.1f} | {rel(o['M'], m)} | {cv:g} | {o['CV']:.1f} | {rel(o['CV'], cv)} |")
         else:
             print(f"| {v:g} | {b:g} | - | - | {q:g} | - | {m:g} | - | - | {cv:g} | - | - |")
+
+    if os.path.isdir(out):
+        write_csv(os.path.join(out, "compare-ccd.csv"),
+                  ["run", "H [mm]", "V [km/h]", "B_ours [mm]", "B_paper [mm]", "Q_ours [%]"], rows_ccd)
+        write_csv(os.path.join(out, "compare-bbd.csv"),
+                  ["run", "L [mm]", "N [r/min]", "V [km/h]", "M_ours [g]", "M_paper [g]", "CV_ours [%]", "CV_paper [%]"], rows_bbd)
+        write_csv(os.path.join(out, "compare-field.csv"),
+                  ["V [km/h]", "B_ours [mm]", "B_field [mm]", "Q_ours [%]", "Q_field [%]", "M_ours [g]", "M_field [g]",
+                   "CV_ours [%]", "CV_field [%]"], rows_field)
 
     print("\n## Trends the paper states")
     trend("B rises with H", [(find(ccd, H=27.5, V=v), find(ccd, H=32.5, V=v), f"at V {v} km/h, H 27.5 -> 32.5 mm") for v in (2.38, 6.62)]

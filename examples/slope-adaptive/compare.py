@@ -7,6 +7,9 @@ Usage: compare.py CCD_DIR [SLOPE_DIR]
 Prints Table 3 (CVSC per design point, ours beside the paper's, relative difference) and the
 CVSC / left-right asymmetry against the slope variation rate, and checks the stated trend
 (asymmetry growing with the rate). Units: L_ky, L_kz in mm, delta in deg, forces in N.
+Writes the tables as CCD_DIR/compare.csv and SLOPE_DIR/compare.csv (units in the headers;
+`_ours` beside `_paper`; an empty cell where a value is missing, e.g. CVSC with the
+penetrometer off) for paper_sweep.sh's plots.
 """
 import csv
 import math
@@ -32,6 +35,21 @@ def rel(ours, paper):
     return 100.0 * (ours - paper) / paper
 
 
+def cell(v):
+    """A CSV cell: empty for a missing value."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return ""
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([cell(v) for v in r])
+
+
 def ccd(dir_):
     paper = read(DATA / "002_T3_design_results.csv")
     ours = read(Path(dir_) / "results.csv")
@@ -39,6 +57,7 @@ def ccd(dir_):
     print("| run | L_ky | L_kz | delta | paper | ours | rel. diff | asym (mean F) |")
     print("|---|---|---|---|---|---|---|---|")
     used = set()
+    rows = []
     for p in paper:
         want = (float(p["L_ky_mm_from_T2"]), float(p["L_kz_mm_from_T2"]), float(p["delta_deg_from_T2"]))
         best = None
@@ -52,13 +71,18 @@ def ccd(dir_):
                 best = k
                 break
         if best is None:
+            rows.append([p["run"], *want, None, float(p["CVSC_percent"]), None, None, None])
             print(f"| {p['run']} | {want[0]:.0f} | {want[1]:.0f} | {want[2]:.0f} | {p['CVSC_percent']} | not run | | |")
             continue
         used.add(best)
         o = ours[best]
         c = float(o.get("cvsc", "nan"))
+        rows.append([p["run"], *want, c, float(p["CVSC_percent"]), float(o["fl"]), float(o["fr"]), asym(o)])
         print(f"| {p['run']} | {want[0]:.0f} | {want[1]:.0f} | {want[2]:.0f} | {p['CVSC_percent']} | {c:.2f} "
               f"| {rel(c, float(p['CVSC_percent'])):+.0f} % | {asym(o):.3f} |")
+    write_csv(Path(dir_) / "compare.csv",
+              ["run", "L_ky [mm]", "L_kz [mm]", "delta [deg]", "CVSC_ours [%]", "CVSC_paper [%]",
+               "F_L_mean_ours [N]", "F_R_mean_ours [N]", "asymmetry_ours [-]"], rows)
 
 
 def slope(dir_):
@@ -69,6 +93,7 @@ def slope(dir_):
     print("| rate [rad/s] | paper CVSC | ours CVSC | rel. diff | F_L mean | F_R mean | asym (mean) | std F_L | std F_R | asym (std) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     a = []
+    rows = []
     for o in ours:
         rate = float(o["mbd.roll.scale"])
         p = min(paper, key=lambda k: abs(k - rate))
@@ -77,8 +102,12 @@ def slope(dir_):
         sl, sr = float(o["sl"]), float(o["sr"])
         sa = abs(sl - sr) / (0.5 * (sl + sr))
         a.append((rate, asym(o)))
+        rows.append([rate, float(o["fl"]), float(o["fr"]), sl, sr, asym(o), sa, c, pc])
         print(f"| {rate:.3f} | {pc} | {c:.2f} | {rel(c, pc):+.0f} % | {float(o['fl']):.1f} | {float(o['fr']):.1f} "
               f"| {asym(o):.3f} | {sl:.1f} | {sr:.1f} | {sa:.3f} |")
+    write_csv(Path(dir_) / "compare.csv",
+              ["slope rate [rad/s]", "F_L_mean_ours [N]", "F_R_mean_ours [N]", "F_L_std_ours [N]", "F_R_std_ours [N]",
+               "asymmetry_mean_ours [-]", "asymmetry_std_ours [-]", "CVSC_ours [%]", "CVSC_paper [%]"], rows)
     grows = a[-1][1] > a[0][1]
     print(f"\ntrend (asymmetry of the mean force grows from {a[0][0]} to {a[-1][0]} rad/s): "
           f"{'agrees' if grows else 'DOES NOT agree'} ({a[0][1]:.3f} -> {a[-1][1]:.3f})")

@@ -9,7 +9,9 @@ l_a = 130 mm; l_p = 86.64 mm, not in the paper, back-solved from its Table 2 in 
 and the same peak and mean over the first EQUAL_TRAVEL m of travel (alike at both speeds),
 against the 160 N gripper threshold. Prints a Markdown table with the paper's values
 (/work/shared/data/seeds/004_T2_*.csv or SEED_DATA) and the relative differences, then the
-trend directions the paper states. Usage: python3 table.py OUT_DIR
+trend directions the paper states. Writes the table as OUT_DIR/compare.csv (per soil, speed and
+moisture; units in the headers; `_ours` beside `_paper`, an empty cell where the paper has no
+value) for sweep.sh's plots. Usage: python3 table.py OUT_DIR
 """
 import csv
 import glob
@@ -54,6 +56,21 @@ def run_measures(signals, travel_limit=None):
     return peak, mean, travel_limit
 
 
+def cell(v):
+    """A CSV cell: empty for a missing value."""
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return ""
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for r in rows:
+            w.writerow([cell(v) for v in r])
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/tree-planter-paddle-sweep"
     paper = paper_table()
@@ -74,11 +91,13 @@ def main():
             ours[(soil, round(v, 3), round(m, 3))] = (whole[0], whole[1], equal[0], equal[1])
     print(f"| soil | speed [km/h] | moisture [%] | peak F ours [N] | paper max paddle force [N] | diff | mean F in soil [N] | peak / mean F over the first {EQUAL_TRAVEL} m [N] | F_a ours [N] | paper F_a [N] | diff | F_a > 160 N |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    rows = []
     for key in sorted(ours, key=lambda k: (k[0] != "sandy", k[1], k[2])):
         soil, v, m = key
         peak, mean, peak_eq, mean_eq = ours[key]
         fa = peak * LP * D3 / (D1 * LA)
         p = paper.get((soil, v, m))
+        rows.append([soil, v, m, peak, p[0] if p else None, mean, peak_eq, mean_eq, fa, p[1] if p else None])
         cols = [soil, f"{v:g}", f"{m:g}", f"{peak:.0f}"]
         if p:
             cols += [f"{p[0]:.0f}", f"{(peak - p[0]) / p[0]:+.0%}", f"{mean:.0f}", f"{peak_eq:.0f} / {mean_eq:.0f}", f"{fa:.0f}", f"{p[1]:.0f}", f"{(fa - p[1]) / p[1]:+.0%}"]
@@ -86,6 +105,11 @@ def main():
             cols += ["-", "-", f"{mean:.0f}", f"{peak_eq:.0f} / {mean_eq:.0f}", f"{fa:.0f}", "-", "-"]
         cols.append("yes" if fa > GRIPPER else "no")
         print("| " + " | ".join(cols) + " |")
+    if os.path.isdir(out):
+        write_csv(os.path.join(out, "compare.csv"),
+                  ["soil", "speed [km/h]", "moisture [%]", "F_max_ours [N]", "F_max_paper [N]", "F_mean_ours [N]",
+                   f"F_max_first_{EQUAL_TRAVEL}m_ours [N]", f"F_mean_first_{EQUAL_TRAVEL}m_ours [N]",
+                   "F_transferred_ours [N]", "F_transferred_paper [N]"], rows)
     print()
     print(f"Trends the paper states (peak and mean |F| over the run, and over the first {EQUAL_TRAVEL} m of travel):")
     def check(label, lo, hi):

@@ -292,7 +292,9 @@ mod tests {
     #[test]
     fn dashes_cover_the_piece_in_order() {
         let p = styled_pieces(1, (0, 0), (26, 0));
-        assert_eq!(p, vec![[(0, 0), (8, 0)], [(13, 0), (21, 0)], [(26, 0), (26, 0)]]);
+        assert_eq!(p, vec![[(0, 0), (8, 0)], [(13, 0), (21, 0)]]);
+        let p = styled_pieces(1, (0, 0), (0, 30));
+        assert_eq!(p, vec![[(0, 0), (0, 8)], [(0, 13), (0, 21)], [(0, 26), (0, 30)]]);
         assert_eq!(styled_pieces(0, (0, 0), (3, 4)), vec![[(0, 0), (3, 4)]]);
     }
 
