@@ -166,7 +166,7 @@ fn clip(text: &str, max: usize) -> String {
 pub(crate) fn draw(path: &Path, chart: &Chart) -> Result<(), String> {
     let e = |e: DrawingAreaErrorKind<_>| e.to_string();
     let legend: Vec<String> =
-        if chart.series.len() > 1 { chart.series.iter().map(|s| clip(&s.label, 40)).collect() } else { Vec::new() };
+        if chart.series.len() > 1 { chart.series.iter().map(|s| clip(&s.label, 56)).collect() } else { Vec::new() };
     let legend_w = legend.iter().map(|l| text_width(l, 1)).max().map_or(0, |w| w + SAMPLE + 24);
     let (w, h) = (SIZE.0 as i32 + legend_w, SIZE.1 as i32);
     let (x0, x1) = range(chart.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));

@@ -213,12 +213,22 @@ pub fn read_chart(path: &Path, spec: &CsvChart) -> Result<Chart, CsvChartError> 
 
     let mut series = Vec::new();
     for (g, (key, per_y)) in groups.into_iter().enumerate() {
-        let group_text: Vec<String> = gi.iter().zip(&key).map(|(&i, v)| format!("{} = {v}", header[i])).collect();
+        // "soil = sandy", "speed = 1 km/h": a group column's stem, its value and its unit.
+        let group_text: Vec<String> = gi
+            .iter()
+            .zip(&key)
+            .map(|(&i, v)| match unit_of(&header[i]) {
+                Some(u) => format!("{} = {v} {u}", stem_of(&header[i])),
+                None => format!("{} = {v}", header[i]),
+            })
+            .collect();
         for (j, mut points) in per_y.into_iter().enumerate() {
             if spec.kind == ChartKind::Line {
                 points.sort_by(|a, b| a.0.total_cmp(&b.0));
             }
-            let mut label = if yi.len() > 1 || gi.is_empty() { vec![header[yi[j]].clone()] } else { Vec::new() };
+            // The y column's name without its unit (the y axis shows the units).
+            let mut label =
+                if yi.len() > 1 || gi.is_empty() { vec![stem_of(&header[yi[j]]).to_owned()] } else { Vec::new() };
             label.extend(group_text.iter().cloned());
             // Colour per group and style per y column (ours solid, the paper's dashed); without
             // groups, a colour per y column too.
