@@ -171,6 +171,12 @@ pub(crate) fn draw(path: &Path, chart: &Chart) -> Result<(), String> {
     let (w, h) = (SIZE.0 as i32 + legend_w, SIZE.1 as i32);
     let (x0, x1) = range(chart.series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
     let (y0, y1) = range(chart.series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
+    // Markers keep off the frame: 4 % of the range added at each end before rounding to ticks.
+    let pad = |a: f64, b: f64| {
+        let d = if chart.kind == ChartKind::Points || chart.markers { 0.04 * (b - a) } else { 0.0 };
+        (a - d, b + d)
+    };
+    let ((x0, x1), (y0, y1)) = (pad(x0, x1), pad(y0, y1));
     let xt = Ticks::new(x0, x1, 8, false);
     // Too few ticks inside the data's range (or a few points): widen to whole ticks, with the
     // outermost points then off the frame's edge where they are markers.
