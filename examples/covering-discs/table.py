@@ -174,7 +174,8 @@ def main():
         p = PAPER_MAX_SPEED.get(key[1])
         diff = f"{(m['max_speed'] - p) / p:+.0%}" if p else "-"
         seeds = f"{len(m['seeds'])}" + (" (run stopped after its measures)" if m.get("partial") else "")
-        csv_rows.append(dict(row, angle=key[0], speed=key[1], seeds=len(m["seeds"]), depth_min=SOWING_RANGE[0],
+        # A single run's folder has no factor values ("?"): empty cells.
+        csv_rows.append(dict(row, angle=None if key[0] == "?" else key[0], speed=None if key[1] == "?" else key[1], seeds=len(m["seeds"]), depth_min=SOWING_RANGE[0],
                              depth_max=SOWING_RANGE[1], max_speed=m["max_speed"], max_speed_paper=p, heap=m["heap"], row=m["row"]))
         print(f"| {key[0]} | {key[1]} | {seeds} | {fmt(row['v_cov'])} | {fmt(row['h_cov'])} | {fmt(row['v_comp'])} | {fmt(row['h_comp'])} | {fmt(row['z_comp'])} | {fmt(row['depth'])} | {fmt(m['max_speed'], 2)} | {fmt(p, 2)} | {diff} | {fmt(m['heap'], 3)} | {fmt(m['row'], 3)} |")
     if os.path.isdir(out):

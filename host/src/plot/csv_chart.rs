@@ -275,6 +275,45 @@ mod tests {
     }
 
     #[test]
+    fn series_per_y_column_and_group_in_order_of_appearance() {
+        let dir = tempfile::tempdir().unwrap();
+        let csv = dir.path().join("t.csv");
+        std::fs::write(&csv, "soil,v [km/h],F_ours [N],F_paper [N]\nsand,3,30,\nclay,1,5,6\nsand,1,10,12\nclay,3,,8\n")
+            .unwrap();
+        let spec = CsvChart {
+            x: "v [km/h]".into(),
+            y: vec!["F_ours [N]".into(), "F_paper [N]".into()],
+            group: vec!["soil".into()],
+            kind: ChartKind::Line,
+            title: None,
+            x_label: None,
+            y_label: None,
+        };
+        let c = read_chart(&csv, &spec).unwrap();
+        let labels: Vec<&str> = c.series.iter().map(|s| s.label.as_str()).collect();
+        assert_eq!(
+            labels,
+            ["F_ours, soil = sand", "F_paper, soil = sand", "F_ours, soil = clay", "F_paper, soil = clay"]
+        );
+        // Sorted by x for lines; missing cells left out.
+        assert_eq!(c.series[0].points, [(1.0, 10.0), (3.0, 30.0)]);
+        assert_eq!(c.series[1].points, [(1.0, 12.0)]);
+        assert_eq!(c.series[2].points, [(1.0, 5.0)]);
+        assert_eq!(c.series[3].points, [(1.0, 6.0), (3.0, 8.0)]);
+        // A colour per group, a style per y column.
+        let cs: Vec<(usize, usize)> = c.series.iter().map(|s| (s.color, s.style)).collect();
+        assert_eq!(cs, [(0, 0), (0, 1), (1, 0), (1, 1)]);
+        assert_eq!(
+            (c.title.as_str(), c.x_label.as_str(), c.y_label.as_str()),
+            ("t", "v [km/h]", "F_ours, F_paper [N]")
+        );
+        // Points keep the file's order.
+        let c = read_chart(&csv, &CsvChart { kind: ChartKind::Points, group: vec![], ..spec }).unwrap();
+        assert_eq!(c.series[0].points, [(3.0, 30.0), (1.0, 5.0), (1.0, 10.0)]);
+        assert_eq!(c.series[0].label, "F_ours");
+    }
+
+    #[test]
     fn cells_missing_or_numbers() {
         assert_eq!(number(" 1.5e3 "), Ok(Some(1500.0)));
         assert_eq!(number(""), Ok(None));
