@@ -21,20 +21,35 @@
 //!
 //! Contact between bonded spheres: while a bond is intact the contact law is not evaluated for
 //! its two spheres (their contact output and tangential history are zeroed before accumulation);
-//! the bond carries compression as well as tension. This is what allows the overlapping spheres
-//! of a straw element (centre distance 3 mm, diameter 5 mm) to be bonded at rest. Once a bond
+//! the bond carries compression as well as tension, so overlapping spheres (say centres 3 mm
+//! apart, diameter 5 mm) can be bonded at rest. Once a bond
 //! is broken the pair is an ordinary contact: if the spheres then overlap, the normal contact
 //! law acts on the whole overlap.
 //!
 //! Order: bond forces are evaluated in parallel into per-bond slots and added to the particle
 //! sums after the contacts, in bond order (sorted by the two ids), so the sums do not depend on
 //! the thread count.
+//!
+//! Bonds on clump members (the straw's rigid elements, `straw.rs`): the loads go to the member
+//! sphere's slots like any sphere's, and the clump step (`clump.rs`) turns them into the clump's
+//! force and its torque about the centre of mass, T = Σ (x_i − X) × f_i + t_i.
+//!
+//! Time step: each bond's highest frequency is that of the two rigid bodies it joins (free
+//! sphere: m, 2/5 m r² I; clump member: its clump's mass and world inertia tensor about the
+//! centre of mass; anchor: fixed), linearised about the bond's current geometry: with the bond
+//! point c, the relative velocity at c is G q̇ and the relative spin H q̇ (q̇ = the bodies'
+//! (v, ω); G = [−I, [c − X_a]×, I, −[c − X_b]×], H = [0, −I, 0, I]), the stiffness
+//! K = Gᵀ (k_a n nᵀ + k_s (I − n nᵀ)) G + Hᵀ (k_t n nᵀ + k_b (I − n nᵀ)) H, and ω² the largest
+//! eigenvalue of M⁻¹K (M = diag(m_a I, J_a, m_b I, J_b)), found as that of L⁻¹ K L⁻ᵀ with
+//! M = L Lᵀ. A step is refused if dt·ω > 0.5 for the stiffest bond.
 
+use nalgebra::{DMatrix, Matrix3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use crate::clump::ClumpSet;
 use crate::error::DemError;
-use crate::particles::Particles;
+use crate::particles::{Particles, NO_CLUMP};
 use crate::Vec3;
 
 /// Bonding V2 parameters of one bond.
@@ -107,6 +122,88 @@ impl BondParams {
 pub fn disc(r: f64) -> (f64, f64) {
     let a = std::f64::consts::PI * r * r;
     (a, 0.5 * a * r * r)
+}
+
+/// The rigid body a bond end moves with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EndBody {
+    /// Mass [kg].
+    pub mass: f64,
+    /// Inertia tensor about the centre of mass, world frame [kg·m²].
+    pub inertia: Matrix3<f64>,
+    /// Centre of mass [m].
+    pub centre: Vec3,
+}
+
+impl EndBody {
+    /// The body of the sphere at storage index `i`: itself, or its clump.
+    pub(crate) fn of(p: &Particles, clumps: &ClumpSet, i: usize) -> Self {
+        match p.clump[i] {
+            NO_CLUMP => Self { mass: p.mass[i], inertia: Matrix3::identity() * p.inertia[i], centre: p.pos[i] },
+            c => {
+                let c = c as usize;
+                Self { mass: clumps.mass_of(c), inertia: clumps.inertia_world(c), centre: clumps.pos[c] }
+            }
+        }
+    }
+}
+
+fn skew(v: &Vec3) -> Matrix3<f64> {
+    Matrix3::new(0.0, -v.z, v.y, v.z, 0.0, -v.x, -v.y, v.x, 0.0)
+}
+
+/// Highest natural frequency ω [rad/s] of one bond of `params` between sphere `a` (centre
+/// `pa`, radius `ra`, on body `body_a`) and sphere `b` on `body_b` (`None`: a fixed anchor of
+/// radius `ra` centred at `pb`); see the module documentation.
+#[must_use]
+pub fn bond_omega(
+    params: &BondParams,
+    pa: Vec3,
+    ra: f64,
+    body_a: &EndBody,
+    pb: Vec3,
+    rb: f64,
+    body_b: Option<&EndBody>,
+) -> f64 {
+    let d = pb - pa;
+    let dist = d.norm();
+    let n = if dist > 0.0 { d / dist } else { Vec3::x() };
+    let c = pa + n * (ra + 0.5 * (dist - ra - rb));
+    let [ka, ks, kt, kb] = params.stiffnesses(params.bond_radius(ra, rb));
+    let nn = n * n.transpose();
+    let lin = nn * ka + (Matrix3::identity() - nn) * ks;
+    let rot = nn * kt + (Matrix3::identity() - nn) * kb;
+    let bodies: Vec<(&EndBody, f64)> = std::iter::once((body_a, -1.0)).chain(body_b.map(|b| (b, 1.0))).collect();
+    let dof = 6 * bodies.len();
+    let mut g = DMatrix::<f64>::zeros(3, dof);
+    let mut h = DMatrix::<f64>::zeros(3, dof);
+    let mut m = DMatrix::<f64>::zeros(dof, dof);
+    for (k, (body, sign)) in bodies.iter().enumerate() {
+        let o = 6 * k;
+        let arm = -skew(&(c - body.centre));
+        for r in 0..3 {
+            g[(r, o + r)] = *sign;
+            h[(r, o + 3 + r)] = *sign;
+            m[(o + r, o + r)] = body.mass;
+            for q in 0..3 {
+                g[(r, o + 3 + q)] = sign * arm[(r, q)];
+                m[(o + 3 + r, o + 3 + q)] = body.inertia[(r, q)];
+            }
+        }
+    }
+    let lin = DMatrix::from_iterator(3, 3, lin.iter().copied());
+    let rot = DMatrix::from_iterator(3, 3, rot.iter().copied());
+    let k = g.transpose() * lin * &g + h.transpose() * rot * &h;
+    let Some(chol) = m.cholesky() else { return f64::INFINITY };
+    let l = chol.l();
+    let x = l.solve_lower_triangular(&k).unwrap_or_else(|| DMatrix::from_element(dof, dof, f64::INFINITY));
+    let a = l.solve_lower_triangular(&x.transpose()).unwrap_or_else(|| DMatrix::from_element(dof, dof, f64::INFINITY));
+    let a = (&a + a.transpose()) * 0.5;
+    if !a.iter().all(|v| v.is_finite()) {
+        return f64::INFINITY;
+    }
+    let w2 = a.symmetric_eigenvalues().iter().copied().fold(0.0, f64::max);
+    w2.sqrt()
 }
 
 /// The second end of a bond.
@@ -327,9 +424,17 @@ impl BondSet {
         self.dropped
     }
 
-    /// Add a bond between particles `a` ≠ `b` (ids) at the current state `p`; errors name the
-    /// pair. A second bond on the same pair is refused.
-    pub fn add(&mut self, p: &Particles, a: u32, b: u32, params: BondParams) -> Result<(), DemError> {
+    /// Add a bond between particles `a` ≠ `b` (ids) at the current state `p` (clump members
+    /// move with their clump in `clumps`); errors name the pair. A second bond on the same pair
+    /// is refused.
+    pub fn add(
+        &mut self,
+        p: &Particles,
+        clumps: &ClumpSet,
+        a: u32,
+        b: u32,
+        params: BondParams,
+    ) -> Result<(), DemError> {
         let field = || format!("bonds.pair [{a}, {b}]");
         params.validate(&field())?;
         if a == b {
@@ -339,15 +444,25 @@ impl BondSet {
         let ia = p.id.binary_search(&a).map_err(|_| DemError::config(field(), format!("no particle with id {a}")))?;
         let ib = p.id.binary_search(&b).map_err(|_| DemError::config(field(), format!("no particle with id {b}")))?;
         let axis = (p.pos[ib] - p.pos[ia]).try_normalize(0.0).unwrap_or(Vec3::x());
+        if p.clump[ia] != NO_CLUMP && p.clump[ia] == p.clump[ib] {
+            return Err(DemError::config(field(), "both spheres belong to one rigid clump"));
+        }
         self.insert(Bond::new(a, BondEnd::Particle(b), params, axis), field)?;
-        let m = p.mass[ia] * p.mass[ib] / (p.mass[ia] + p.mass[ib]);
-        let i = p.inertia[ia] * p.inertia[ib] / (p.inertia[ia] + p.inertia[ib]);
-        self.note_omega(&params, p.radius[ia].min(p.radius[ib]), m, i);
+        let (body_a, body_b) = (EndBody::of(p, clumps, ia), EndBody::of(p, clumps, ib));
+        let w = bond_omega(&params, p.pos[ia], p.radius[ia], &body_a, p.pos[ib], p.radius[ib], Some(&body_b));
+        self.max_omega = self.max_omega.max(w);
         Ok(())
     }
 
     /// Clamp particle `a` (id) to a fixed virtual sphere of its radius centred at `anchor` [m].
-    pub fn add_anchor(&mut self, p: &Particles, a: u32, anchor: [f64; 3], params: BondParams) -> Result<(), DemError> {
+    pub fn add_anchor(
+        &mut self,
+        p: &Particles,
+        clumps: &ClumpSet,
+        a: u32,
+        anchor: [f64; 3],
+        params: BondParams,
+    ) -> Result<(), DemError> {
         let field = || format!("bonds.anchor {a}");
         params.validate(&field())?;
         if !anchor.iter().all(|v| v.is_finite()) {
@@ -356,17 +471,26 @@ impl BondSet {
         let ia = p.id.binary_search(&a).map_err(|_| DemError::config(field(), format!("no particle with id {a}")))?;
         let axis = (Vec3::from(anchor) - p.pos[ia]).try_normalize(0.0).unwrap_or(Vec3::x());
         self.insert(Bond::new(a, BondEnd::Anchor(anchor), params, axis), field)?;
-        self.note_omega(&params, p.radius[ia], p.mass[ia], p.inertia[ia]);
+        let body = EndBody::of(p, clumps, ia);
+        let w = bond_omega(&params, p.pos[ia], p.radius[ia], &body, Vec3::from(anchor), p.radius[ia], None);
+        self.max_omega = self.max_omega.max(w);
         Ok(())
     }
 
-    /// Record the highest bond frequency ω = √(k/m*) over the axial, shear, twisting and
-    /// bending springs of a bond on spheres of smaller radius `r`, reduced mass `m` [kg] and
-    /// reduced inertia `i` [kg·m²].
-    fn note_omega(&mut self, params: &BondParams, r: f64, m: f64, i: f64) {
-        let [ka, ks, kt, kb] = params.stiffnesses(params.bond_radius(r, r));
-        let w2 = (ka / m).max(ks / m).max(kt / i).max(kb / i);
-        self.max_omega = self.max_omega.max(w2.sqrt());
+    /// Highest bond frequency so far [rad/s] (0 without bonds).
+    #[must_use]
+    pub fn max_omega(&self) -> f64 {
+        self.max_omega
+    }
+
+    /// Largest time step the bonds accept, 0.5/ω of the stiffest [s] (infinite without bonds).
+    #[must_use]
+    pub fn max_dt(&self) -> f64 {
+        if self.max_omega > 0.0 {
+            0.5 / self.max_omega
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// Refuse a time step `dt` [s] with dt·ω > 0.5 for the stiffest bond (about 12 steps per
@@ -407,14 +531,14 @@ impl BondSet {
     }
 
     /// Form every scheduled bond due at `time` [s] (called before each step).
-    pub(crate) fn form_due(&mut self, p: &Particles, time: f64, dt: f64) -> Result<(), DemError> {
+    pub(crate) fn form_due(&mut self, p: &Particles, clumps: &ClumpSet, time: f64, dt: f64) -> Result<(), DemError> {
         if self.pending.iter().all(|x| x.0 > time) {
             return Ok(());
         }
         let (due, later): (Vec<_>, Vec<_>) = self.pending.drain(..).partition(|x| x.0 <= time);
         self.pending = later;
         for (_, a, b, params) in due {
-            self.add(p, a, b, params)?;
+            self.add(p, clumps, a, b, params)?;
         }
         self.check_time_step(dt)
     }

@@ -372,6 +372,12 @@ impl ClumpSet {
         self.shapes[self.shape[c] as usize].principal * self.scale[c].powi(5)
     }
 
+    /// Inertia tensor of clump `c` about its centre of mass, world frame, R diag(I) Rᵀ [kg·m²].
+    pub(crate) fn inertia_world(&self, c: usize) -> Matrix3<f64> {
+        let r = self.quat[c].to_rotation_matrix().into_inner();
+        r * Matrix3::from_diagonal(&self.inertia_of(c)) * r.transpose()
+    }
+
     /// State of clump `c`.
     #[must_use]
     pub fn state(&self, c: usize) -> ClumpState {

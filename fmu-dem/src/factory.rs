@@ -144,7 +144,12 @@ pub struct FactorySpec {
     /// Time between insertions of a rate factory [s].
     #[serde(default = "default_interval")]
     pub interval: f64,
-    /// Material of spheres (scenarios: the soil); clumps use their shape's material.
+    /// Material of spheres by name (scenario key `material`): `"soil"` (default) or a
+    /// `[[materials]]` entry; a shape factory takes its shape's material and refuses this key.
+    #[serde(default, rename = "material", skip_serializing_if = "Option::is_none")]
+    pub material_name: Option<String>,
+    /// Material id of spheres (resolved from `material_name` by the scenario, default the
+    /// soil); clumps use their shape's material.
     #[serde(skip, default = "soil")]
     pub material: MaterialId,
 }
@@ -184,6 +189,7 @@ impl FactorySpec {
             max_attempts: default_attempts(),
             seed: default_seed(),
             interval: default_interval(),
+            material_name: None,
             material,
         }
     }

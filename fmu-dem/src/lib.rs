@@ -6,7 +6,7 @@
 //! kinematic tool bodies (boxes, cylinders and triangle meshes: STL files or the paper tools'
 //! parameter generators of [`geometry`]) whose contact loads are returned time-averaged over an
 //! advance, and semi-implicit Euler time integration; Bonding V2 bonds (`bond.rs`) and seed
-//! 001's straw layer of bonded sphere chains (`straw.rs`); measurements (`measure/`: box zones,
+//! 001's straw layer of bonded rigid-element chains (`straw.rs`); measurements (`measure/`: box zones,
 //! tracked particles, penetrometer and CVSC, surface line, tool force series, CSV); VTK
 //! snapshots for ParaView ([`vtk`]).
 //!

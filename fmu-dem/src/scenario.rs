@@ -161,9 +161,9 @@
 
 //! ## Straw, bonds and measurements
 //!
-//! `[straw]` lays seed 001's straw mulch (bonded 5 × 5-sphere chains, `straw.rs`) on the
-//! settled bed, as a mass per area; it needs `[bonds]`, the Bonding V2 parameters of the bonds
-//! between straw elements (`bond.rs`), which also bonds listed particle-id `pairs` at
+//! `[straw]` lays seed 001's straw mulch (chains of 5 rigid 5-sphere elements, `straw.rs`) on
+//! the settled bed, as a mass per area; it needs `[bonds]`, the Bonding V2 parameters of the
+//! bonds between straw elements (`bond.rs`), which also bonds listed particle-id `pairs` at
 //! `formation_time`. `[measure]` configures the recorder (`measure/recorder.rs`): box zones,
 //! tracked particles, a penetrometer (`tip = "flat"` or `"cone"`, the ASABE S313 30° cone;
 //! `cone_angle_deg`, `shaft_diameter`) and a surface line; scalars are FMU outputs and
@@ -216,7 +216,7 @@
 //! seed = 3
 //! settle_time = 0.01           # s, after laying
 //! ## sphere_radius = 0.0025, sphere_spacing = 0.003, spheres_per_element = 5, elements = 5,
-//! ## element_stiffness_factor = 10.0, drop_gap = 0.0, region = [x0, y0, x1, y1], settle_time = 0.1
+//! ## drop_gap = 0.0, region = [x0, y0, x1, y1], settle_time = 0.1
 //! [bonds]
 //! normal_stiffness = 1.2e7      # N/m3
 //! tangential_stiffness = 1.0e7  # N/m3
@@ -251,7 +251,7 @@
 //! let mut w = World::new(&s)?;
 //! w.settle(0.05)?;
 //! let laid = w.lay_scenario_straw(&s)?.expect("a straw layer");
-//! assert_eq!(laid.bonds, laid.straws * 24);
+//! assert_eq!((laid.elements, laid.bonds), (laid.straws * 5, laid.straws * 4));
 //! # Ok::<(), fmu_dem::DemError>(())
 //! ```
 
@@ -465,7 +465,7 @@ pub struct Scenario {
     /// `[soil]` and the listed pairs.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub soil_moisture: Option<MoistureSpec>,
-    /// Straw layer of bonded sphere chains (`[straw]`, see `straw.rs`); needs `[bonds]`.
+    /// Straw layer of bonded rigid-element chains (`[straw]`, see `straw.rs`); needs `[bonds]`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub straw: Option<crate::straw::StrawSpec>,
     /// Bonding V2 parameters and listed bonded pairs (`[bonds]`, see `bond.rs`).

@@ -33,6 +33,8 @@
 //! name = "pour"
 //! region = { kind = "cylinder", base = [0.05, 0.05, 0.1], radius = 0.02, height = 0.03 }
 //! shape = "clod"                # none: spheres
+//! # material = "seed"           # spheres only: "soil" (default) or a [[materials]] name;
+//! #                             # a shape factory takes its shape's material
 //! size = { kind = "normal", mean = 1.0, std_dev = 0.05 }   # spheres: radius [m]; shapes: scale
 //! coarse_graining = 1.0
 //! count = 200                   # or mass = 0.5 (kg)
@@ -217,6 +219,20 @@ pub(crate) fn validate(s: &Scenario) -> Result<(), DemError> {
             ));
         }
         f.validate()?;
+        if let Some(m) = &f.material_name {
+            let fld = format!("factories.{}.material", f.name);
+            if f.shape.is_some() {
+                return Err(DemError::config(
+                    fld,
+                    "a shape factory takes its shape's material; set `material` on the [[shapes]] entry",
+                ));
+            }
+            if m != "soil" && !s.materials.iter().any(|x| &x.name == m) {
+                let known: Vec<&str> =
+                    std::iter::once("soil").chain(s.materials.iter().map(|x| x.name.as_str())).collect();
+                return Err(DemError::config(fld, format!("unknown material `{m}` (known: {})", known.join(", "))));
+            }
+        }
         if let Some(n) = &f.shape {
             if !s.shapes.iter().any(|sh| &sh.name == n) {
                 return Err(DemError::config(
@@ -294,7 +310,10 @@ pub(crate) fn add_to_builder(
     }
     for f in &s.factories {
         let mut f = f.clone();
-        f.material = soil;
+        f.material = match f.material_name.as_deref() {
+            None | Some("soil") => soil,
+            Some(m) => own.iter().find(|(n, _)| n == m).map(|x| x.1).expect("checked by validate"),
+        };
         b.add_factory(f);
     }
     for (k, fu) in s.furrows.iter().enumerate() {

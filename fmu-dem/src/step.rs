@@ -46,7 +46,7 @@ impl World {
         let mut clock = Instant::now();
 
         // (0) Bonds scheduled for this time.
-        self.bonds.form_due(&self.particles, self.time, dt)?;
+        self.bonds.form_due(&self.particles, &self.clumps, self.time, dt)?;
 
         // (1) Neighbours.
         let plain = self.materials.all_plain();

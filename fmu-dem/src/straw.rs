@@ -1,14 +1,21 @@
-//! Straw mulch as bonded sphere chains (seed 001, Section 2.3.1): a straw is `elements`
-//! elements of `spheres_per_element` spheres (radius 2.5 mm, centres 3 mm apart: a 17 mm
-//! element), elements end to end with touching end spheres (5 × 17 = 85 mm). Adjacent
-//! elements are joined by Bonding V2 bonds with the `[bonds]` parameters (`bond.rs`), which may
-//! break. The spheres within one element, which the paper makes a rigid element, are joined by
-//! bonds `element_stiffness_factor` times stiffer that never break (a stiff chain standing in
-//! for the rigid element); their overlap carries no contact force (see `bond.rs`).
+//! Straw mulch as chains of rigid elements (seed 001, Section 2.3.1): a straw is `elements`
+//! rigid elements of `spheres_per_element` spheres (radius 2.5 mm, centres 3 mm apart: a 17 mm
+//! element), elements end to end with touching end spheres (5 × 17 = 85 mm), as the paper's
+//! EDEM meta-particle. Each element is a rigid clump (`clump.rs`: mass, centre of mass and
+//! inertia tensor integrated over the union of its spheres, DLM rotation, no contacts among its
+//! own spheres) of the clump shape [`STRAW_ELEMENT_SHAPE`]; adjacent elements are joined by one
+//! Bonding V2 bond (`bond.rs`, the `[bonds]` parameters, which may break) between the touching
+//! end spheres. The bond loads on an end sphere act on its clump (force at the sphere → clump
+//! force and torque about the clump's centre of mass), so a straw bends, twists and stretches
+//! only at its bonds.
 //!
-//! Mass: the sphere density is scaled so that a straw weighs ρ × (volume of the union of its
-//! spheres), V_union = N V_s − Σ lens volumes, lens(d) = π (4r + d)(2r − d)²/12 for centre
-//! distance d < 2r.
+//! Mass: an element weighs ρ × (volume of the union of its spheres); the end spheres of adjacent
+//! elements only touch, so a straw weighs ρ × the union of all its spheres,
+//! V_union = N V_s − Σ lens volumes, lens(d) = π (4r + d)(2r − d)²/12 for centre distance d < 2r
+//! ([`StrawSpec::volume`]).
+//!
+//! Time step: the bond between two rigid elements is checked with the frequency of the two
+//! bodies it joins (`bond::bond_omega`): dt·ω ≤ 0.5, besides dt ≤ 0.4 T_R of a straw sphere.
 //!
 //! Layer: a given mass per area M [kg/m²] over the region (default: the container footprint)
 //! gives n = round(M · area / m_straw) straws, lying horizontally with uniformly random centre
@@ -20,10 +27,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::bond::BondParams;
+use nalgebra::{Matrix3, UnitQuaternion};
+
+use crate::bond::{bond_omega, BondParams, EndBody};
+use crate::clump::{ClumpPlacement, ClumpShape, ShapeSphere};
 use crate::error::DemError;
 use crate::material::{Material, MaterialId};
-use crate::particles::ParticleSpec;
 use crate::rng::SplitMix64;
 use crate::scenario::PairSpec;
 use crate::world::{World, WorldBuilder, MAX_DT_FRACTION};
@@ -31,6 +40,9 @@ use crate::Vec3;
 
 /// Name of the straw material in the world's table.
 pub const STRAW_MATERIAL: &str = "straw";
+
+/// Name of the clump shape of one rigid straw element.
+pub const STRAW_ELEMENT_SHAPE: &str = "straw_element";
 
 /// The `[straw]` table.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -61,9 +73,6 @@ pub struct StrawSpec {
     /// Elements per straw.
     #[serde(default = "d_five")]
     pub elements: u32,
-    /// Stiffness of the bonds within an element relative to `[bonds]` [1].
-    #[serde(default = "d_factor")]
-    pub element_stiffness_factor: f64,
     /// Random seed of the layer.
     #[serde(default)]
     pub seed: u64,
@@ -87,9 +96,6 @@ fn d_spacing() -> f64 {
 fn d_five() -> u32 {
     5
 }
-fn d_factor() -> f64 {
-    10.0
-}
 fn d_settle() -> f64 {
     0.1
 }
@@ -99,9 +105,11 @@ fn d_settle() -> f64 {
 pub struct StrawReport {
     /// Straws.
     pub straws: usize,
+    /// Rigid elements (clumps).
+    pub elements: usize,
     /// Spheres.
     pub spheres: usize,
-    /// Bonds (within and between elements).
+    /// Bonds (between elements).
     pub bonds: usize,
     /// Mass of one straw [kg].
     pub straw_mass: f64,
@@ -132,7 +140,6 @@ impl StrawSpec {
         };
         pos("sphere_radius", self.sphere_radius)?;
         pos("sphere_spacing", self.sphere_spacing)?;
-        pos("element_stiffness_factor", self.element_stiffness_factor)?;
         pos("settle_time", self.settle_time)?;
         if !(self.mass_per_area.is_finite() && self.mass_per_area >= 0.0) {
             return Err(DemError::param("straw.mass_per_area", self.mass_per_area, "must be finite and >= 0 kg/m2"));
@@ -172,6 +179,24 @@ impl StrawSpec {
             }
         }
         v
+    }
+
+    /// The spheres of one rigid element along x, centred on the element's middle [m].
+    #[must_use]
+    pub fn element_spheres(&self) -> Vec<ShapeSphere> {
+        let n = self.spheres_per_element as usize;
+        (0..n)
+            .map(|k| ShapeSphere {
+                offset: [(k as f64 - 0.5 * (n - 1) as f64) * self.sphere_spacing, 0.0, 0.0],
+                radius: self.sphere_radius,
+            })
+            .collect()
+    }
+
+    /// Distance between the middles of adjacent elements, (n − 1) s + 2r [m].
+    #[must_use]
+    pub fn element_pitch(&self) -> f64 {
+        (self.spheres_per_element - 1) as f64 * self.sphere_spacing + 2.0 * self.sphere_radius
     }
 
     /// Volume of the union of a straw's spheres [m³].
@@ -228,11 +253,10 @@ fn segment_distance(p0: [f64; 2], p1: [f64; 2], q0: [f64; 2], q1: [f64; 2]) -> f
 }
 
 impl World {
-    /// Lay the straw layer of `spec` on the current bed surface, bonded with `bonds` between
-    /// elements (see the module documentation). Needs the straw material (a scenario with
-    /// `[straw]`). Refuses a time step above 0.4 T_R of a straw sphere, or above 0.5/ω of the
-    /// stiffest bond mode (ω² = k/m* of the axial, twisting or bending spring).
-    pub fn lay_straw(&mut self, spec: &StrawSpec, bonds: &BondParams) -> Result<StrawReport, DemError> {
+    /// The straw element shape (added to the clump shapes on first use), after checking the
+    /// time step against the Rayleigh time of a straw sphere (dt ≤ 0.4 T_R) and against the
+    /// bond between two rigid elements (dt·ω ≤ 0.5, `bond::bond_omega`); returns its index.
+    fn straw_element_shape(&mut self, spec: &StrawSpec, bonds: &BondParams) -> Result<u32, DemError> {
         spec.validate()?;
         bonds.validate("bonds")?;
         let mat = self.materials.find(STRAW_MATERIAL).ok_or_else(|| {
@@ -252,36 +276,116 @@ impl World {
                 max_dt: MAX_DT_FRACTION * t_r,
             });
         }
+        let spheres = spec.element_spheres();
+        let existing = self.clumps.shape_index(STRAW_ELEMENT_SHAPE);
+        let shape = match existing {
+            Some(k) => {
+                let sh = &self.clumps.shapes()[k];
+                if sh.spheres != spheres || sh.material != mat.0 {
+                    return Err(DemError::config(
+                        "straw",
+                        format!(
+                            "the clump shape `{STRAW_ELEMENT_SHAPE}` exists with other spheres or another material"
+                        ),
+                    ));
+                }
+                sh.clone()
+            }
+            None => ClumpShape::new(STRAW_ELEMENT_SHAPE, &spheres, material.density, mat.0)?,
+        };
+        if spec.elements > 1 {
+            let omega = element_bond_omega(spec, bonds, &shape);
+            if dt * omega > 0.5 {
+                return Err(DemError::param(
+                    "bonds.normal_stiffness",
+                    bonds.normal_stiffness,
+                    format!(
+                        "the bond between two rigid straw elements (ω = {omega:.4e} rad/s) needs dt <= 0.5/ω = {:.4e} s; dt is {dt:.4e} s",
+                        0.5 / omega
+                    ),
+                ));
+            }
+        }
+        match existing {
+            Some(k) => Ok(k as u32),
+            None => self.clumps.add_shape(shape),
+        }
+    }
+
+    /// One straw of `spec`: its elements as clumps of shape `shape`, the first sphere centred
+    /// at `start` [m], the axis along the unit vector `dir`, at rest, bonded with `bonds`;
+    /// returns the id of its first sphere (sphere k of element e has id first + e·n + k).
+    fn place_straw(
+        &mut self,
+        spec: &StrawSpec,
+        bonds: &BondParams,
+        shape: u32,
+        start: Vec3,
+        dir: Vec3,
+    ) -> Result<u32, DemError> {
+        let q = UnitQuaternion::rotation_between(&Vec3::x(), &dir)
+            .unwrap_or_else(|| UnitQuaternion::from_axis_angle(&Vec3::z_axis(), std::f64::consts::PI));
+        let centroid = self.clumps.shapes()[shape as usize].centroid;
+        let per = spec.spheres_per_element;
+        let half = 0.5 * (per - 1) as f64 * spec.sphere_spacing;
+        let first = self.next_id;
+        for e in 0..spec.elements {
+            let middle = start + dir * (half + e as f64 * spec.element_pitch());
+            let pl = ClumpPlacement {
+                shape,
+                scale: 1.0,
+                pos: (middle + q * centroid).into(),
+                quat: [q.w, q.i, q.j, q.k],
+                vel: [0.0; 3],
+                omega: [0.0; 3],
+            };
+            self.clumps.push(&mut self.particles, &pl, &mut self.next_id)?;
+        }
+        for e in 1..spec.elements {
+            let a = first + e * per - 1;
+            self.bonds.add(&self.particles, &self.clumps, a, a + 1, *bonds)?;
+        }
+        self.neighbours.invalidate();
+        Ok(first)
+    }
+
+    /// Add one straw of `spec` (rigid elements bonded with `bonds`, see the module
+    /// documentation) with its first sphere centred at `start` [m] and its axis along `dir`
+    /// (normalised); returns the id of its first sphere (sphere k of element e: first + e·n + k).
+    /// Needs the straw material; checks the time step as [`World::lay_straw`].
+    pub fn add_straw(
+        &mut self,
+        spec: &StrawSpec,
+        bonds: &BondParams,
+        start: [f64; 3],
+        dir: [f64; 3],
+    ) -> Result<u32, DemError> {
+        let d = Vec3::from(dir);
+        let Some(d) = d.try_normalize(0.0).filter(|d| d.iter().all(|v| v.is_finite())) else {
+            return Err(DemError::config("straw.dir", "must be a finite non-zero vector"));
+        };
+        if !start.iter().all(|v| v.is_finite()) {
+            return Err(DemError::config("straw.start", "must be finite"));
+        }
+        let shape = self.straw_element_shape(spec, bonds)?;
+        self.place_straw(spec, bonds, shape, Vec3::from(start), d)
+    }
+
+    /// Lay the straw layer of `spec` on the current bed surface, bonded with `bonds` between
+    /// elements (see the module documentation). Needs the straw material (a scenario with
+    /// `[straw]`). Refuses a time step above 0.4 T_R of a straw sphere, or above 0.5/ω of the
+    /// bond between two rigid elements.
+    pub fn lay_straw(&mut self, spec: &StrawSpec, bonds: &BondParams) -> Result<StrawReport, DemError> {
+        let shape = self.straw_element_shape(spec, bonds)?;
+        let r = spec.sphere_radius;
         let off = spec.offsets();
         let n_sph = off.len();
-        let vs = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
-        let density = material.density * spec.volume() / (n_sph as f64 * vs);
-        let m_sph = density * vs;
-        // Stiffest bond mode against the time step.
-        let f = spec.element_stiffness_factor.max(1.0);
-        let [ka, ks, kt, kb] = bonds.stiffnesses(bonds.bond_radius(r, r));
-        let inertia = 0.4 * m_sph * r * r;
-        let omega = [ka / (0.5 * m_sph), ks / (0.5 * m_sph), kt / (0.5 * inertia), kb / (0.5 * inertia)]
-            .into_iter()
-            .fold(0.0, f64::max)
-            * f;
-        let omega = omega.sqrt();
-        if dt * omega > 0.5 {
-            return Err(DemError::param(
-                "bonds.normal_stiffness",
-                bonds.normal_stiffness,
-                format!(
-                    "the stiffest straw bond mode (ω = {omega:.4e} rad/s, element factor {f}) needs dt <= 0.5/ω = {:.4e} s; dt is {dt:.4e} s",
-                    0.5 / omega
-                ),
-            ));
-        }
         let region = spec.region.unwrap_or_else(|| self.footprint());
         if !region.iter().all(|v| v.is_finite()) {
             return Err(DemError::config("straw.region", "needed when the world has no container"));
         }
         let area = (region[2] - region[0]) * (region[3] - region[1]);
-        let straw_mass = m_sph * n_sph as f64;
+        let straw_mass = self.clumps.shapes()[shape as usize].mass() * spec.elements as f64;
         let count = (spec.mass_per_area * area / straw_mass).round() as usize;
         // Base: the highest bed particle top in the region (or the floor).
         let in_region = |x: &Vec3| x.x >= region[0] && x.x <= region[2] && x.y >= region[1] && x.y <= region[3];
@@ -299,7 +403,7 @@ impl World {
         let clear = 2.0 * r * 1.02;
         let mut top = f64::NEG_INFINITY;
         let first_id = self.next_id;
-        let mut specs = Vec::with_capacity(count * n_sph);
+        let mut straws = Vec::with_capacity(count);
         for s in 0..count {
             let theta = rng.uniform_in(0.0, std::f64::consts::PI);
             let dir = [theta.cos(), theta.sin()];
@@ -341,41 +445,45 @@ impl World {
                         ),
                     ));
                 }
-                specs.push(ParticleSpec::at_rest(pos, r, mat));
             }
+            straws.push((Vec3::new(p0[0], p0[1], z), Vec3::new(dir[0], dir[1], 0.0)));
         }
-        let inner = BondParams {
-            normal_stiffness: f * bonds.normal_stiffness,
-            tangential_stiffness: f * bonds.tangential_stiffness,
-            critical_normal_stress: f64::INFINITY,
-            critical_shear_stress: f64::INFINITY,
-            radius_factor: bonds.radius_factor,
-        };
-        for s in &specs {
-            self.particles.push(self.next_id, s, density);
-            self.next_id += 1;
+        for (start, dir) in straws {
+            self.place_straw(spec, bonds, shape, start, dir)?;
         }
-        let per = spec.spheres_per_element as usize;
-        let mut n_bonds = 0;
-        for s in 0..count {
-            for k in 1..n_sph {
-                let a = first_id + (s * n_sph + k - 1) as u32;
-                let params = if k % per == 0 { *bonds } else { inner };
-                self.bonds.add(&self.particles, a, a + 1, params)?;
-                n_bonds += 1;
-            }
-        }
-        self.neighbours.invalidate();
+        let per_straw = spec.elements as usize;
         Ok(StrawReport {
             straws: count,
+            elements: count * per_straw,
             spheres: count * n_sph,
-            bonds: n_bonds,
+            bonds: count * (per_straw - 1),
             straw_mass,
             total_mass: straw_mass * count as f64,
             top,
             first_id,
         })
     }
+}
+
+/// Highest frequency [rad/s] of the bond between two rigid elements of `shape` lying end to
+/// end along x (the same for every orientation of the pair).
+#[must_use]
+pub fn element_bond_omega(spec: &StrawSpec, bonds: &BondParams, shape: &ClumpShape) -> f64 {
+    let r = shape.frame.to_rotation_matrix().into_inner();
+    let inertia = r * Matrix3::from_diagonal(&shape.principal) * r.transpose();
+    let pitch = spec.element_pitch();
+    let body = |x: f64| EndBody { mass: shape.mass(), inertia, centre: Vec3::new(x, 0.0, 0.0) + shape.centroid };
+    let half = 0.5 * (spec.spheres_per_element - 1) as f64 * spec.sphere_spacing;
+    let rs = spec.sphere_radius;
+    bond_omega(
+        bonds,
+        Vec3::new(half, 0.0, 0.0),
+        rs,
+        &body(0.0),
+        Vec3::new(pitch - half, 0.0, 0.0),
+        rs,
+        Some(&body(pitch)),
+    )
 }
 
 impl World {

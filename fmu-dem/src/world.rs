@@ -461,8 +461,8 @@ impl WorldBuilder {
         w.last_max_speed = measure::max_speed(&w.particles);
         for (a, b, params) in self.bonds {
             match b {
-                crate::bond::BondEnd::Particle(b) => w.bonds.add(&w.particles, a, b, params)?,
-                crate::bond::BondEnd::Anchor(x) => w.bonds.add_anchor(&w.particles, a, x, params)?,
+                crate::bond::BondEnd::Particle(b) => w.bonds.add(&w.particles, &w.clumps, a, b, params)?,
+                crate::bond::BondEnd::Anchor(x) => w.bonds.add_anchor(&w.particles, &w.clumps, a, x, params)?,
             }
         }
         w.bonds.check_time_step(w.config.dt)?;
@@ -520,7 +520,12 @@ impl World {
 
     /// Bond two existing particles (ids) now.
     pub fn add_bond(&mut self, a: u32, b: u32, params: BondParams) -> Result<(), DemError> {
-        self.bonds.add(&self.particles, a, b, params)
+        self.bonds.add(&self.particles, &self.clumps, a, b, params)
+    }
+
+    /// Clamp particle `a` (id) now to a fixed virtual sphere of its radius at `anchor` [m].
+    pub fn add_anchor_bond(&mut self, a: u32, anchor: [f64; 3], params: BondParams) -> Result<(), DemError> {
+        self.bonds.add_anchor(&self.particles, &self.clumps, a, anchor, params)
     }
 
     /// Change gravity [m/s²] (e.g. a slow load ramp in a test).

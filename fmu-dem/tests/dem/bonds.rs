@@ -3,7 +3,8 @@
 //! plus shear slip V/(St A), summed to the tip as a discrete Timoshenko beam), a single
 //! anchored sphere in shear, breakage of a chain under slowly rising tension at σc A, broken
 //! bonds staying broken, bonded overlapping spheres at rest, and the straw layer of seed 001
-//! (mass per area, no initial overlaps, 1 and 2 threads bit-identical).
+//! (rigid elements: mass per area, no initial overlaps, 1 and 2 threads bit-identical, save and
+//! restore bit-identical; see straw.rs for the single straw).
 
 use fmu_dem::{BondParams, InteractionPair, Material, ParticleSpec, Scenario, TimeStep, World, WorldBuilder};
 
@@ -225,12 +226,15 @@ fn straw_layer_of_seed_001_mass_per_area_and_determinism() {
                     }
                 }
             }
-            let straw_mass: f64 = p.masses()[n_bed..].iter().sum();
-            // A zone over everything, straw only, weighs the straw (same summation order).
+            // The straw is the only clump kind here: its rigid elements.
+            let straw_mass = w.clumps().total_mass();
+            assert_eq!(w.clumps().len(), rep.elements);
+            // A zone over everything, straw only, weighs the straw (same summation order) and
+            // counts each rigid element once.
             let straw_id = w.materials().find("straw").unwrap().0;
             let all = fmu_dem::Aabb::everything();
             let (zm, zn) = fmu_dem::measure::zones::zone_mass_count(&w, &all, Some(straw_id));
-            assert_eq!((zm, zn), (straw_mass, p.len() - n_bed));
+            assert_eq!((zm, zn), (straw_mass, rep.elements));
             w.advance(0.02).unwrap();
             (rep, straw_mass, state_bits(&w), w.bonds().intact_count())
         })
@@ -249,10 +253,11 @@ fn straw_layer_of_seed_001_mass_per_area_and_determinism() {
         rep.top,
         straw_mass / area
     );
-    assert!(rel(rep.straw_mass, m_straw) < 1e-12);
+    // The elements' mass is integrated over the union of their spheres (clump.rs quadrature).
+    assert!(rel(rep.straw_mass, m_straw) < 1e-4, "{} vs {m_straw}", rep.straw_mass);
     assert_eq!(rep.straws, (0.6 * area / m_straw).round() as usize);
     assert!((straw_mass / area - 0.6).abs() <= 0.5 * m_straw / area + 1e-12);
-    assert_eq!(rep.bonds, rep.straws * 24);
+    assert_eq!((rep.elements, rep.spheres, rep.bonds), (rep.straws * 5, rep.straws * 25, rep.straws * 4));
     assert_eq!(intact, rep.bonds, "no straw bond breaks while the layer settles");
     assert!(bits1 == bits2, "straw layer differs between 1 and 2 threads");
 }
@@ -279,7 +284,7 @@ fn straw_bonds_save_restore_bit_identically_and_fmu_lays_the_straw() {
     u.initialize().unwrap();
     let vr = u.variables().by_name("bonds.intact").unwrap().vr;
     let n = u.get_real(vr).unwrap();
-    assert_eq!(n, (s.bonds.as_ref().map(|_| 29 * 24)).unwrap() as f64, "{n} intact bonds");
+    assert_eq!(n, (s.bonds.as_ref().map(|_| 29 * 4)).unwrap() as f64, "{n} intact bonds");
     let count = u.variables().by_name("dem.particle_count").unwrap().vr;
     assert_eq!(u.get_real(count).unwrap(), 150.0 + 29.0 * 25.0);
 }

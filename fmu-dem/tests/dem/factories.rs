@@ -1,6 +1,7 @@
 //! Size distributions (seed 000 Table 1 mass fractions, coarse-grained), particle factories
 //! (count, mass, rate, regions, non-overlap, failures reported, clumps), saved beds (round trip,
-//! corrupt / truncated / wrong-version files refused) and furrows, through the scenario TOML.
+//! corrupt / truncated / wrong-version files refused), furrows, and sphere factories of a named
+//! `[[materials]]` entry (its density and its pair restitution), through the scenario TOML.
 
 use fmu_dem::bed_file::BedData;
 use fmu_dem::rng::SplitMix64;
@@ -8,6 +9,8 @@ use fmu_dem::{
     FactorySpec, InteractionPair, Material, Region, Scenario, SizeClass, SizeDistribution, SizeSpec, TimeStep, Wall,
     World, WorldBuilder,
 };
+
+use crate::common::rel;
 
 /// seed 000 Table 1 (`/work/shared/data/seeds/000_T1_soil_particle_size_distribution.csv`):
 /// diameter classes [mm] and mass proportions [%]; the open class "≥ 2 mm" is closed at an
@@ -365,4 +368,77 @@ fn v_furrow_removes_exactly_the_cross_section() {
     let Region::Box { min, max } = fs[0].region else { panic!() };
     assert!((min[1] - (0.5 - 0.175)).abs() < 1e-12 && (max[1] - (0.5 - 0.025)).abs() < 1e-12);
     assert!((fs[0].mass.unwrap() - 0.6 * 0.15 * 0.06 * 4.0 * 1950.0).abs() < 1e-9);
+}
+
+/// A scenario with no bed, gravity off, tension-allowing damping (so the rebound coefficient
+/// equals the input restitution), a wheat-seed material (seed 001: ρ = 1350 kg/m³, G = 51 MPa,
+/// ν = 0.42, E = 2G(1 + ν)) and one sphere factory of `material` shooting a 3 mm sphere at
+/// 1 m/s onto the container floor.
+fn seed_factory_toml(material: &str) -> String {
+    bed_toml(&format!(
+        r#"
+[bed]
+radius = 0.003
+count = 0
+[simulation]
+dt = 2.0e-7
+gravity = 0.0
+allow_normal_tension = true
+[[materials]]
+name = "seed"
+density = 1350.0
+youngs_modulus = 1.4484e8
+poisson = 0.42
+with_soil = {{ restitution = 0.3, friction = 0.4 }}
+with_wall = {{ restitution = 0.4, friction = 0.0 }}
+[[factories]]
+name = "drill"
+region = {{ kind = "box", min = [0.045, 0.045, 0.0], max = [0.055, 0.055, 0.0062] }}
+size = {{ kind = "fixed", value = 0.003 }}
+count = 1
+velocity = [0.0, 0.0, -1.0]
+{material}
+"#
+    ))
+}
+
+#[test]
+fn sphere_factory_of_a_named_material_has_its_density_and_pair_laws() {
+    let r: f64 = 0.003;
+    let vol = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let drop = |material: &str| {
+        let s = Scenario::from_toml_str(&seed_factory_toml(material)).unwrap();
+        let mut w = World::new(&s).unwrap();
+        // Contact time about 0.14 ms for the seed (Hertz, E* ≈ 1.76e8 Pa), 0.7 ms for the soil
+        // (E* ≈ 5.5e6 Pa); the sphere starts at most 0.2 mm above the floor.
+        w.advance(1.5e-3).unwrap();
+        let p = w.particles();
+        assert_eq!(p.len(), 1);
+        assert!(p.positions()[0].z > r, "still touching the floor");
+        let name = w.materials().name(fmu_dem::MaterialId(p.materials()[0])).to_string();
+        (name, p.masses()[0], p.velocities()[0].z / 1.0)
+    };
+    let (name, m, e) = drop(r#"material = "seed""#);
+    println!("seed-material factory: mass {m:.5e} kg (ρ V = {:.5e}), rebound {e:.4} (seed–wall e = 0.4)", 1350.0 * vol);
+    assert_eq!(name, "seed");
+    assert!(rel(m, 1350.0 * vol) < 1e-12, "{m}");
+    assert!((e - 0.4).abs() < 0.01, "{e}");
+    // Default and explicit soil: the soil's density and the soil–wall restitution 0.5.
+    for key in ["", r#"material = "soil""#] {
+        let (name, m, e) = drop(key);
+        println!("soil factory ({key:?}): mass {m:.5e} kg, rebound {e:.4} (soil–wall e = 0.5)");
+        assert_eq!(name, "soil");
+        assert!(rel(m, 2500.0 * vol) < 1e-12, "{m}");
+        assert!((e - 0.5).abs() < 0.01, "{e}");
+    }
+    // An unknown material is refused naming the factory and the known materials; a shape
+    // factory takes its shape's material.
+    let e = Scenario::from_toml_str(&seed_factory_toml(r#"material = "maize""#)).unwrap_err().to_string();
+    assert!(e.contains("factories.drill.material") && e.contains("maize") && e.contains("soil, seed"), "{e}");
+    let shaped = seed_factory_toml(r#"material = "seed""#).replace(
+        "[[factories]]",
+        "[[shapes]]\nname = \"wheat\"\nlibrary = \"wheat_5\"\n[[factories]]\nshape = \"wheat\"",
+    );
+    let e = Scenario::from_toml_str(&shaped).unwrap_err().to_string();
+    assert!(e.contains("factories.drill.material") && e.contains("[[shapes]]"), "{e}");
 }

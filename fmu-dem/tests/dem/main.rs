@@ -2,7 +2,7 @@
 //! (Chung & Ooi 2011 tests 1 and 2), restitution, sliding friction, rolling friction, bed
 //! settling and wall loads, tool loads, determinism and save/restore, scenario validation;
 //! the per-pair contact laws (JKR, linear cohesion, hysteretic spring, EEPA, EPSD) and the
-//! moisture table.
+//! moisture table; the straw of rigid elements.
 
 mod bed_and_tools;
 mod bonds;
@@ -23,4 +23,5 @@ mod restitution;
 mod scenario_errors;
 mod scenario_laws;
 mod shape_materials;
+mod straw;
 mod unit_options;
