@@ -744,6 +744,33 @@ mod tests {
         assert!(k.abs_diff(expect) <= 1, "{k} vs {expect}");
     }
 
+    /// A sphere (mass m, inertia I = 2/5 m r²) clamped to an anchor: the axial mode k_a/m and
+    /// the twisting mode k_t/I stand alone; sideways, the shear spring at the bond point (lever
+    /// r from the centre) couples translation y and rotation about z, and the bending spring
+    /// acts on the rotation: K = [[k_s, k_s r], [k_s r, k_s r² + k_b]], M = diag(m, I), whose
+    /// largest eigenvalue of M⁻¹K is the largest root of λ² − (k_s/m + (k_s r² + k_b)/I) λ
+    /// + k_s k_b/(m I) = 0. Between two equal free spheres the modes split by symmetry:
+    /// opposite translation with equal spin loads only the shear spring (ω² = 2 k_s (1/m + r²/I)),
+    /// opposite spin only the bending spring (2 k_b/I), besides 2 k_a/m and 2 k_t/I.
+    #[test]
+    fn bond_frequency_of_an_anchored_and_a_free_pair_by_hand() {
+        let p = params();
+        let r: f64 = 0.0025;
+        let m = 1000.0 * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+        let i = 0.4 * m * r * r;
+        let body = |x: f64| EndBody { mass: m, inertia: Matrix3::identity() * i, centre: Vec3::new(x, 0.0, 0.0) };
+        let [ka, ks, kt, kb] = p.stiffnesses(r);
+        let tr = ks / m + (ks * r * r + kb) / i;
+        let det = ks * kb / (m * i);
+        let side = 0.5 * (tr + (tr * tr - 4.0 * det).sqrt());
+        let expect = (ka / m).max(kt / i).max(side).sqrt();
+        let anchored = bond_omega(&p, Vec3::zeros(), r, &body(0.0), Vec3::new(2.0 * r, 0.0, 0.0), r, None);
+        assert!((anchored - expect).abs() <= 1e-9 * expect, "{anchored} vs {expect}");
+        let pair = bond_omega(&p, Vec3::zeros(), r, &body(0.0), Vec3::new(2.0 * r, 0.0, 0.0), r, Some(&body(2.0 * r)));
+        let expect2 = (2.0 * ka / m).max(2.0 * kt / i).max(2.0 * ks * (1.0 / m + r * r / i)).max(2.0 * kb / i).sqrt();
+        assert!((pair - expect2).abs() <= 1e-9 * expect2, "{pair} vs {expect2}");
+    }
+
     #[test]
     fn bad_parameters_are_named() {
         let e = BondParams { normal_stiffness: f64::NAN, ..params() }.validate("bonds").unwrap_err().to_string();

@@ -275,6 +275,7 @@ fn straw_bonds_save_restore_bit_identically_and_fmu_lays_the_straw() {
     r.advance(0.005).unwrap();
     assert!(state_bits(&w) == state_bits(&r), "restored straw world diverged");
     assert_eq!(w.bonds(), r.bonds());
+    assert_eq!(w.clumps(), r.clumps(), "restored straw elements diverged");
     // The FMU lays the straw at initialization and reports the bonds.
     use fmu_core::Unit;
     let dir = tempfile::tempdir().unwrap();
@@ -287,6 +288,17 @@ fn straw_bonds_save_restore_bit_identically_and_fmu_lays_the_straw() {
     assert_eq!(n, (s.bonds.as_ref().map(|_| 29 * 4)).unwrap() as f64, "{n} intact bonds");
     let count = u.variables().by_name("dem.particle_count").unwrap().vr;
     assert_eq!(u.get_real(count).unwrap(), 150.0 + 29.0 * 25.0);
+    // FMU state save and restore continue bit-identically with the straw elements and bonds.
+    let outputs = |u: &mut fmu_dem::fmu::DemUnit| -> Vec<u64> {
+        (1..=u.variables().len() as u32).map(|v| u.get_real(v).unwrap().to_bits()).collect()
+    };
+    u.do_step(0.0, 0.002).unwrap();
+    let saved = u.save_state().unwrap();
+    u.do_step(0.002, 0.002).unwrap();
+    let after = outputs(&mut u);
+    u.restore_state(&saved).unwrap();
+    u.do_step(0.002, 0.002).unwrap();
+    assert!(outputs(&mut u) == after, "FMU straw state restore diverged");
 }
 
 #[test]

@@ -182,6 +182,11 @@ fn straw_element_mass_and_inertia_are_those_of_the_union_of_its_spheres() {
         let fmu_dem::BondEnd::Particle(j) = b.b else { panic!("anchor") };
         assert_eq!((b.a % 5, j), (4, b.a + 1));
     }
+    // The former sphere-chain key is refused as unknown.
+    let old = straw_toml(2e-5, 1.2e7, 1.0e7)
+        .replace("mass_per_area = 0.6", "mass_per_area = 0.6\nelement_stiffness_factor = 10.0");
+    let e = Scenario::from_toml_str(&old).unwrap_err().to_string();
+    assert!(e.contains("element_stiffness_factor"), "{e}");
 }
 
 #[test]
