@@ -747,9 +747,10 @@ mod tests {
     /// A sphere (mass m, inertia I = 2/5 m r²) clamped to an anchor: the axial mode k_a/m and
     /// the twisting mode k_t/I stand alone; sideways, the shear spring at the bond point (lever
     /// r from the centre) couples translation y and rotation about z, and the bending spring
-    /// acts on the rotation: K = [[k_s, k_s r], [k_s r, k_s r² + k_b]], M = diag(m, I), whose
-    /// largest eigenvalue of M⁻¹K is the largest root of λ² − (k_s/m + (k_s r² + k_b)/I) λ
-    /// + k_s k_b/(m I) = 0. Between two equal free spheres the modes split by symmetry:
+    /// acts on the rotation: K = [[k_s, k_s r], [k_s r, k_s r² + k_b]], M = diag(m, I); the
+    /// largest eigenvalue of M⁻¹K is the largest root of
+    /// λ² − (k_s/m + (k_s r² + k_b)/I) λ + k_s k_b/(m I) = 0. Between two equal free spheres the
+    /// modes split by symmetry:
     /// opposite translation with equal spin loads only the shear spring (ω² = 2 k_s (1/m + r²/I)),
     /// opposite spin only the bending spring (2 k_b/I), besides 2 k_a/m and 2 k_t/I.
     #[test]

@@ -224,10 +224,10 @@ fn cantilevered_straw_bends_only_at_its_bonds() {
     let tip: f64 = (0..5).map(|j| (5 - j) as f64 * weight / ks + moment(j) / kb * (xm(4) - j as f64 * pitch)).sum();
     println!("cantilevered straw: tip deflection {:.5e} m, rigid links with rotational springs {tip:.5e} m", mean[5]);
     assert!(rel(mean[5], tip) < 0.02, "{} vs {tip}", mean[5]);
-    for e in 0..5 {
+    for (e, got) in mean.iter().take(5).enumerate() {
         let slope: f64 = (0..=e).map(|j| moment(j) / kb).sum();
-        println!("  element {e}: slope {:.5e} rad, hand {slope:.5e} rad", mean[e]);
-        assert!(rel(mean[e], slope) < 0.02, "element {e}: {} vs {slope}", mean[e]);
+        println!("  element {e}: slope {got:.5e} rad, hand {slope:.5e} rad");
+        assert!(rel(*got, slope) < 0.02, "element {e}: {got} vs {slope}");
     }
     // The elements themselves do not deform.
     let d = element_distortion(&w, i0, 5);
@@ -361,4 +361,9 @@ fn rigid_elements_allow_a_larger_time_step_than_the_stiff_bond_chain() {
     assert!(w.max_speed() < 0.05, "{}", w.max_speed());
     assert!(top < 1.1 * R, "the straw should lie on the floor: {top}");
     assert_eq!(w.bonds().intact_count(), 4);
+    // Bonds 1000× stiffer need dt <= 0.5/ω ≈ 2.6e-6 s between rigid elements: refused at 2e-5 s.
+    let (mut w, spec, bonds) = setup(2e-5, 1.2e10, 1.0e10);
+    let e = w.add_straw(&spec, &bonds, [0.05, 0.1, 0.02], [1.0, 0.0, 0.0]).unwrap_err().to_string();
+    assert!(e.contains("rigid straw elements") && e.contains("0.5/ω"), "{e}");
+    assert_eq!(w.particle_count(), 0, "a refused straw adds nothing");
 }
