@@ -50,6 +50,9 @@ pub struct DiagnoseArgs {
     /// The run cache (default DIR/cache).
     #[arg(long)]
     pub cache: Option<PathBuf>,
+    /// No progress bar (it is drawn on stderr when stdout is a terminal).
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// Runs the command.
@@ -57,7 +60,8 @@ pub fn run(a: DiagnoseArgs) -> Result<ExitCode, DiagnoseError> {
     let catalog = Catalog::load(&a.machine)?;
     let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get));
     let cache = a.cache.clone().unwrap_or_else(|| a.out.join("cache"));
-    let sim = FmuSimulator::new(catalog.clone(), &cache, jobs, &PackOptions { quiet: true, ..PackOptions::default() })?;
+    let sim = FmuSimulator::new(catalog.clone(), &cache, jobs, &PackOptions { quiet: true, ..PackOptions::default() })?
+        .with_progress(!a.quiet && std::io::IsTerminal::is_terminal(&std::io::stdout()));
     let mut options = Options { seed: a.seed, surrogate: a.surrogate, ..Options::default() };
     if a.benchmark {
         if a.measured.is_some() || a.holdout.is_some() {

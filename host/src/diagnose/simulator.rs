@@ -11,6 +11,8 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
 use super::catalog::{Catalog, Point};
 use super::error::{io, DiagnoseError};
 use crate::master::RunOptions;
@@ -42,6 +44,7 @@ pub struct FmuSimulator {
     cache: PathBuf,
     jobs: usize,
     runs: AtomicUsize,
+    progress: bool,
 }
 
 impl FmuSimulator {
@@ -130,7 +133,16 @@ impl FmuSimulator {
             cache,
             jobs: jobs.max(1),
             runs: AtomicUsize::new(0),
+            progress: false,
         })
+    }
+
+    /// Draw a progress bar on stderr over each batch of simulations (runs done of the runs to
+    /// do, elapsed time, ETA).
+    #[must_use]
+    pub fn with_progress(mut self, on: bool) -> Self {
+        self.progress = on;
+        self
     }
 
     /// How many simulations this simulator has run (cache hits not counted).
@@ -230,6 +242,21 @@ impl Simulator for FmuSimulator {
             }
         }
         let next = AtomicUsize::new(0);
+        let bar = if self.progress && !pending.is_empty() {
+            let bar = ProgressBar::with_draw_target(Some(pending.len() as u64), ProgressDrawTarget::stderr());
+            bar.set_style(
+                ProgressStyle::with_template(
+                    "{spinner} [{elapsed_precise}] {bar:30.cyan/blue} {pos}/{len} simulations ({msg}), ETA {eta}",
+                )
+                .expect("a valid template")
+                .progress_chars("=> "),
+            );
+            bar.set_message(format!("{} cached", specs.len() - pending.len()));
+            bar.enable_steady_tick(std::time::Duration::from_millis(200));
+            bar
+        } else {
+            ProgressBar::hidden()
+        };
         std::thread::scope(|scope| {
             for _ in 0..self.jobs.min(pending.len()) {
                 scope.spawn(|| loop {
@@ -237,9 +264,11 @@ impl Simulator for FmuSimulator {
                     let Some(&i) = pending.get(k) else { break };
                     let r = self.run(&specs[i]);
                     *results[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
+                    bar.inc(1);
                 });
             }
         });
+        bar.finish_and_clear();
         let mut out = Vec::with_capacity(points.len());
         for (i, r) in results.into_iter().enumerate() {
             match r.into_inner().unwrap_or_else(|e| e.into_inner()) {
