@@ -323,3 +323,34 @@ fn every_example_catalog_reads() {
     }
     assert!(read >= 2, "the sprung-wheel and double-press catalogs");
 }
+
+#[test]
+fn a_gap_no_catalog_effect_explains_is_undecidable_not_identified() {
+    // y1 gains 4·speed², a curvature none of the effects has: `trend` (a·speed) narrows the gap
+    // but leaves residuals of tens of noise units, so no effect may be claimed.
+    let sim = Analytic(catalog());
+    let mut csv = String::new();
+    for (k, line) in campaign([0.0; 4], 5).lines().enumerate() {
+        if k == 0 {
+            csv.push_str(line);
+        } else {
+            let mut f: Vec<String> = line.split(',').map(str::to_owned).collect();
+            let v: f64 = f[2].parse().unwrap();
+            let y1: f64 = f[4].parse().unwrap();
+            f[4] = format!("{}", y1 + 4.0 * v * v);
+            csv.push_str(&f.join(","));
+        }
+        csv.push('\n');
+    }
+    let m = Measured::parse(&csv, Path::new("m.csv"), sim.catalog()).unwrap();
+    let options = Options {
+        holdout: Some(Holdout::parse("speed>=2", &sim.catalog().condition_names()).unwrap()),
+        ..Options::default()
+    };
+    let d = diagnose(&sim, &m, &options).unwrap().0;
+    let top = &d.which.candidates[0];
+    assert!(top.supported && top.fit_chi2 > 25.0, "{} {} {}", top.effect, top.supported, top.fit_chi2);
+    assert_eq!(d.which.verdict, "undecidable", "{}", d.which.explanation);
+    assert!(d.which.explanation.contains("not among the catalog's effects"), "{}", d.which.explanation);
+    assert!(d.which.effect.is_none());
+}

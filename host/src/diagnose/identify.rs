@@ -28,8 +28,11 @@
 //! to pure noise reaches a Bayes factor of about K by chance, and at a low signal-to-noise ratio
 //! the diagnosis would claim an effect where the data hold none. None supported: "none" when the baseline passes
 //! a χ² test at 1 % on the calibration data, else "undecidable". The best supported flagged
-//! not identifiable: "confounded". A second supported candidate within 1 of the score and ln 3
-//! of the Bayes factor: "undecidable". Else "identified".
+//! not identifiable: "confounded". The best supported leaving the calibration data far outside
+//! their uncertainty (χ² per degree of freedom at its posterior mean strength above
+//! `max_fit_chi2`, 25: residuals over 5 u_val RMS): "undecidable", it narrows a gap it
+//! does not explain. A second supported candidate within 1 of the score and
+//! ln 3 of the Bayes factor: "undecidable". Else "identified".
 
 use serde::Serialize;
 use statrs::distribution::{ChiSquared, ContinuousCDF};
@@ -51,11 +54,18 @@ pub struct WhichSettings {
     pub min_log_odds: f64,
     /// Signature cosine above which an effect is not identifiable.
     pub confound: f64,
+    /// Largest χ² per degree of freedom of the calibration data with the best candidate
+    /// ([`Candidate::fit_chi2`]) for the verdict "identified": above it the candidate narrows
+    /// a gap it does not explain. Not a χ² test at a small p: a stochastic effect (a road
+    /// profile) calibrated through its mean leaves residuals a few times u_val, and must pass
+    /// (the blind benchmark's strongest roughness campaign, identified right, ends at 21.8;
+    /// the double-press field data's best candidate at 38.8, README of that example).
+    pub max_fit_chi2: f64,
 }
 
 impl Default for WhichSettings {
     fn default() -> Self {
-        Self { grid: 61, min_score_gain: 2.0, min_log_odds: 10f64.ln(), confound: 0.95 }
+        Self { grid: 61, min_score_gain: 2.0, min_log_odds: 10f64.ln(), confound: 0.95, max_fit_chi2: 25.0 }
     }
 }
 
@@ -93,6 +103,12 @@ pub struct Candidate {
     pub separating_experiment: String,
     /// Whether it is supported (score, Bayes factor, interval).
     pub supported: bool,
+    /// χ² p-value of the calibration data with the candidate at its posterior mean strength
+    /// (the baseline's test, with the candidate's predictions and variances).
+    pub fit_p: f64,
+    /// That χ² per degree of freedom (the mean squared standardized residual): whether the
+    /// candidate brings the data near their uncertainty (about 1), or only nearer.
+    pub fit_chi2: f64,
     /// "effect", or "recalibration" (a move of a calibrated baseline parameter, no new effect).
     pub kind: String,
     /// The posterior over the grid: (strength, weight).
@@ -172,6 +188,37 @@ fn loglik(frame: &Frame, sur: &Surrogates, cat: &Catalog, effect: Option<usize>,
     total
 }
 
+/// χ² test of the rows with `effect` at strength `s`: the Mahalanobis distance of the
+/// residuals under the block covariance (per-row variance and the site variance), against a
+/// χ² distribution with one degree of freedom per row and response: (p-value, χ² per degree
+/// of freedom).
+fn fit_test(
+    frame: &Frame,
+    sur: &Surrogates,
+    cat: &Catalog,
+    effect: Option<usize>,
+    s: f64,
+    rows: &[usize],
+) -> (f64, f64) {
+    let (mut maha, mut n) = (0.0, 0usize);
+    for j in 0..frame.names.len() {
+        let (mut r, mut v, mut g) = (Vec::new(), Vec::new(), Vec::new());
+        for &i in rows {
+            let (m, var) = match effect {
+                Some(_) => predict(frame, sur, effect, cat, s, i, j),
+                None => (frame.s[i][j], frame.var(i, j)),
+            };
+            r.push(frame.d[i][j] - m);
+            v.push(var);
+            g.push(frame.group[i]);
+        }
+        maha += block_loglik(&r, &v, &g, frame.tau2[j]).0;
+        n += r.len();
+    }
+    let p = ChiSquared::new(n.max(1) as f64).map(|c| 1.0 - c.cdf(maha)).unwrap_or(f64::NAN);
+    (p, maha / n.max(1) as f64)
+}
+
 /// The calibration rows without each calibration condition, and that condition's rows.
 fn folds(frame: &Frame) -> Vec<(Vec<usize>, Vec<usize>)> {
     frame
@@ -192,19 +239,7 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
     let folds = folds(frame);
     let base_all = loglik(frame, sur, catalog, None, 0.0, &cal);
     let base_score: f64 = folds.iter().map(|(rest, _)| base_all - loglik(frame, sur, catalog, None, 0.0, rest)).sum();
-    let mut maha = 0.0;
-    let mut rows = 0usize;
-    for j in 0..frame.names.len() {
-        let (mut r, mut v, mut g) = (Vec::new(), Vec::new(), Vec::new());
-        for &i in &cal {
-            r.push(frame.d[i][j] - frame.s[i][j]);
-            v.push(frame.var(i, j));
-            g.push(frame.group[i]);
-        }
-        maha += block_loglik(&r, &v, &g, frame.tau2[j]).0;
-        rows += r.len();
-    }
-    let baseline_p = ChiSquared::new(rows.max(1) as f64).map(|c| 1.0 - c.cdf(maha)).unwrap_or(f64::NAN);
+    let baseline_p = fit_test(frame, sur, catalog, None, 0.0, &cal).0;
     // Measurement scale per response, for the signatures.
     let scale: Vec<f64> = (0..frame.names.len())
         .map(|j| super::stats::median(&frame.u_d.iter().map(|u| u[j]).collect::<Vec<_>>()))
@@ -248,6 +283,7 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
         }
         let supported =
             score - base_score >= settings.min_score_gain && log_bf - log_k >= settings.min_log_odds && excludes_zero;
+        let (fit_p, fit_chi2) = fit_test(frame, sur, catalog, Some(e), mean, &cal);
         if recal {
             let b = &catalog.baseline[e - ne];
             candidates.push(Candidate {
@@ -266,6 +302,8 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
                 absorbed: 1.0,
                 separating_experiment: String::new(),
                 supported,
+                fit_p,
+                fit_chi2,
                 kind: "recalibration".into(),
                 posterior: g.iter().copied().zip(w.iter().copied()).collect(),
                 model: e,
@@ -329,6 +367,8 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
             absorbed,
             separating_experiment,
             supported,
+            fit_p,
+            fit_chi2,
             kind: "effect".into(),
             posterior: g.iter().copied().zip(w.iter().copied()).collect(),
             model: e,
@@ -377,6 +417,15 @@ pub fn identify(frame: &Frame, sur: &Surrogates, catalog: &Catalog, settings: &W
                         top.closest_parameter.as_deref().unwrap_or("the baseline"),
                         top.absorbed,
                         top.separating_experiment
+                    ),
+                )
+            } else if top.fit_chi2 > settings.max_fit_chi2 {
+                (
+                    "undecidable",
+                    None,
+                    format!(
+                        "{} narrows the gap most, but the calibration data stay far outside their uncertainty with it (chi-square {:.1} per degree of freedom, above {}; p = {:.2e}): the gap's main cause is not among the catalog's effects",
+                        top.effect, top.fit_chi2, settings.max_fit_chi2, top.fit_p
                     ),
                 )
             } else if let Some(r) = rival {

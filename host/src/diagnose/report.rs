@@ -153,11 +153,11 @@ fn markdown(d: &Diagnosis, figures: &[(String, String)]) -> String {
         h.baseline_score,
         h.baseline_p
     );
-    let _ = writeln!(s, "| rank | effect | through | score gain | ln BF | ln odds | strength | 90 % interval | excludes 0 | identifiable | closest parameter (cos) | supported |\n|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(s, "| rank | effect | through | score gain | ln BF | ln odds | strength | 90 % interval | excludes 0 | identifiable | closest parameter (cos) | fit chi-square / dof (p) | supported |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (k, c) in h.candidates.iter().enumerate() {
         let _ = writeln!(
             s,
-            "| {} | {} | {} | {:.2} | {:.2} | {:.2} | {} | [{}, {}] | {} | {} | {} ({:.3}) | {} |",
+            "| {} | {} | {} | {:.2} | {:.2} | {:.2} | {} | [{}, {}] | {} | {} | {} ({:.3}) | {:.2} ({:.1e}) | {} |",
             k + 1,
             c.effect,
             if c.through.is_empty() { "-".into() } else { c.through.join(", ") },
@@ -171,6 +171,8 @@ fn markdown(d: &Diagnosis, figures: &[(String, String)]) -> String {
             c.identifiable,
             c.closest_parameter.as_deref().unwrap_or("-"),
             c.correlation,
+            c.fit_chi2,
+            c.fit_p,
             c.supported
         );
     }
