@@ -25,7 +25,7 @@ fn the_blind_benchmark_meets_its_targets_on_a_small_set() {
     let cache = dir.path().join("cache");
     let sim = FmuSimulator::new(catalog, &cache, 2, &PackOptions { quiet: true, ..PackOptions::default() }).unwrap();
     let out = dir.path().join("bench");
-    let b = benchmark::run(&sim, 9, 1, 1.0, &out, &Options::default()).unwrap();
+    let b = benchmark::run(&sim, 10, 1, 1.0, &out, &Options::default()).unwrap();
     println!("{}", std::fs::read_to_string(out.join("benchmark.md")).unwrap());
     println!("{} simulations", sim.runs());
     for c in &b.campaigns {
@@ -50,7 +50,7 @@ fn the_blind_benchmark_meets_its_targets_on_a_small_set() {
     assert_eq!(s.false_claims.0, 0.0);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("benchmark.json")).unwrap()).unwrap();
-    assert_eq!(json["campaigns"].as_array().unwrap().len(), 9);
+    assert_eq!(json["campaigns"].as_array().unwrap().len(), 10);
 
     // The command on campaign 2's measurements, twice, from the same cache: same report.
     let csv = benchmark::campaign_dir(&out, 1).join("measured.csv");

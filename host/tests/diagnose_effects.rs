@@ -14,7 +14,9 @@
 //! - soil_site (stiffness × (1 + s)): a smaller sinkage, and the downforce spring pushing more
 //!   by its stiffness × the sinkage saved;
 //! - moisture_softening: nothing at the reference moisture 15 %, a softer soil (more sinkage)
-//!   when wetter.
+//!   when wetter;
+//! - slope (gravity tilted by s about the lateral axis, g_x = −9.81 s): the carriage's pull
+//!   grows by the whole towed mass × 9.81 s.
 
 use std::path::PathBuf;
 
@@ -54,6 +56,7 @@ fn each_catalog_effect_changes_the_responses_as_its_physics_says() {
         point(0.5, 15.0, Some(("soil_site", 0.2))),
         point(0.5, 15.0, Some(("moisture_softening", 0.03))),
         point(0.5, 25.0, Some(("moisture_softening", 0.03))),
+        point(0.5, 15.0, Some(("slope", 0.05))),
     ];
     let y = sim.evaluate(&cases).unwrap();
     let (force, arm, vib, pull, meter) = (r("force"), r("arm"), r("vib"), r("pull"), r("meter"));
@@ -126,4 +129,10 @@ fn each_catalog_effect_changes_the_responses_as_its_physics_says() {
     let wet = &y[15];
     assert!((wet[arm] - b05wet[arm]) * softer_arm > 0.0, "wet arm {} vs {}", wet[arm], b05wet[arm]);
     assert!((wet[arm] - b05wet[arm]).abs() > 0.5 * softer_arm.abs());
+
+    // Slope: uphill by 0.05 rad the travel drive lifts carriage, wheel and rim (20 + 11.5 +
+    // 0.5 kg) along g_x = −9.81 × 0.05 m/s²: the pull grows by their weight component.
+    let up = &y[16];
+    let dp = (20.0 + 11.5 + 0.5) * 9.81 * 0.05;
+    assert!((up[pull] - b05[pull] - dp).abs() < 0.01 * dp, "pull {} vs {} + {dp}", up[pull], b05[pull]);
 }
