@@ -21,6 +21,8 @@ import glob
 import math
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from compare_csv import write_csv  # noqa: E402  (examples/compare_csv.py, shared by the machines)
 
 R_W = 0.16        # m, traction wheel radius (mbd/model.toml)
 TIP = 0.16        # m, tip below the former's reference point (dem/scenario.toml)
@@ -102,21 +104,6 @@ def load(out, soil, factor):
 
 def rel(a, b):
     return f"{(a - b) / abs(b):+.0%}" if b else "-"
-
-
-def cell(v):
-    """A CSV cell: empty for a missing value."""
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return ""
-    return f"{v:.6g}" if isinstance(v, float) else str(v)
-
-
-def write_csv(path, header, rows):
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([cell(v) for v in r])
 
 
 def main():

@@ -16,6 +16,8 @@ import csv
 import math
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from compare_csv import write_csv  # noqa: E402  (examples/compare_csv.py, shared by the machines)
 
 KMH = 3.6
 DATA = os.environ.get("SEED_DATA", "/work/shared/data/seeds")
@@ -73,21 +75,6 @@ def trend(label, pairs, key):
         if lo and hi:
             ok = hi[key] > lo[key]
             print(f"- {label} {what}: {lo[key]:.2f} -> {hi[key]:.2f}: {'agrees' if ok else 'DISAGREES'}")
-
-
-def cell(v):
-    """A CSV cell: empty for a missing value."""
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return ""
-    return f"{v:.6g}" if isinstance(v, float) else str(v)
-
-
-def write_csv(path, header, rows):
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([cell(v) for v in r])
 
 
 def get(o, k):

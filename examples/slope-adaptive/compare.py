@@ -13,8 +13,11 @@ penetrometer off) for paper_sweep.sh's plots.
 """
 import csv
 import math
+import os
 import sys
 from pathlib import Path
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from compare_csv import write_csv  # noqa: E402  (examples/compare_csv.py, shared by the machines)
 
 DATA = Path(__file__).resolve().parents[2] / ".." / "shared" / "data" / "seeds"
 if not DATA.is_dir():
@@ -33,21 +36,6 @@ def asym(row):
 
 def rel(ours, paper):
     return 100.0 * (ours - paper) / paper
-
-
-def cell(v):
-    """A CSV cell: empty for a missing value."""
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return ""
-    return f"{v:.6g}" if isinstance(v, float) else str(v)
-
-
-def write_csv(path, header, rows):
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([cell(v) for v in r])
 
 
 def ccd(dir_):

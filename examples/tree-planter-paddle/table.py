@@ -18,6 +18,8 @@ import glob
 import math
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from compare_csv import write_csv  # noqa: E402  (examples/compare_csv.py, shared by the machines)
 
 D1, D3, LA, LP = 0.18, 0.22, 0.13, 0.08664
 GRIPPER = 160.0
@@ -54,21 +56,6 @@ def run_measures(signals, travel_limit=None):
     peak = max(mags) if mags else 0.0
     mean = sum(in_soil) / len(in_soil) if in_soil else 0.0
     return peak, mean, travel_limit
-
-
-def cell(v):
-    """A CSV cell: empty for a missing value."""
-    if v is None or (isinstance(v, float) and not math.isfinite(v)):
-        return ""
-    return f"{v:.6g}" if isinstance(v, float) else str(v)
-
-
-def write_csv(path, header, rows):
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        for r in rows:
-            w.writerow([cell(v) for v in r])
 
 
 def main():

@@ -15,6 +15,33 @@ pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
 
+/// The materials and pair laws of the compact test scenarios (straw, factories): soil
+/// (E = 5 MPa), steel tools and walls, restitution 0.5, friction 0.5 / 0.4 / 0.3 (soil, tool,
+/// wall); the values of [`small_bed_toml`], whose blank-line layout the error tests edit.
+pub const MATERIALS: &str = r#"
+[soil]
+density = 2500.0
+youngs_modulus = 5.0e6
+poisson = 0.3
+[tool]
+density = 7850.0
+youngs_modulus = 2.0e11
+poisson = 0.3
+[wall]
+density = 7850.0
+youngs_modulus = 2.0e11
+poisson = 0.3
+[soil_soil]
+restitution = 0.5
+friction = 0.5
+[soil_tool]
+restitution = 0.5
+friction = 0.4
+[soil_wall]
+restitution = 0.5
+friction = 0.3
+"#;
+
 /// A small soil bin: 0.1 m x 0.1 m, r = 5 mm, E = 5 MPa, `count` particles, a plate tool and a
 /// cylinder tool parked well above the bed.
 pub fn small_bed_toml(count: u32) -> String {

@@ -10,7 +10,7 @@ use fmu_dem::{
     World, WorldBuilder,
 };
 
-use crate::common::rel;
+use crate::common::{rel, MATERIALS};
 
 /// seed 000 Table 1 (`/work/shared/data/seeds/000_T1_soil_particle_size_distribution.csv`):
 /// diameter classes [mm] and mass proportions [%]; the open class "≥ 2 mm" is closed at an
@@ -193,27 +193,7 @@ fn factory_by_mass_places_clumps_with_fixed_orientation() {
 fn bed_toml(extra: &str) -> String {
     format!(
         r#"
-[soil]
-density = 2500.0
-youngs_modulus = 5.0e6
-poisson = 0.3
-[tool]
-density = 7850.0
-youngs_modulus = 2.0e11
-poisson = 0.3
-[wall]
-density = 7850.0
-youngs_modulus = 2.0e11
-poisson = 0.3
-[soil_soil]
-restitution = 0.5
-friction = 0.5
-[soil_tool]
-restitution = 0.5
-friction = 0.4
-[soil_wall]
-restitution = 0.5
-friction = 0.3
+{MATERIALS}
 [container]
 size = [0.1, 0.1, 0.2]
 {extra}

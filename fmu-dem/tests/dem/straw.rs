@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 use fmu_dem::straw::StrawSpec;
 use fmu_dem::{BondParams, InteractionPair, Material, ParticleSpec, Scenario, TimeStep, World, WorldBuilder};
 
-use crate::common::rel;
+use crate::common::{rel, MATERIALS};
 
 const R: f64 = 0.0025;
 const S: f64 = 0.003;
@@ -21,27 +21,7 @@ const RHO: f64 = 153.0;
 fn straw_toml(dt: f64, sn: f64, st: f64) -> String {
     format!(
         r#"
-[soil]
-density = 2500.0
-youngs_modulus = 5.0e6
-poisson = 0.3
-[tool]
-density = 7850.0
-youngs_modulus = 2.0e11
-poisson = 0.3
-[wall]
-density = 7850.0
-youngs_modulus = 2.0e11
-poisson = 0.3
-[soil_soil]
-restitution = 0.5
-friction = 0.5
-[soil_tool]
-restitution = 0.5
-friction = 0.4
-[soil_wall]
-restitution = 0.5
-friction = 0.3
+{MATERIALS}
 [container]
 size = [0.2, 0.2, 0.3]
 [bed]
