@@ -14,12 +14,14 @@
 use rayon::prelude::*;
 
 use crate::contact::composed::RollingCoeffs;
+use crate::contact::hertz_mindlin_lanes::{hertz_mindlin_lanes, PairSource};
 use crate::contact::rolling_cdt::rolling_torque_cdt;
 use crate::contact::rolling_epsd::{rolling_torque_epsd, EpsdInput};
 use crate::contact::{composed_force, contact_sphere_sphere, ContactKinematics, HertzMindlin};
-use crate::gather::{Block, PairGather, PairLoad, PartnerLoad};
+use crate::gather::{Block, LaneKernel, LoadLanes, PairGather, PairLoad, PartnerLoad};
 use crate::history::ContactHistory;
-use crate::material::MaterialTable;
+use crate::lanes::{F, LANES, M, V};
+use crate::material::{MaterialTable, PairCoeffs};
 use crate::neighbour::split_body;
 use crate::particles::Particles;
 use crate::tool::Tool;
@@ -64,37 +66,50 @@ pub(crate) fn pair_forces(
     force: &mut [Vec3],
     torque: &mut [Vec3],
 ) -> usize {
-    let p = ctx.particles;
-    let eval = |b: &mut Block<&mut [Vec3]>, k: usize, i: usize, j: usize| {
-        let s = &mut b.state[k - b.offset];
-        let (ri, rj) = (p.radius[i], p.radius[j]);
-        let Some(g) = contact_sphere_sphere(&p.pos[i], ri, &p.pos[j], rj) else {
-            *s = Vec3::zeros();
-            return None;
+    let kernel = HertzLanes { ctx, pairs };
+    gather.evaluate_lanes(pairs, skip, spring, partner, force, torque, &kernel)
+}
+
+/// The plain Hertz–Mindlin pair kernel on lanes (`contact/hertz_mindlin_lanes.rs`): gathers
+/// [`LANES`] pairs' particle data and coefficients, evaluates them together, writes their
+/// tangential history back.
+struct HertzLanes<'a> {
+    ctx: &'a ContactCtx<'a>,
+    pairs: &'a [[u32; 2]],
+}
+
+impl<'s> LaneKernel<&'s mut [Vec3]> for HertzLanes<'_> {
+    #[inline(always)]
+    fn eval(&self, b: &mut Block<&'s mut [Vec3]>, p0: usize, n: usize, active: M) -> LoadLanes {
+        let p = self.ctx.particles;
+        let np = p.len();
+        let mut l = PairSource::new(np, &p.pos, &p.vel, &p.omega, &p.radius, &p.mass);
+        // Padding lanes repeat the first pair (inactive: nothing is written for them).
+        let q: [usize; LANES] = std::array::from_fn(|k| if k < n { p0 + k } else { p0 });
+        l.i = std::array::from_fn(|k| self.pairs[q[k]][0] as usize);
+        l.j = std::array::from_fn(|k| self.pairs[q[k]][1] as usize);
+        let material = &p.material[..np];
+        let mat: [(u16, u16); LANES] = std::array::from_fn(|k| (material[l.i[k]], material[l.j[k]]));
+        let coeffs: [&PairCoeffs; LANES] = if mat.iter().all(|&m| m == mat[0]) {
+            [self.ctx.materials.pair(mat[0].0, mat[0].1); LANES]
+        } else {
+            std::array::from_fn(|k| self.ctx.materials.pair(mat[k].0, mat[k].1))
         };
-        let li = g.point - p.pos[i];
-        let lj = g.point - p.pos[j];
-        let vi = p.vel[i] + p.omega[i].cross(&li);
-        let vj = p.vel[j] + p.omega[j].cross(&lj);
-        let (mi, mj) = (p.mass[i], p.mass[j]);
-        let k = ContactKinematics {
-            normal: g.normal,
-            overlap: g.overlap,
-            rel_vel: vi - vj,
-            r_eff: ri * rj / (ri + rj),
-            m_eff: mi * mj / (mi + mj),
-        };
-        let c = ctx.materials.pair(p.material[i], p.material[j]);
-        let f = ctx.model.force(&k, c, s, ctx.dt);
-        let mut ti = li.cross(&f.force);
-        let mut tj = lj.cross(&(-f.force));
-        if c.rolling_friction > 0.0 {
-            ti += ctx.model.rolling_torque(c, f.normal_force, li.norm(), &p.omega[i]);
-            tj += ctx.model.rolling_torque(c, f.normal_force, lj.norm(), &p.omega[j]);
+        l.e_star = F(std::array::from_fn(|k| coeffs[k].e_star));
+        l.g_star = F(std::array::from_fn(|k| coeffs[k].g_star));
+        l.damping = F(std::array::from_fn(|k| coeffs[k].damping));
+        l.tangential_damping_ratio = F(std::array::from_fn(|k| coeffs[k].tangential_damping_ratio));
+        l.friction = F(std::array::from_fn(|k| coeffs[k].friction));
+        l.rolling_friction = F(std::array::from_fn(|k| coeffs[k].rolling_friction));
+        l.active = active;
+        let state = &b.state[..];
+        let mut spring = V::gather(state, &std::array::from_fn(|k| q[k] - b.offset));
+        let out = hertz_mindlin_lanes(&l, &mut spring, self.ctx.model.allow_tension, self.ctx.dt);
+        for k in 0..n {
+            b.state[p0 + k - b.offset] = spring.get(k);
         }
-        Some(PairLoad { force: f.force, torque_i: ti, torque_j: tj })
-    };
-    gather.evaluate(pairs, skip, spring, partner, force, torque, &eval)
+        out
+    }
 }
 
 /// Evaluate all particle–body candidates (walls are bodies 0..walls.len(), then tools).

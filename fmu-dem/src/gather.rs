@@ -18,9 +18,15 @@
 //! per-pair record of the own-particle side and no gather pass over it: the own side is summed
 //! while the contacts are evaluated.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use rayon::prelude::*;
 
+use crate::lanes::{LANES, M, V};
 use crate::Vec3;
+
+/// Set to run the lane pass without AVX2, as on a CPU that lacks it ([`crate::set_vector_instructions`]).
+pub(crate) static BASELINE_ONLY: AtomicBool = AtomicBool::new(false);
 
 /// Particles per parallel task of the sum pass.
 const CHUNK: usize = 1024;
@@ -36,6 +42,28 @@ pub(crate) struct PairLoad {
     pub torque_i: Vec3,
     /// Torque on j about its centre [N·m].
     pub torque_j: Vec3,
+}
+
+/// Loads of [`LANES`] consecutive pairs as a lane kernel returns them.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LoadLanes {
+    /// Whether each lane's pair touches (false for inactive lanes).
+    pub touching: M,
+    /// Force on i [N] (j gets −force).
+    pub force: V,
+    /// Torque on i about its centre [N·m].
+    pub torque_i: V,
+    /// Torque on j about its centre [N·m].
+    pub torque_j: V,
+}
+
+/// A pair kernel that evaluates [`LANES`] consecutive pairs at once (`lanes.rs`).
+pub(crate) trait LaneKernel<S>: Sync {
+    /// Evaluate pairs `p0..p0 + n` of the list (`n` ≤ [`LANES`]; lane k is pair p0 + k, lanes
+    /// from `n` on are padding and must not read the list) where `active` (false for padding
+    /// and bonded pairs, whose state stays as it is); `block` holds the block's state as in
+    /// [`PairGather::evaluate`].
+    fn eval(&self, block: &mut Block<S>, p0: usize, n: usize, active: M) -> LoadLanes;
 }
 
 /// Load on the partner j of a pair (i, j), kept until the sum pass.
@@ -147,7 +175,46 @@ impl PairGather {
         debug_assert_eq!(self.built_for.map(|b| (b.1, b.2)), Some((pairs.len(), n)), "index not updated");
         debug_assert!(partner.len() == pairs.len() && torque.len() == n);
         let task = Task { gather: self, pairs, skip };
-        task.run(0, n, Block { state, offset: 0 }, partner, force, torque, eval)
+        let leaf = |t: &Task<'_>, lo, hi, b, pa: &mut [PartnerLoad], f: &mut [Vec3], to: &mut [Vec3]| {
+            t.leaf_scalar(lo, hi, b, pa, f, to, eval)
+        };
+        task.run(0, n, Block { state, offset: 0 }, partner, force, torque, &leaf)
+    }
+
+    /// Contact pass as [`evaluate`](Self::evaluate), with a kernel that evaluates [`LANES`]
+    /// pairs at once. Each particle's own pairs are summed in the same order, so the result has
+    /// the bits of [`evaluate`](Self::evaluate) with the kernel's scalar twin. The pass runs
+    /// with AVX2 where the CPU has it (checked at run time), else on the baseline target; the
+    /// lanes give the same bits either way.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn evaluate_lanes<S, K>(
+        &self,
+        pairs: &[[u32; 2]],
+        skip: &[bool],
+        state: S,
+        partner: &mut [PartnerLoad],
+        force: &mut [Vec3],
+        torque: &mut [Vec3],
+        kernel: &K,
+    ) -> usize
+    where
+        S: PairState,
+        K: LaneKernel<S>,
+    {
+        let n = force.len();
+        debug_assert_eq!(self.built_for.map(|b| (b.1, b.2)), Some((pairs.len(), n)), "index not updated");
+        debug_assert!(partner.len() == pairs.len() && torque.len() == n);
+        let task = Task { gather: self, pairs, skip };
+        let avx2 = !BASELINE_ONLY.load(Ordering::Relaxed) && has_avx2();
+        let leaf = |t: &Task<'_>, lo, hi, b, pa: &mut [PartnerLoad], f: &mut [Vec3], to: &mut [Vec3]| {
+            #[cfg(target_arch = "x86_64")]
+            if avx2 {
+                // SAFETY: `has_avx2` found the feature on this CPU.
+                return unsafe { t.leaf_lanes_avx2(lo, hi, b, pa, f, to, kernel) };
+            }
+            t.leaf_lanes(lo, hi, b, pa, f, to, kernel)
+        };
+        task.run(0, n, Block { state, offset: 0 }, partner, force, torque, &leaf)
     }
 
     /// Sum pass: add to `force[k]`, `torque[k]` the partner loads of the pairs (i, k), i
@@ -189,7 +256,7 @@ impl Task<'_> {
     /// Particles `lo..hi` (`force`, `torque` are their entries; `block` and `partner` hold their
     /// pairs), halved until at most [`BLOCK`] and run in parallel.
     #[allow(clippy::too_many_arguments)]
-    fn run<S, F>(
+    fn run<S, L>(
         &self,
         lo: usize,
         hi: usize,
@@ -197,11 +264,11 @@ impl Task<'_> {
         partner: &mut [PartnerLoad],
         force: &mut [Vec3],
         torque: &mut [Vec3],
-        eval: &F,
+        leaf: &L,
     ) -> usize
     where
         S: PairState,
-        F: Fn(&mut Block<S>, usize, usize, usize) -> Option<PairLoad> + Sync,
+        L: Fn(&Self, usize, usize, Block<S>, &mut [PartnerLoad], &mut [Vec3], &mut [Vec3]) -> usize + Sync,
     {
         let first = &self.gather.first;
         if hi - lo > BLOCK {
@@ -214,9 +281,28 @@ impl Task<'_> {
             let b0 = Block { state: s0, offset: block.offset };
             let b1 = Block { state: s1, offset: block.offset + cut };
             let (a, b) =
-                rayon::join(|| self.run(lo, mid, b0, p0, f0, t0, eval), || self.run(mid, hi, b1, p1, f1, t1, eval));
+                rayon::join(|| self.run(lo, mid, b0, p0, f0, t0, leaf), || self.run(mid, hi, b1, p1, f1, t1, leaf));
             return a + b;
         }
+        leaf(self, lo, hi, block, partner, force, torque)
+    }
+
+    /// One block, pair by pair.
+    #[allow(clippy::too_many_arguments)]
+    fn leaf_scalar<S, F>(
+        &self,
+        lo: usize,
+        hi: usize,
+        block: Block<S>,
+        partner: &mut [PartnerLoad],
+        force: &mut [Vec3],
+        torque: &mut [Vec3],
+        eval: &F,
+    ) -> usize
+    where
+        F: Fn(&mut Block<S>, usize, usize, usize) -> Option<PairLoad>,
+    {
+        let first = &self.gather.first;
         let mut block = block;
         let offset = block.offset;
         let mut touching = 0;
@@ -242,6 +328,97 @@ impl Task<'_> {
             torque[k - lo] = tk;
         }
         touching
+    }
+
+    /// One block, [`LANES`] pairs at a time (the pairs run on across particles); the loads are
+    /// then summed pair by pair as in [`leaf_scalar`](Self::leaf_scalar).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn leaf_lanes<S, K: LaneKernel<S>>(
+        &self,
+        lo: usize,
+        hi: usize,
+        block: Block<S>,
+        partner: &mut [PartnerLoad],
+        force: &mut [Vec3],
+        torque: &mut [Vec3],
+        kernel: &K,
+    ) -> usize {
+        let first = &self.gather.first;
+        let (start, end) = (first[lo] as usize, first[hi] as usize);
+        let mut block = block;
+        let offset = block.offset;
+        let mut touching = 0;
+        let mut k = lo;
+        let (mut fk, mut tk) = (Vec3::zeros(), Vec3::zeros());
+        let mut p0 = start;
+        while p0 < end {
+            let n = (end - p0).min(LANES);
+            let mut active = M::default();
+            for l in 0..n {
+                active.set(l, !self.skip.get(p0 + l).copied().unwrap_or(false));
+            }
+            let out = kernel.eval(&mut block, p0, n, active);
+            for l in 0..n {
+                let p = p0 + l;
+                let i = self.pairs[p][0] as usize;
+                while k < i {
+                    force[k - lo] = fk;
+                    torque[k - lo] = tk;
+                    (fk, tk) = (Vec3::zeros(), Vec3::zeros());
+                    k += 1;
+                }
+                partner[p - offset] = if out.touching.get(l) {
+                    touching += 1;
+                    let f = out.force.get(l);
+                    fk += f;
+                    tk += out.torque_i.get(l);
+                    PartnerLoad { force: -f, torque: out.torque_j.get(l) }
+                } else {
+                    PartnerLoad::NONE
+                };
+            }
+            p0 += n;
+        }
+        while k < hi {
+            force[k - lo] = fk;
+            torque[k - lo] = tk;
+            (fk, tk) = (Vec3::zeros(), Vec3::zeros());
+            k += 1;
+        }
+        touching
+    }
+
+    /// [`leaf_lanes`](Self::leaf_lanes) compiled with AVX2 (4 f64 per vector instruction).
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[allow(clippy::too_many_arguments)]
+    #[target_feature(enable = "avx2")]
+    unsafe fn leaf_lanes_avx2<S, K: LaneKernel<S>>(
+        &self,
+        lo: usize,
+        hi: usize,
+        block: Block<S>,
+        partner: &mut [PartnerLoad],
+        force: &mut [Vec3],
+        torque: &mut [Vec3],
+        kernel: &K,
+    ) -> usize {
+        self.leaf_lanes(lo, hi, block, partner, force, torque, kernel)
+    }
+}
+
+/// Whether the CPU has AVX2 (cached by the standard library after the first query).
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
     }
 }
 

@@ -59,6 +59,7 @@ pub mod geometry;
 pub mod grid;
 pub mod history;
 mod integrate;
+mod lanes;
 pub mod material;
 pub mod measure;
 pub mod mesh;
@@ -97,3 +98,11 @@ pub use size_dist::{SizeClass, SizeDistribution, SizeSpec};
 pub use tool::{BodyLoads, Tool, ToolLoads, ToolShape};
 pub use wall::Wall;
 pub use world::{AdvanceReport, TimeStep, World, WorldBuilder};
+
+/// Let the plain Hertz–Mindlin pair pass use AVX2 where the CPU has it (`true`, the default) or
+/// keep it on the baseline instruction set (`false`). The results are bit-identical either way
+/// (`contact/hertz_mindlin_lanes.rs`); the switch exists to test that and to measure the
+/// difference. It applies to the whole process.
+pub fn set_vector_instructions(enabled: bool) {
+    gather::BASELINE_ONLY.store(!enabled, std::sync::atomic::Ordering::Relaxed);
+}

@@ -9,6 +9,7 @@ pub mod cohesion_jkr;
 pub mod cohesion_linear;
 pub mod composed;
 pub mod hertz_mindlin;
+pub(crate) mod hertz_mindlin_lanes;
 pub mod laws;
 pub mod normal_eepa;
 pub mod normal_hertz;

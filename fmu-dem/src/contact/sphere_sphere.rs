@@ -16,7 +16,7 @@ pub fn contact_sphere_sphere(ci: &Vec3, ri: f64, cj: &Vec3, rj: f64) -> Option<C
         return None;
     }
     let dist = d2.sqrt();
-    let normal = d / dist;
+    let normal = d * (1.0 / dist);
     let overlap = rs - dist;
     Some(ContactGeometry { normal, overlap, point: ci + normal * (ri - 0.5 * overlap) })
 }

@@ -6,7 +6,7 @@
 use crate::Vec3;
 
 /// Relative normal-component size below which the history rescale is skipped.
-const RESCALE_SKIP: f64 = 2e-12;
+pub(crate) const RESCALE_SKIP: f64 = 2e-12;
 
 /// Tangential force on body i [N] for one step. Updates the spring displacement `spring` δt [m]
 /// (world frame) in place.

@@ -95,3 +95,21 @@ fn rebuild_schedule_does_not_change_results() {
     assert!(state_bits(&a) == state_bits(&b), "results depend on the neighbour-list schedule");
     assert_eq!(loads_bits(&a), loads_bits(&b));
 }
+
+#[test]
+fn contact_pass_with_and_without_avx2_bit_identical() {
+    // Rolling friction on, so the lane kernel's rolling branch runs too.
+    let toml = small_bed_toml(400).replace("[soil_soil]\n", "[soil_soil]\nrolling_friction = 0.2\n");
+    assert!(toml.contains("rolling_friction = 0.2"));
+    let run = |vector: bool| {
+        fmu_dem::set_vector_instructions(vector);
+        let mut w = falling_bed_with_roller(&toml);
+        w.settle(0.08).unwrap();
+        w.advance(0.04).unwrap();
+        fmu_dem::set_vector_instructions(true);
+        (state_bits(&w), loads_bits(&w))
+    };
+    let (a, b) = (run(true), run(false));
+    assert!(a.0 == b.0, "positions/velocities differ with and without AVX2");
+    assert_eq!(a.1, b.1);
+}
