@@ -171,14 +171,10 @@ impl PairGather {
         S: PairState,
         F: Fn(&mut Block<S>, usize, usize, usize) -> Option<PairLoad> + Sync,
     {
-        let n = force.len();
-        debug_assert_eq!(self.built_for.map(|b| (b.1, b.2)), Some((pairs.len(), n)), "index not updated");
-        debug_assert!(partner.len() == pairs.len() && torque.len() == n);
-        let task = Task { gather: self, pairs, skip };
         let leaf = |t: &Task<'_>, lo, hi, b, pa: &mut [PartnerLoad], f: &mut [Vec3], to: &mut [Vec3]| {
             t.leaf_scalar(lo, hi, b, pa, f, to, eval)
         };
-        task.run(0, n, Block { state, offset: 0 }, partner, force, torque, &leaf)
+        self.pass(Task { gather: self, pairs, skip }, state, partner, force, torque, &leaf)
     }
 
     /// Contact pass as [`evaluate`](Self::evaluate), with a kernel that evaluates [`LANES`]
@@ -201,10 +197,6 @@ impl PairGather {
         S: PairState,
         K: LaneKernel<S>,
     {
-        let n = force.len();
-        debug_assert_eq!(self.built_for.map(|b| (b.1, b.2)), Some((pairs.len(), n)), "index not updated");
-        debug_assert!(partner.len() == pairs.len() && torque.len() == n);
-        let task = Task { gather: self, pairs, skip };
         let avx2 = !BASELINE_ONLY.load(Ordering::Relaxed) && has_avx2();
         let leaf = |t: &Task<'_>, lo, hi, b, pa: &mut [PartnerLoad], f: &mut [Vec3], to: &mut [Vec3]| {
             #[cfg(target_arch = "x86_64")]
@@ -214,7 +206,28 @@ impl PairGather {
             }
             t.leaf_lanes(lo, hi, b, pa, f, to, kernel)
         };
-        task.run(0, n, Block { state, offset: 0 }, partner, force, torque, &leaf)
+        self.pass(Task { gather: self, pairs, skip }, state, partner, force, torque, &leaf)
+    }
+
+    /// Both contact passes: the blocks of `task`, each evaluated by `leaf`.
+    fn pass<S, L>(
+        &self,
+        task: Task<'_>,
+        state: S,
+        partner: &mut [PartnerLoad],
+        force: &mut [Vec3],
+        torque: &mut [Vec3],
+        leaf: &L,
+    ) -> usize
+    where
+        S: PairState,
+        L: Fn(&Task<'_>, usize, usize, Block<S>, &mut [PartnerLoad], &mut [Vec3], &mut [Vec3]) -> usize + Sync,
+    {
+        let n = force.len();
+        let pairs = task.pairs.len();
+        debug_assert_eq!(self.built_for.map(|b| (b.1, b.2)), Some((pairs, n)), "index not updated");
+        debug_assert!(partner.len() == pairs && torque.len() == n);
+        task.run(0, n, Block { state, offset: 0 }, partner, force, torque, leaf)
     }
 
     /// Sum pass: add to `force[k]`, `torque[k]` the partner loads of the pairs (i, k), i
