@@ -40,6 +40,10 @@ pub(crate) struct IntegrateCtx<'a> {
     pub domain: &'a Aabb,
 }
 
+/// Particles per parallel task.
+const CHUNK: usize = 2048;
+
+/// Integrate every particle (no clumps).
 pub(crate) fn integrate(
     ctx: &IntegrateCtx<'_>,
     p: &mut Particles,
@@ -47,35 +51,7 @@ pub(crate) fn integrate(
     torque: &[Vec3],
     ref_pos: &[Vec3],
 ) -> IntegrateOutcome {
-    let dt = ctx.dt;
-    let g = ctx.gravity;
-    let vmax2 = ctx.max_speed * ctx.max_speed;
-    (
-        p.pos.par_iter_mut(),
-        p.vel.par_iter_mut(),
-        p.omega.par_iter_mut(),
-        p.mass.par_iter(),
-        p.inertia.par_iter(),
-        force.par_iter(),
-        torque.par_iter(),
-        ref_pos.par_iter(),
-    )
-        .into_par_iter()
-        .with_min_len(1024)
-        .map(|(x, v, w, &m, &inertia, f, t, x0)| {
-            *v += (f / m + g) * dt;
-            *x += *v * dt;
-            *w += t * (dt / inertia);
-            let speed2 = v.norm_squared();
-            let finite = x.iter().chain(v.iter()).chain(w.iter()).all(|c| c.is_finite());
-            IntegrateOutcome {
-                max_disp2: (*x - x0).norm_squared(),
-                max_speed2: speed2,
-                bad: !finite || speed2 > vmax2,
-                outside: !ctx.domain.contains(x),
-            }
-        })
-        .reduce(IntegrateOutcome::default, join)
+    integrate_where(ctx, p, force, torque, ref_pos, false)
 }
 
 /// As [`integrate`], skipping clump members (their bodies are integrated by `ClumpSet`).
@@ -86,36 +62,67 @@ pub(crate) fn integrate_free(
     torque: &[Vec3],
     ref_pos: &[Vec3],
 ) -> IntegrateOutcome {
-    let dt = ctx.dt;
-    let g = ctx.gravity;
-    let vmax2 = ctx.max_speed * ctx.max_speed;
-    (
-        p.pos.par_iter_mut(),
-        p.vel.par_iter_mut(),
-        p.omega.par_iter_mut(),
-        p.mass.par_iter(),
-        p.inertia.par_iter(),
-        force.par_iter(),
-        torque.par_iter(),
-        (ref_pos.par_iter(), p.clump.par_iter()),
-    )
-        .into_par_iter()
-        .with_min_len(1024)
-        .map(|(x, v, w, &m, &inertia, f, t, (x0, &c))| {
-            if c != NO_CLUMP {
-                return IntegrateOutcome::default();
+    integrate_where(ctx, p, force, torque, ref_pos, true)
+}
+
+/// The pass over fixed chunks of particles (plain loops, so the compiler can keep them tight);
+/// `skip_clumped` leaves clump members alone.
+fn integrate_where(
+    ctx: &IntegrateCtx<'_>,
+    p: &mut Particles,
+    force: &[Vec3],
+    torque: &[Vec3],
+    ref_pos: &[Vec3],
+    skip_clumped: bool,
+) -> IntegrateOutcome {
+    let n = p.pos.len();
+    let (mass, inertia, clump) = (&p.mass[..n], &p.inertia[..n], &p.clump[..]);
+    let (force, torque, ref_pos) = (&force[..n], &torque[..n], &ref_pos[..n]);
+    p.pos
+        .par_chunks_mut(CHUNK)
+        .zip(p.vel.par_chunks_mut(CHUNK))
+        .zip(p.omega.par_chunks_mut(CHUNK))
+        .enumerate()
+        .map(|(c, ((xs, vs), ws))| {
+            let mut out = IntegrateOutcome::default();
+            for (k, ((x, v), w)) in xs.iter_mut().zip(vs.iter_mut()).zip(ws.iter_mut()).enumerate() {
+                let i = c * CHUNK + k;
+                if skip_clumped && clump[i] != NO_CLUMP {
+                    continue;
+                }
+                let o = advance(ctx, x, v, w, mass[i], inertia[i], &force[i], &torque[i], &ref_pos[i]);
+                out = join(out, o);
             }
-            *v += (f / m + g) * dt;
-            *x += *v * dt;
-            *w += t * (dt / inertia);
-            let speed2 = v.norm_squared();
-            let finite = x.iter().chain(v.iter()).chain(w.iter()).all(|c| c.is_finite());
-            IntegrateOutcome {
-                max_disp2: (*x - x0).norm_squared(),
-                max_speed2: speed2,
-                bad: !finite || speed2 > vmax2,
-                outside: !ctx.domain.contains(x),
-            }
+            out
         })
         .reduce(IntegrateOutcome::default, join)
+}
+
+/// One particle's update and its contribution to the reductions.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn advance(
+    ctx: &IntegrateCtx<'_>,
+    x: &mut Vec3,
+    v: &mut Vec3,
+    w: &mut Vec3,
+    m: f64,
+    inertia: f64,
+    f: &Vec3,
+    t: &Vec3,
+    x0: &Vec3,
+) -> IntegrateOutcome {
+    let dt = ctx.dt;
+    *v += (f / m + ctx.gravity) * dt;
+    *x += *v * dt;
+    *w += t * (dt / inertia);
+    let speed2 = v.norm_squared();
+    let finite = |a: &Vec3| a.x.is_finite() & a.y.is_finite() & a.z.is_finite();
+    let ok = finite(x) & finite(v) & finite(w);
+    IntegrateOutcome {
+        max_disp2: (*x - x0).norm_squared(),
+        max_speed2: speed2,
+        bad: !ok || speed2 > ctx.max_speed * ctx.max_speed,
+        outside: !ctx.domain.contains(x),
+    }
 }
