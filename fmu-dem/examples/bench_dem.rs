@@ -58,6 +58,8 @@ struct Args {
     cache: PathBuf,
     peer: Option<String>,
     settle_only: bool,
+    /// Keep the contact pass off AVX2 (`--no-avx2`): the baseline path, same bits.
+    no_avx2: bool,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -68,6 +70,7 @@ fn parse_args() -> Result<Args, String> {
         cache: PathBuf::from("target/bench-dem"),
         peer: None,
         settle_only: false,
+        no_avx2: false,
     };
     let mut it = std::env::args().skip(1);
     while let Some(k) = it.next() {
@@ -81,6 +84,7 @@ fn parse_args() -> Result<Args, String> {
             "--peer" => a.peer = Some(value("--peer")?),
             "--mesh" => a.mesh = true,
             "--settle-only" => a.settle_only = true,
+            "--no-avx2" => a.no_avx2 = true,
             other => return Err(format!("unknown argument '{other}'")),
         }
     }
@@ -474,6 +478,19 @@ fn run_liggghts(input: &Path, n: usize, steps: usize) -> Result<Peer, String> {
     Ok(Peer { loop_s, particle_steps_per_s: (n * steps) as f64 / loop_s, bytes_per_particle: mem / n as f64 })
 }
 
+/// Whether the contact pass runs on AVX2 in this process.
+fn avx2_used(no_avx2: bool) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        !no_avx2 && std::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = no_avx2;
+        false
+    }
+}
+
 fn main() -> ExitCode {
     match real_main() {
         Ok(()) => ExitCode::SUCCESS,
@@ -507,14 +524,16 @@ fn real_main() -> Result<(), String> {
     if a.mesh {
         bed = clear_disc(&bed, c);
     }
+    fmu_dem::set_vector_instructions(!a.no_avx2);
     let ours = run_ours(&a, &bed, c)?;
     let mut json = format!(
-        "{{\"case\":\"packed-bed\",\"particles\":{},\"steps\":{},\"mesh\":{},\"threads\":{},\"wall_s\":{:.4},\
+        "{{\"case\":\"packed-bed\",\"particles\":{},\"steps\":{},\"mesh\":{},\"avx2\":{},\"threads\":{},\"wall_s\":{:.4},\
          \"particle_steps_per_s\":{:.6e},\"contacts_per_particle\":{:.4},\"coordination_number\":{:.4},\
          \"bytes_per_particle\":{:.1}",
         bed.len(),
         a.steps,
         a.mesh,
+        avx2_used(a.no_avx2),
         ours.threads,
         ours.wall_s,
         ours.particle_steps_per_s,
