@@ -80,12 +80,29 @@ struct HertzLanes<'a> {
 
 impl<'s> LaneKernel<&'s mut [Vec3]> for HertzLanes<'_> {
     #[inline(always)]
-    fn eval(&self, b: &mut Block<&'s mut [Vec3]>, p0: usize, n: usize, active: M) -> LoadLanes {
+    fn touches(&self, q: usize) -> bool {
+        let p = self.ctx.particles;
+        let [i, j] = self.pairs[q];
+        let (i, j) = (i as usize, j as usize);
+        let d2 = (p.pos[j] - p.pos[i]).norm_squared();
+        let rs = p.radius[i] + p.radius[j];
+        // contact_sphere_sphere's test (a NaN distance goes on to the kernel, as there).
+        !(d2 >= rs * rs || d2 == 0.0)
+    }
+
+    #[inline(always)]
+    fn keep_or_reset(&self, b: &mut Block<&'s mut [Vec3]>, q: usize, keep: bool) {
+        let s = &mut b.state[q - b.offset];
+        // All bits kept, or +0.0 (the scalar kernel's reset), by a mask rather than a branch.
+        let mask = u64::from(keep).wrapping_neg();
+        *s = s.map(|c| f64::from_bits(c.to_bits() & mask));
+    }
+
+    #[inline(always)]
+    fn eval(&self, b: &mut Block<&'s mut [Vec3]>, q: &[usize; LANES], n: usize, active: M) -> LoadLanes {
         let p = self.ctx.particles;
         let np = p.len();
         let mut l = PairSource::new(np, &p.pos, &p.vel, &p.omega, &p.radius, &p.mass);
-        // Padding lanes repeat the first pair (inactive: nothing is written for them).
-        let q: [usize; LANES] = std::array::from_fn(|k| if k < n { p0 + k } else { p0 });
         l.i = std::array::from_fn(|k| self.pairs[q[k]][0] as usize);
         l.j = std::array::from_fn(|k| self.pairs[q[k]][1] as usize);
         let material = &p.material[..np];
@@ -105,8 +122,8 @@ impl<'s> LaneKernel<&'s mut [Vec3]> for HertzLanes<'_> {
         let state = &b.state[..];
         let mut spring = V::gather(state, &std::array::from_fn(|k| q[k] - b.offset));
         let out = hertz_mindlin_lanes(&l, &mut spring, self.ctx.model.allow_tension, self.ctx.dt);
-        for k in 0..n {
-            b.state[p0 + k - b.offset] = spring.get(k);
+        for (k, &p) in q.iter().enumerate().take(n) {
+            b.state[p - b.offset] = spring.get(k);
         }
         out
     }

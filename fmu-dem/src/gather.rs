@@ -9,6 +9,11 @@
 //! touch writes −0.0 in every component: x + (−0.0) = x exactly for every x (IEEE 754), so adding
 //! it changes no bit.
 //!
+//! The lane pass ([`PairGather::evaluate_lanes`]) first lists a block's touching pairs by the
+//! kernel's own contact test (the others get the empty load and a reset history), then evaluates
+//! the listed pairs [`LANES`] at a time and sums them in list order, which is the pair order:
+//! the same sums in the same order.
+//!
 //! Sum pass ([`PairGather::add_partners`]): particle k adds the partner loads of its pairs
 //! (i, k), i ascending, in parallel over particles.
 //!
@@ -30,6 +35,8 @@ pub(crate) static BASELINE_ONLY: AtomicBool = AtomicBool::new(false);
 
 /// Particles per parallel task of the sum pass.
 const CHUNK: usize = 1024;
+/// Pairs the lane pass sorts at a time (touching ones into lanes).
+const CHUNK_PAIRS: usize = 64;
 /// Largest block of particles the contact pass evaluates in one task.
 const BLOCK: usize = 512;
 
@@ -59,11 +66,16 @@ pub(crate) struct LoadLanes {
 
 /// A pair kernel that evaluates [`LANES`] consecutive pairs at once (`lanes.rs`).
 pub(crate) trait LaneKernel<S>: Sync {
-    /// Evaluate pairs `p0..p0 + n` of the list (`n` ≤ [`LANES`]; lane k is pair p0 + k, lanes
-    /// from `n` on are padding and must not read the list) where `active` (false for padding
-    /// and bonded pairs, whose state stays as it is); `block` holds the block's state as in
-    /// [`PairGather::evaluate`].
-    fn eval(&self, block: &mut Block<S>, p0: usize, n: usize, active: M) -> LoadLanes;
+    /// Evaluate the pairs `pairs[..n]` of the list (`n` ≤ [`LANES`]; lane k is pair
+    /// `pairs[k]`; lanes from `n` on are padding: they repeat a pair and write nothing) where
+    /// `active`; `block` holds the block's state as in [`PairGather::evaluate`].
+    fn eval(&self, block: &mut Block<S>, pairs: &[usize; LANES], n: usize, active: M) -> LoadLanes;
+    /// The kernel's own contact test for pair `p`, cheap, without writing anything: pairs for
+    /// which it is false are not evaluated.
+    fn touches(&self, p: usize) -> bool;
+    /// Keep pair `p`'s state if `keep`, else reset it (a pair found apart by [`touches`]
+    /// (Self::touches)); written without a branch on `keep`.
+    fn keep_or_reset(&self, block: &mut Block<S>, p: usize, keep: bool);
 }
 
 /// Load on the partner j of a pair (i, j), kept until the sum pass.
@@ -364,34 +376,48 @@ impl Task<'_> {
         let mut touching = 0;
         let mut k = lo;
         let (mut fk, mut tk) = (Vec3::zeros(), Vec3::zeros());
-        let mut p0 = start;
-        while p0 < end {
-            let n = (end - p0).min(LANES);
-            let mut active = M::default();
-            for l in 0..n {
-                active.set(l, !self.skip.get(p0 + l).copied().unwrap_or(false));
+        // Per chunk of pairs: the touching ones are listed (in pair order, without branches),
+        // the others get the empty partner load and a reset state; the listed ones are then
+        // evaluated LANES at a time and summed in that order, which is the pair order.
+        let mut sel = [0usize; CHUNK_PAIRS];
+        let mut c0 = start;
+        while c0 < end {
+            let c1 = (c0 + CHUNK_PAIRS).min(end);
+            let mut m = 0;
+            for p in c0..c1 {
+                let skipped = self.skip.get(p).copied().unwrap_or(false);
+                let touch = !skipped && kernel.touches(p);
+                kernel.keep_or_reset(&mut block, p, touch || skipped);
+                partner[p - offset] = PartnerLoad::NONE;
+                sel[m] = p;
+                m += usize::from(touch);
             }
-            let out = kernel.eval(&mut block, p0, n, active);
-            for l in 0..n {
-                let p = p0 + l;
-                let i = self.pairs[p][0] as usize;
-                while k < i {
-                    force[k - lo] = fk;
-                    torque[k - lo] = tk;
-                    (fk, tk) = (Vec3::zeros(), Vec3::zeros());
-                    k += 1;
+            for l0 in (0..m).step_by(LANES) {
+                let n = (m - l0).min(LANES);
+                let q: [usize; LANES] = std::array::from_fn(|l| sel[l0 + if l < n { l } else { 0 }]);
+                let mut active = M::default();
+                for l in 0..n {
+                    active.set(l, true);
                 }
-                partner[p - offset] = if out.touching.get(l) {
-                    touching += 1;
-                    let f = out.force.get(l);
-                    fk += f;
-                    tk += out.torque_i.get(l);
-                    PartnerLoad { force: -f, torque: out.torque_j.get(l) }
-                } else {
-                    PartnerLoad::NONE
-                };
+                let out = kernel.eval(&mut block, &q, n, active);
+                for (l, &p) in q.iter().enumerate().take(n) {
+                    let i = self.pairs[p][0] as usize;
+                    while k < i {
+                        force[k - lo] = fk;
+                        torque[k - lo] = tk;
+                        (fk, tk) = (Vec3::zeros(), Vec3::zeros());
+                        k += 1;
+                    }
+                    if out.touching.get(l) {
+                        touching += 1;
+                        let f = out.force.get(l);
+                        fk += f;
+                        tk += out.torque_i.get(l);
+                        partner[p - offset] = PartnerLoad { force: -f, torque: out.torque_j.get(l) };
+                    }
+                }
             }
-            p0 += n;
+            c0 = c1;
         }
         while k < hi {
             force[k - lo] = fk;
