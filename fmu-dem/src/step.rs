@@ -86,17 +86,33 @@ impl World {
             gap: nl.gap,
         };
         let (g, skip) = (&buf.gather, &buf.bonded[..]);
-        buf.touching_pairs = if plain {
-            let spring = &mut nl.pair_hist.spring;
-            pair_forces(&ctx, &nl.pairs, g, skip, spring, &mut buf.partner, &mut buf.force, &mut buf.torque)
+        let (walls, tools, bodies) = (&self.walls, &self.tools, &nl.bodies);
+        // The pair and the body contacts write disjoint buffers: one parallel call for both.
+        let (touching, ()) = if plain {
+            let (spring, body_spring) = (&mut nl.pair_hist.spring, &mut nl.body_hist.spring);
+            rayon::join(
+                || pair_forces(&ctx, &nl.pairs, g, skip, spring, &mut buf.partner, &mut buf.force, &mut buf.torque),
+                || body_forces(&ctx, walls, tools, bodies, body_spring, &mut buf.body_out),
+            )
         } else {
-            pair_forces_composed(&ctx, &nl.pairs, g, skip, hist, &mut buf.partner, &mut buf.force, &mut buf.torque)
+            let body_hist = &mut nl.body_hist;
+            rayon::join(
+                || {
+                    pair_forces_composed(
+                        &ctx,
+                        &nl.pairs,
+                        g,
+                        skip,
+                        hist,
+                        &mut buf.partner,
+                        &mut buf.force,
+                        &mut buf.torque,
+                    )
+                },
+                || body_forces_composed(&ctx, walls, tools, bodies, body_hist, &mut buf.body_out),
+            )
         };
-        if plain {
-            body_forces(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist.spring, &mut buf.body_out);
-        } else {
-            body_forces_composed(&ctx, &self.walls, &self.tools, &nl.bodies, &mut nl.body_hist, &mut buf.body_out);
-        }
+        buf.touching_pairs = touching;
         StageTimers::lap(&mut clock, &mut self.timers.contacts);
 
         // (3) Accumulate in a fixed order: the partner sides of the pairs.
