@@ -6,7 +6,8 @@
 //! v_c = v + ω × (c − x).
 //!
 //! Two kernels per pass, chosen once per pass by the step: the plain Hertz–Mindlin kernel
-//! (`pair_forces`, `body_forces`) when every material pair uses the plain laws, and the composed
+//! (`pair_forces` on lanes of 4 pairs, `contact/hertz_mindlin_lanes.rs`; `body_forces`) when
+//! every material pair uses the plain laws, and the composed
 //! kernel (`pair_forces_composed`, `body_forces_composed`, `contact/composed.rs`) otherwise,
 //! which also carries the normal-law and EPSD history and detects JKR contacts across their gap
 //! (geometry with radii grown by the gap, overlap reduced by it).
