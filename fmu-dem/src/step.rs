@@ -1,5 +1,6 @@
 //! The step pipeline, one stage after the other: (1) neighbours: rebuild the Verlet list if
-//! needed (`neighbour.rs`); (2) contacts: per-contact forces in parallel (`forces.rs`), the
+//! needed (`neighbour.rs`); (2) contacts: per-contact forces in parallel (`forces.rs`; the pair
+//! and the particle–body passes side by side in one rayon join), the
 //! plain Hertz–Mindlin kernel if every material pair uses the plain laws, else the composed
 //! kernel (one choice per pass); the pair pass runs over blocks of particles and sums each
 //! particle's own pairs (k, j), j ascending, as it goes, keeping the partner's load per pair
