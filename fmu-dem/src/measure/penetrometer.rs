@@ -12,7 +12,8 @@
 //!   depth.
 //! The resistance is the vertical contact force on the probe averaged over each depth increment,
 //! divided by the base area: q = F_z / (π D²/4) [Pa] (tip plus shaft friction, as a cone
-//! penetrometer reads), against depth below the local surface at the start. Seeds 001 and 002
+//! penetrometer reads), against depth below the local bed surface at the start
+//! (`tracked::bed_surface_at`: particles thrown above the bed do not count). Seeds 001 and 002
 //! name a cone penetrometer (TJS-100) without its cone, hence the ASABE cone. The push speed should
 //! stay slow against the particles' rebound (the ASABE rate is 0.03 m/s; faster pushes add inertia
 //! to q). The coefficient of variation of compaction (CVSC, seed 002) is the CV (sample standard
@@ -28,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use super::zones::mean_cv;
 use crate::error::DemError;
 use crate::geometry::PenetrometerCone;
-use crate::measure::tracked::local_surface_at;
+use crate::measure::tracked::bed_surface_at;
 use crate::tool::{Tool, ToolShape};
 use crate::world::World;
 
@@ -234,7 +235,7 @@ pub fn measure(world: &World, spec: &PenetrometerSpec) -> Result<Penetration, De
     // Largest particle diameter [m], for the floor clearance.
     let dmax = 2.0 * w.particles.radius.iter().copied().fold(0.0, f64::max);
     for (k, pt) in spec.points.iter().enumerate() {
-        let surface = local_surface_at(&w.particles, *pt, column).ok_or_else(|| {
+        let surface = bed_surface_at(&w.particles, *pt, column).ok_or_else(|| {
             DemError::config("measure.penetrometer.points", format!("no particles under point {k} {pt:?}"))
         })?;
         if let Some(c) = w.container {

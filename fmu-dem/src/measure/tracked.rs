@@ -128,9 +128,70 @@ pub fn local_surface_at(p: &Particles, xy: [f64; 2], column: f64) -> Option<f64>
         .reduce(f64::max)
 }
 
+/// Particles a bed particle needs in its column within [`SUPPORT_SPAN`] of its own diameter
+/// below its top, for [`bed_surface_at`].
+const SUPPORT_COUNT: usize = 3;
+/// Depth below a particle's top, in its diameters, searched for support.
+const SUPPORT_SPAN: f64 = 2.0;
+
+/// Height of the bed's surface in the vertical column of radius `column` [m] around `xy` [m]:
+/// the highest particle top with at least [`SUPPORT_COUNT`] other particles of the column whose
+/// tops lie within [`SUPPORT_SPAN`] of its diameter below it, so that particles thrown into the
+/// air or lying loose far above the bed (a tool's spray) do not count as the surface. A particle
+/// resting on the bed counts. `None` without particles in the column; the highest top when no
+/// particle has that support.
+#[must_use]
+pub fn bed_surface_at(p: &Particles, xy: [f64; 2], column: f64) -> Option<f64> {
+    let c2 = column * column;
+    let mut tops: Vec<(f64, f64)> = (0..p.len())
+        .filter(|&k| (p.pos[k].x - xy[0]).powi(2) + (p.pos[k].y - xy[1]).powi(2) <= c2)
+        .map(|k| (p.pos[k].z + p.radius[k], 2.0 * p.radius[k]))
+        .collect();
+    tops.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let highest = tops.first()?.0;
+    let supported = (0..tops.len()).find(|&k| {
+        let (top, d) = tops[k];
+        tops[k + 1..].iter().take_while(|t| t.0 >= top - SUPPORT_SPAN * d).count() >= SUPPORT_COUNT
+    });
+    Some(supported.map_or(highest, |k| tops[k].0))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::material::MaterialId;
+    use crate::particles::ParticleSpec;
+
+    #[test]
+    fn bed_surface_ignores_particles_in_the_air_above_the_bed() {
+        // A bed of 3 layers of 4 mm spheres up to z = 0.024 m (top 0.026 m), one sphere resting
+        // on it, and two thrown 0.08 and 0.15 m above it.
+        let r = 0.002;
+        let mut p = Particles::default();
+        let mut id = 0;
+        let mut add = |p: &mut Particles, x: f64, y: f64, z: f64| {
+            p.push(id, &ParticleSpec::at_rest([x, y, z], r, MaterialId(0)), 2500.0);
+            id += 1;
+        };
+        for layer in 0..3 {
+            for i in -3..=3 {
+                for j in -3..=3 {
+                    add(&mut p, 0.004 * i as f64, 0.004 * j as f64, 0.016 + 0.004 * layer as f64);
+                }
+            }
+        }
+        add(&mut p, 0.001, 0.0, 0.028);
+        add(&mut p, 0.0, 0.001, 0.10);
+        add(&mut p, -0.001, 0.0, 0.17);
+        assert_eq!(local_surface_at(&p, [0.0, 0.0], 0.01), Some(0.17 + r));
+        assert_eq!(bed_surface_at(&p, [0.0, 0.0], 0.01), Some(0.028 + r));
+        // Only the flying spheres in a column: the highest top.
+        let mut q = Particles::default();
+        add(&mut q, 0.0, 0.0, 0.10);
+        add(&mut q, 0.0, 0.0, 0.17);
+        assert_eq!(bed_surface_at(&q, [0.0, 0.0], 0.01), Some(0.17 + r));
+        assert_eq!(bed_surface_at(&q, [1.0, 1.0], 0.01), None);
+    }
 
     #[test]
     fn depth_summary_mean_std_and_qualified_rate() {
