@@ -10,14 +10,13 @@
 # existing OUT.
 # Usage: examples/slope-adaptive/paper_sweep.sh [EXAMPLE_DIR_OR_SYSTEM] [OUT] [JOBS]
 set -e
-# CVSC: add --response cvsc=last(dem.penetrometer.cvsc) once [measure.penetrometer] is on in
-# dem/scenario.toml (off by default, see README.md).
 SYS=${1:-examples/slope-adaptive}
 OUT=${2:-out/slope-adaptive}
 JOBS=${3:-1}
 SEEDSIM=${SEEDSIM:-cargo run --release -q --}
 RESP="--response fl=mean(dem.wheel_l.force.z,0.18,0.34) --response fr=mean(dem.wheel_r.force.z,0.18,0.34)
- --response sl=std(dem.wheel_l.force.z,0.18,0.34) --response sr=std(dem.wheel_r.force.z,0.18,0.34)"
+ --response sl=std(dem.wheel_l.force.z,0.18,0.34) --response sr=std(dem.wheel_r.force.z,0.18,0.34)
+ --response cvsc=last(dem.penetrometer.cvsc)"
 if [ "${SKIP_SWEEP:-0}" = 0 ]; then
 $SEEDSIM sweep "$SYS" --design ccd --alpha rotatable --centre-points 6 \
   --factor mbd.lky.scale=-0.015:0.015 --factor mbd.lkz_l.scale=-0.012:0.012 \
