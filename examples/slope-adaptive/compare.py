@@ -8,8 +8,8 @@ Prints Table 3 (CVSC per design point, ours beside the paper's, relative differe
 CVSC / left-right asymmetry against the slope variation rate, and checks the stated trend
 (asymmetry growing with the rate). Units: L_ky, L_kz in mm, delta in deg, forces in N.
 Writes the tables as CCD_DIR/compare.csv and SLOPE_DIR/compare.csv (units in the headers;
-`_ours` beside `_paper`; an empty cell where a value is missing, e.g. CVSC with the
-penetrometer off) for paper_sweep.sh's plots.
+`_ours` beside `_paper`; an empty cell where a value is missing, e.g. CVSC from a sweep
+without the penetrometer) for paper_sweep.sh's plots.
 """
 import csv
 import math
