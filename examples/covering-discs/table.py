@@ -5,7 +5,8 @@ Reads each complete run of OUT/runs/ (its spec.json: mbd.open_l.scale = opening 
 mbd.travel.scale = forward speed [m/s]; its signals.csv). Per run and seed (the paper's axes: "vertical"
 = along the travel, x; "horizontal" = lateral, y):
 - after covering: |dx|, |dy| of the seed when the roller's front reaches it (the discs have
-  passed it by then; DEFAULT / PAPER_SCALE hold the unit's start geometry);
+  passed it by then; DEFAULT / PAPER_SCALE hold the unit's start geometry), from its position at
+  SETTLED_AT = 0.2 s (at rest after its drop; the discs still 0.5 m away);
 - after compaction: the change of |dx|, |dy| and of the seed height from then to the end of
   the run, for seeds the roller has passed by the end;
 - sowing depth: the soil over the seed at the end (`tracked.NAME.depth`, highest particle top
@@ -40,6 +41,10 @@ PAPER_SCALE = {
     "ridge_end": 3.45,
     "seeds": {f"seed{k + 1}": 1.2 + 0.3 * k for k in range(7)},
 }
+# Time [s] of the seed's reference position: the seeds drop 0.2 s (default; paper scale 0.3 s)
+# before the run starts and come to rest in its first 0.1 s; at 0.2 s the discs have moved 0.03 m
+# and are still 0.5 m from the first seed.
+SETTLED_AT = 0.2
 # The roller touches soil this far ahead of its axle (radius 0.10 m + 20 mm) [m].
 ROLLER_REACH = 0.12
 # Seed 000 Section 3.1: maximum soil particle speed [m/s] against forward speed [m/s].
@@ -71,7 +76,12 @@ def measures(signals):
             passed_discs = DISC_X0 + q[k_cov] >= x0 + 0.15
         if not passed_discs:
             continue
-        dx, dy, dz = s[f"{key}.dx"], s[f"{key}.dy"], s[f"{key}.dz"]
+        # Displacements from the seed's position at SETTLED_AT (at rest after its drop, the discs
+        # still far), not from the run start: the seed is still settling in the run's first 0.1 s.
+        k_ref = next(k for k in range(len(t)) if t[k] >= SETTLED_AT - 1e-9)
+        dx = [v - s[f"{key}.dx"][k_ref] for v in s[f"{key}.dx"]]
+        dy = [v - s[f"{key}.dy"][k_ref] for v in s[f"{key}.dy"]]
+        dz = s[f"{key}.dz"]
         seed = {"v_cov": abs(dx[k_cov]) * 1e3, "h_cov": abs(dy[k_cov]) * 1e3}
         end = len(t) - 1
         if ROLLER_X0 + q[end] >= x0 + ROLLER_REACH:
