@@ -170,8 +170,9 @@ fn vertical_displacement_falls_with_opening_angle_and_soil_speed_rises_with_spee
 
 /// The paper's vertical direction with speed. Asserted (and held) while the seed was of the soil
 /// material; with the seed's own material (issue 6) the one seed of this case moves 10.2 mm at
-/// 0.75 m/s and 4.9 mm at 1.47 m/s (README, Test), so the assertion stands as the paper states it
-/// and the test is ignored (`-- --ignored` runs it), as the horizontal directions below.
+/// 0.75 m/s and 4.9 mm at 1.47 m/s, and two other beds give 8.1 -> 15.5 and 7.2 -> 7.0 mm (README,
+/// Test): not resolved by one seed. The assertion stands as the paper states it and the test is
+/// ignored (`-- --ignored` runs it), as the horizontal directions below.
 #[test]
 #[ignore = "with the seed material the single seed's vertical displacement falls with speed at this size (README, Test)"]
 fn vertical_displacement_rises_with_speed() {
