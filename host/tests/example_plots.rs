@@ -89,7 +89,8 @@ fn covering_discs_table_csv_and_plots() {
     let (_tmp, out) = run_script("covering-discs", "sweep.sh", &[]);
     let c = out.join("compare.csv");
     let k = |a: &'static str, v: &'static str| [("opening angle [deg]", a), ("speed [m/s]", v)];
-    // Run 0 (50 deg, 0.75 m/s): seeds 1 and 2 at dx = -12 / -14 mm, dy = -20 mm.
+    // Run 0 (50 deg, 0.75 m/s): seeds 1 and 2 moved dx = -12 / -14 mm, dy = -20 mm after their
+    // position at 0.2 s (-5, -4 mm from the drop, not counted).
     assert!(close(value(&c, &k("50", "0.75"), "vertical_after_covering_ours [mm]"), 13.0));
     assert!(close(value(&c, &k("50", "0.75"), "horizontal_after_covering_ours [mm]"), 20.0));
     assert!(close(value(&c, &k("50", "0.75"), "vertical_change_by_compaction_ours [mm]"), 0.0));
