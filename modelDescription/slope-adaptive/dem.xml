@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{ddab52c5-c2c8-f87d-cc4f-38299a089897}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-dem soil DEM" guid="{2d890a64-1e8f-5579-2ecd-26e31629f566}" description="Soil DEM (Hertz-Mindlin spheres) with kinematic tool bodies; tool loads averaged over the step" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_dem" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -124,7 +124,7 @@
       <Real start="0" min="0" max="2147483647.5"/>
     </ScalarVariable>
     <ScalarVariable name="bed.fill_height" valueReference="27" description="Target settled bed height above the floor (0 = use bed.count) [m]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.08" min="0"/>
+      <Real unit="m" start="0.14" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="bed.seed" valueReference="28" description="Random seed of the bed [1]" causality="parameter" variability="fixed" initial="exact">
       <Real start="2025" min="0" max="9007199254740992"/>
@@ -435,40 +435,46 @@
     <ScalarVariable name="bonds.broken" valueReference="130" description="Bonds broken so far" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_peak" valueReference="131" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="penetrometer.mean_resistance" valueReference="131" description="Mean penetration resistance at cvsc_depth (0 before the measurement)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="penetrometer.cvsc" valueReference="132" description="Coefficient of variation of soil compaction at cvsc_depth [%]" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel_l.force_peak" valueReference="133" description="Tool wheel_l: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.force_mean" valueReference="132" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.force_mean" valueReference="134" description="Tool wheel_l: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_peak" valueReference="133" description="Tool wheel_l: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_peak" valueReference="135" description="Tool wheel_l: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_l.torque_mean" valueReference="134" description="Tool wheel_l: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_l.torque_mean" valueReference="136" description="Tool wheel_l: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_peak" valueReference="135" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_peak" valueReference="137" description="Tool wheel_r: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.force_mean" valueReference="136" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.force_mean" valueReference="138" description="Tool wheel_r: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_peak" valueReference="137" description="Tool wheel_r: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_peak" valueReference="139" description="Tool wheel_r: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel_r.torque_mean" valueReference="138" description="Tool wheel_r: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel_r.torque_mean" valueReference="140" description="Tool wheel_r: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_peak" valueReference="139" description="Tool opener: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_peak" valueReference="141" description="Tool opener: largest step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.force_mean" valueReference="140" description="Tool opener: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.force_mean" valueReference="142" description="Tool opener: mean step-averaged |F| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque_peak" valueReference="141" description="Tool opener: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque_peak" valueReference="143" description="Tool opener: largest step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="opener.torque_mean" valueReference="142" description="Tool opener: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="opener.torque_mean" valueReference="144" description="Tool opener: mean step-averaged |T| so far" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -530,6 +536,8 @@
       <Unknown index="140" dependencies=""/>
       <Unknown index="141" dependencies=""/>
       <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="87"/>
@@ -588,6 +596,8 @@
       <Unknown index="140"/>
       <Unknown index="141"/>
       <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
