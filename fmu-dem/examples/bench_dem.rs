@@ -478,19 +478,6 @@ fn run_liggghts(input: &Path, n: usize, steps: usize) -> Result<Peer, String> {
     Ok(Peer { loop_s, particle_steps_per_s: (n * steps) as f64 / loop_s, bytes_per_particle: mem / n as f64 })
 }
 
-/// Whether the contact pass runs on AVX2 in this process.
-fn avx2_used(no_avx2: bool) -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        !no_avx2 && std::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        let _ = no_avx2;
-        false
-    }
-}
-
 fn main() -> ExitCode {
     match real_main() {
         Ok(()) => ExitCode::SUCCESS,
@@ -533,7 +520,7 @@ fn real_main() -> Result<(), String> {
         bed.len(),
         a.steps,
         a.mesh,
-        avx2_used(a.no_avx2),
+        fmu_dem::vector_instructions_in_use(),
         ours.threads,
         ours.wall_s,
         ours.particle_steps_per_s,

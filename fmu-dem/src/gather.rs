@@ -183,10 +183,8 @@ impl PairGather {
         S: PairState,
         F: Fn(&mut Block<S>, usize, usize, usize) -> Option<PairLoad> + Sync,
     {
-        let leaf = |t: &Task<'_>, lo, hi, b, pa: &mut [PartnerLoad], f: &mut [Vec3], to: &mut [Vec3]| {
-            t.leaf_scalar(lo, hi, b, pa, f, to, eval)
-        };
-        self.pass(Task { gather: self, pairs, skip }, state, partner, force, torque, &leaf)
+        let leaf = |t: &Task<'_>, lo, hi, b, out: BlockOut<'_>| t.leaf_scalar(lo, hi, b, out, eval);
+        self.pass(Task { gather: self, pairs, skip }, state, BlockOut { partner, force, torque }, &leaf)
     }
 
     /// Contact pass as [`evaluate`](Self::evaluate), with a kernel that evaluates [`LANES`]
@@ -209,37 +207,29 @@ impl PairGather {
         S: PairState,
         K: LaneKernel<S>,
     {
-        let avx2 = !BASELINE_ONLY.load(Ordering::Relaxed) && has_avx2();
-        let leaf = |t: &Task<'_>, lo, hi, b, pa: &mut [PartnerLoad], f: &mut [Vec3], to: &mut [Vec3]| {
+        let avx2 = avx2_in_use();
+        let leaf = |t: &Task<'_>, lo, hi, b, out: BlockOut<'_>| {
             #[cfg(target_arch = "x86_64")]
             if avx2 {
                 // SAFETY: `has_avx2` found the feature on this CPU.
-                return unsafe { t.leaf_lanes_avx2(lo, hi, b, pa, f, to, kernel) };
+                return unsafe { t.leaf_lanes_avx2(lo, hi, b, out, kernel) };
             }
-            t.leaf_lanes(lo, hi, b, pa, f, to, kernel)
+            t.leaf_lanes(lo, hi, b, out, kernel)
         };
-        self.pass(Task { gather: self, pairs, skip }, state, partner, force, torque, &leaf)
+        self.pass(Task { gather: self, pairs, skip }, state, BlockOut { partner, force, torque }, &leaf)
     }
 
     /// Both contact passes: the blocks of `task`, each evaluated by `leaf`.
-    fn pass<S, L>(
-        &self,
-        task: Task<'_>,
-        state: S,
-        partner: &mut [PartnerLoad],
-        force: &mut [Vec3],
-        torque: &mut [Vec3],
-        leaf: &L,
-    ) -> usize
+    fn pass<S, L>(&self, task: Task<'_>, state: S, out: BlockOut<'_>, leaf: &L) -> usize
     where
         S: PairState,
-        L: Fn(&Task<'_>, usize, usize, Block<S>, &mut [PartnerLoad], &mut [Vec3], &mut [Vec3]) -> usize + Sync,
+        L: Fn(&Task<'_>, usize, usize, Block<S>, BlockOut<'_>) -> usize + Sync,
     {
-        let n = force.len();
+        let n = out.force.len();
         let pairs = task.pairs.len();
         debug_assert_eq!(self.built_for.map(|b| (b.1, b.2)), Some((pairs, n)), "index not updated");
-        debug_assert!(partner.len() == pairs && torque.len() == n);
-        task.run(0, n, Block { state, offset: 0 }, partner, force, torque, leaf)
+        debug_assert!(out.partner.len() == pairs && out.torque.len() == n);
+        task.run(0, n, Block { state, offset: 0 }, out, leaf)
     }
 
     /// Sum pass: add to `force[k]`, `torque[k]` the partner loads of the pairs (i, k), i
@@ -270,6 +260,24 @@ pub(crate) struct Block<S> {
     pub offset: usize,
 }
 
+/// What one block of the contact pass writes: its particles' own-pair sums (`force`, `torque`)
+/// and its pairs' partner loads.
+struct BlockOut<'a> {
+    partner: &'a mut [PartnerLoad],
+    force: &'a mut [Vec3],
+    torque: &'a mut [Vec3],
+}
+
+impl BlockOut<'_> {
+    /// The first `pairs` pairs and `particles` particles, and the rest.
+    fn split(self, pairs: usize, particles: usize) -> (Self, Self) {
+        let (p0, p1) = self.partner.split_at_mut(pairs);
+        let (f0, f1) = self.force.split_at_mut(particles);
+        let (t0, t1) = self.torque.split_at_mut(particles);
+        (BlockOut { partner: p0, force: f0, torque: t0 }, BlockOut { partner: p1, force: f1, torque: t1 })
+    }
+}
+
 /// What every block of one contact pass shares.
 struct Task<'a> {
     gather: &'a PairGather,
@@ -278,55 +286,33 @@ struct Task<'a> {
 }
 
 impl Task<'_> {
-    /// Particles `lo..hi` (`force`, `torque` are their entries; `block` and `partner` hold their
-    /// pairs), halved until at most [`BLOCK`] and run in parallel.
-    #[allow(clippy::too_many_arguments)]
-    fn run<S, L>(
-        &self,
-        lo: usize,
-        hi: usize,
-        block: Block<S>,
-        partner: &mut [PartnerLoad],
-        force: &mut [Vec3],
-        torque: &mut [Vec3],
-        leaf: &L,
-    ) -> usize
+    /// Particles `lo..hi` (`out` holds their sums and their pairs' partner loads, `block` their
+    /// pairs' state), halved until at most [`BLOCK`] and run in parallel.
+    fn run<S, L>(&self, lo: usize, hi: usize, block: Block<S>, out: BlockOut<'_>, leaf: &L) -> usize
     where
         S: PairState,
-        L: Fn(&Self, usize, usize, Block<S>, &mut [PartnerLoad], &mut [Vec3], &mut [Vec3]) -> usize + Sync,
+        L: Fn(&Self, usize, usize, Block<S>, BlockOut<'_>) -> usize + Sync,
     {
         let first = &self.gather.first;
         if hi - lo > BLOCK {
             let mid = lo + (hi - lo) / 2;
             let cut = (first[mid] - first[lo]) as usize;
             let (s0, s1) = block.state.split_at(cut);
-            let (p0, p1) = partner.split_at_mut(cut);
-            let (f0, f1) = force.split_at_mut(mid - lo);
-            let (t0, t1) = torque.split_at_mut(mid - lo);
+            let (o0, o1) = out.split(cut, mid - lo);
             let b0 = Block { state: s0, offset: block.offset };
             let b1 = Block { state: s1, offset: block.offset + cut };
-            let (a, b) =
-                rayon::join(|| self.run(lo, mid, b0, p0, f0, t0, leaf), || self.run(mid, hi, b1, p1, f1, t1, leaf));
+            let (a, b) = rayon::join(|| self.run(lo, mid, b0, o0, leaf), || self.run(mid, hi, b1, o1, leaf));
             return a + b;
         }
-        leaf(self, lo, hi, block, partner, force, torque)
+        leaf(self, lo, hi, block, out)
     }
 
     /// One block, pair by pair.
-    #[allow(clippy::too_many_arguments)]
-    fn leaf_scalar<S, F>(
-        &self,
-        lo: usize,
-        hi: usize,
-        block: Block<S>,
-        partner: &mut [PartnerLoad],
-        force: &mut [Vec3],
-        torque: &mut [Vec3],
-        eval: &F,
-    ) -> usize
+    fn leaf_scalar<S, F>(&self, lo: usize, hi: usize, block: Block<S>, out: BlockOut<'_>, eval: &F) -> usize
     where
         F: Fn(&mut Block<S>, usize, usize, usize) -> Option<PairLoad>,
     {
+        let BlockOut { partner, force, torque } = out;
         let first = &self.gather.first;
         let mut block = block;
         let offset = block.offset;
@@ -357,18 +343,16 @@ impl Task<'_> {
 
     /// One block, [`LANES`] pairs at a time (the pairs run on across particles); the loads are
     /// then summed pair by pair as in [`leaf_scalar`](Self::leaf_scalar).
-    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn leaf_lanes<S, K: LaneKernel<S>>(
         &self,
         lo: usize,
         hi: usize,
         block: Block<S>,
-        partner: &mut [PartnerLoad],
-        force: &mut [Vec3],
-        torque: &mut [Vec3],
+        out: BlockOut<'_>,
         kernel: &K,
     ) -> usize {
+        let BlockOut { partner, force, torque } = out;
         let first = &self.gather.first;
         let (start, end) = (first[lo] as usize, first[hi] as usize);
         let mut block = block;
@@ -433,20 +417,22 @@ impl Task<'_> {
     /// # Safety
     /// The CPU must support AVX2.
     #[cfg(target_arch = "x86_64")]
-    #[allow(clippy::too_many_arguments)]
     #[target_feature(enable = "avx2")]
     unsafe fn leaf_lanes_avx2<S, K: LaneKernel<S>>(
         &self,
         lo: usize,
         hi: usize,
         block: Block<S>,
-        partner: &mut [PartnerLoad],
-        force: &mut [Vec3],
-        torque: &mut [Vec3],
+        out: BlockOut<'_>,
         kernel: &K,
     ) -> usize {
-        self.leaf_lanes(lo, hi, block, partner, force, torque, kernel)
+        self.leaf_lanes(lo, hi, block, out, kernel)
     }
+}
+
+/// Whether the lane pass runs with AVX2: not switched off and the CPU has it.
+pub(crate) fn avx2_in_use() -> bool {
+    !BASELINE_ONLY.load(Ordering::Relaxed) && has_avx2()
 }
 
 /// Whether the CPU has AVX2 (cached by the standard library after the first query).

@@ -106,3 +106,10 @@ pub use world::{AdvanceReport, TimeStep, World, WorldBuilder};
 pub fn set_vector_instructions(enabled: bool) {
     gather::BASELINE_ONLY.store(!enabled, std::sync::atomic::Ordering::Relaxed);
 }
+
+/// Whether the plain pair pass uses AVX2 now: allowed ([`set_vector_instructions`]) and the CPU
+/// has it.
+#[must_use]
+pub fn vector_instructions_in_use() -> bool {
+    gather::avx2_in_use()
+}
