@@ -28,6 +28,12 @@
 #define OMEGA_EPS 1e-9
 
 /**
+ * Largest accepted dt as a fraction of the Hertz contact time at the current impact speed
+ * (at least 4 steps per impact).
+ */
+#define MAX_DT_FRACTION_HERTZ 0.25
+
+/**
  * Accepted deviation of an input quaternion's norm from 1.
  */
 #define QUAT_NORM_TOL 1e-6

@@ -323,6 +323,21 @@ impl World {
         Ok(second)
     }
 
+    /// Free-fall time [s] of the highest particle to the floor (the container's, else the lowest
+    /// particle); 0 without gravity.
+    fn fall_time(&self) -> f64 {
+        let g = self.config.gravity.norm();
+        let p = &self.particles;
+        let zmax = p.pos.iter().map(|x| x.z).fold(f64::NEG_INFINITY, f64::max);
+        let zfloor =
+            self.container.map_or_else(|| p.pos.iter().map(|x| x.z).fold(f64::INFINITY, f64::min), |c| c.min[2]);
+        if g > 0.0 && zmax > zfloor {
+            (2.0 * (zmax - zfloor) / g).sqrt()
+        } else {
+            0.0
+        }
+    }
+
     /// Let the particles settle under gravity: advance in chunks of [`SETTLE_CHECK_INTERVAL`]
     /// until the largest particle speed is below the settle speed (checked only after the top
     /// particle's free-fall time to the floor) or `max_time` [s] has passed. Tools stay in the
@@ -331,20 +346,25 @@ impl World {
         if !(max_time.is_finite() && max_time > 0.0) {
             return Err(DemError::param("bed.settle_time", max_time, "must be finite and > 0 s"));
         }
-        let g = self.config.gravity.norm();
-        let p = &self.particles;
-        let zmax = p.pos.iter().map(|x| x.z).fold(f64::NEG_INFINITY, f64::max);
-        let zfloor =
-            self.container.map_or_else(|| p.pos.iter().map(|x| x.z).fold(f64::INFINITY, f64::min), |c| c.min[2]);
-        let t_fall = if g > 0.0 && zmax > zfloor { (2.0 * (zmax - zfloor) / g).sqrt() } else { 0.0 };
         let steps0 = self.steps;
         let mut elapsed = 0.0;
         let mut converged = false;
+        // No convergence before the highest particle could have fallen to the floor, counted
+        // again from each chunk in which a factory inserted.
+        let mut count = self.particles.len();
+        let mut fall_until = self.fall_time();
         while elapsed < max_time * (1.0 - 1e-12) {
             let h = SETTLE_CHECK_INTERVAL.min(max_time - elapsed);
             self.advance(h)?;
             elapsed += h;
-            if elapsed >= t_fall && self.last_max_speed < self.config.settle_speed {
+            if self.particles.len() != count {
+                count = self.particles.len();
+                fall_until = elapsed + self.fall_time();
+            }
+            // Not settled while a settling-phase factory has still to insert (a seed dropped at
+            // 0.35 s must land in the bed, not in the running machine).
+            let factories_done = self.pending_settling_factory().is_none();
+            if elapsed >= fall_until && factories_done && self.last_max_speed < self.config.settle_speed {
                 converged = true;
                 break;
             }

@@ -89,6 +89,7 @@ impl World {
         self.particles.push(id, s, density);
         self.next_id += 1;
         self.neighbours.invalidate();
+        self.refresh_impact_limits();
         Ok(id)
     }
 
@@ -102,6 +103,7 @@ impl World {
         self.check_new_radius(sh.min_radius() * c.scale, sh.material, "clump.scale")?;
         self.clumps.push(&mut self.particles, c, &mut self.next_id)?;
         self.neighbours.invalidate();
+        self.refresh_impact_limits();
         Ok(())
     }
 }

@@ -58,6 +58,32 @@ pub enum DemError {
         /// Largest allowed dt [s].
         max_dt: f64,
     },
+    /// The time step exceeds the allowed fraction of a pair's Hertz contact time at the current
+    /// impact speed (`impact_time.rs`).
+    #[error(
+        "step {step} (t = {time} s): the {pair} meet at up to {speed:.3} m/s, where their Hertz contact lasts \
+         t_H = {hertz_time:.4e} s; dt = {dt:.4e} s is {fraction:.3} of it, above the limit {limit} (fewer than \
+         {min_steps} steps per impact): reduce dt, or the speeds (max_speed bounds only a blow-up)",
+         min_steps = (1.0 / limit).round()
+    )]
+    ImpactTimeStep {
+        /// Step counter.
+        step: u64,
+        /// Simulation time [s].
+        time: f64,
+        /// The pair (materials and body).
+        pair: String,
+        /// Relative impact speed bound [m/s].
+        speed: f64,
+        /// Hertz contact time at that speed [s].
+        hertz_time: f64,
+        /// Time step [s].
+        dt: f64,
+        /// dt / t_H.
+        fraction: f64,
+        /// Allowed fraction of t_H.
+        limit: f64,
+    },
     /// A particle's state became NaN or infinite.
     #[error("step {step} (t = {time} s): particle id {particle} has a non-finite state (pos {pos:?}, vel {vel:?})")]
     NonFinite {

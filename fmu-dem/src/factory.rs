@@ -101,6 +101,22 @@ impl Region {
     }
 }
 
+/// Which clock a factory's `start_time` is on.
+///
+/// The FMU settles the bed first (time from 0 at the start of settling), then sets the clock to
+/// the co-simulation start time and runs. A factory inserts in one of the two phases only, so a
+/// seed meant to be dropped while the bed settles can never fall into the running machine instead.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FactoryPhase {
+    /// While the bed settles: `start_time` counts from the start of settling, and the factory must
+    /// have finished when settling ends (settling does not stop early before it has).
+    #[default]
+    Settling,
+    /// During the run: `start_time` is co-simulation time.
+    Run,
+}
+
 /// A factory as configured (`[[factories]]`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -126,9 +142,12 @@ pub struct FactorySpec {
     /// Rate: particles per second with `count`, kg per second with `mass`; none: all at once.
     #[serde(default)]
     pub rate: Option<f64>,
-    /// Time of the first insertion [s].
+    /// Time of the first insertion [s], on the clock of `phase`.
     #[serde(default)]
     pub start_time: f64,
+    /// The phase it inserts in: `settling` (default) or `run`.
+    #[serde(default)]
+    pub phase: FactoryPhase,
     /// Fixed orientation, unit quaternion (w, x, y, z); none: random.
     #[serde(default)]
     pub orientation: Option<[f64; 4]>,
@@ -184,6 +203,7 @@ impl FactorySpec {
             mass: None,
             rate: None,
             start_time: 0.0,
+            phase: FactoryPhase::Settling,
             orientation: None,
             velocity: [0.0; 3],
             max_attempts: default_attempts(),
@@ -478,12 +498,29 @@ impl FactoryState {
         materials.material(self.material).rayleigh_time(self.radius_min)
     }
 
+    /// The material, smallest sphere radius [m] and lightest body mass [kg] this factory can
+    /// create (for the impact-time limits).
+    pub(crate) fn lightest_body(&self, clumps: &ClumpSet, materials: &MaterialTable) -> (u16, f64, f64) {
+        let smin = self.size.min();
+        let mass = match self.shape {
+            Some(s) => clumps.shapes()[s as usize].mass() * smin.powi(3),
+            None => materials.material(self.material).density * 4.0 / 3.0 * std::f64::consts::PI * smin.powi(3),
+        };
+        (self.material.0, self.radius_min, mass)
+    }
+
     /// Mean sphere radius (for the default skin) [m].
     pub(crate) fn nominal_radius(&self) -> f64 {
         self.radius_mean
     }
 
-    /// The report.
+    /// The factory as configured.
+    #[must_use]
+    pub fn spec(&self) -> &FactorySpec {
+        &self.spec
+    }
+
+    /// Its report so far.
     #[must_use]
     pub fn report(&self) -> &FactoryReport {
         &self.report
@@ -570,11 +607,17 @@ impl World {
         self.factories.iter().map(|f| f.report.clone()).collect()
     }
 
-    /// Let every due factory insert at time `t` [s] (called before each step).
+    /// The first settling-phase factory that has not finished, if any.
+    pub(crate) fn pending_settling_factory(&self) -> Option<&FactoryState> {
+        self.factories.iter().find(|f| f.spec.phase == FactoryPhase::Settling && !f.report.done)
+    }
+
+    /// Let every due factory of the current phase insert at time `t` [s] (called before each step).
     pub(crate) fn run_factories(&mut self, t: f64) -> Result<(), DemError> {
         for k in 0..self.factories.len() {
             let f = &self.factories[k];
-            if f.report.done || t + 1e-12 < f.next_time {
+            let in_phase = (f.spec.phase == FactoryPhase::Run) == self.running;
+            if !in_phase || f.report.done || t + 1e-12 < f.next_time {
                 continue;
             }
             self.run_factory(k, t)?;

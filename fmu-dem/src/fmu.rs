@@ -343,7 +343,7 @@ impl Unit for DemUnit {
         }
         .map_err(unit_err)?;
         w.lay_scenario_straw(&self.scenario).map_err(unit_err)?;
-        w.set_time(self.start_time);
+        w.begin_run(self.start_time).map_err(unit_err)?;
         let mut rec = Recorder::new(&self.scenario.measure, &w).map_err(unit_err)?;
         rec.start_snapshots(&w, Path::new(".")).map_err(unit_err)?;
         self.recorder = Some(rec);

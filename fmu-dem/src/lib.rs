@@ -58,6 +58,7 @@ mod gather;
 pub mod geometry;
 pub mod grid;
 pub mod history;
+pub mod impact_time;
 mod integrate;
 mod lanes;
 pub mod material;

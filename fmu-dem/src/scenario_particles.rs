@@ -39,6 +39,11 @@
 //! coarse_graining = 1.0
 //! count = 200                   # or mass = 0.5 (kg)
 //! rate = 1000.0                 # 1/s with count, kg/s with mass; none: all at once
+//! start_time = 0.2              # s, on the clock of `phase`
+//! phase = "settling"            # "settling" (default): while the bed settles, time from the
+//! #                             # start of settling; settling does not end before it has
+//! #                             # finished, and a factory still unfinished when bed.settle_time
+//! #                             # is up is an error. "run": co-simulation time, after settling
 //! orientation = [1.0, 0.0, 0.0, 0.0]   # none: random
 //! velocity = [0.0, 0.0, -0.5]
 //! # FMU parameters (fixed, applied when the world is built): pour.factory.count, .mass, .rate,

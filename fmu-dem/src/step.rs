@@ -167,6 +167,7 @@ impl World {
         if out.bad {
             return Err(self.blow_up_error(dt));
         }
+        self.check_impact_time(dt)?;
 
         // (5) Removal.
         if out.outside {

@@ -451,6 +451,7 @@ impl World {
         for (start, dir) in straws {
             self.place_straw(spec, bonds, shape, start, dir)?;
         }
+        self.refresh_impact_limits();
         let per_straw = spec.elements as usize;
         Ok(StrawReport {
             straws: count,

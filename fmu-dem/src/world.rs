@@ -97,6 +97,13 @@ pub struct World {
     /// Particle factories inserting during the run.
     #[serde(default)]
     pub(crate) factories: Vec<crate::factory::FactoryState>,
+    /// False while the bed settles, true once [`World::begin_run`] has set the run's clock:
+    /// selects which factories insert (`FactoryPhase`).
+    #[serde(default)]
+    pub(crate) running: bool,
+    /// Critical impact speeds of the material pairs (`impact_time.rs`).
+    #[serde(default)]
+    pub(crate) impact: crate::impact_time::ImpactLimits,
     #[serde(skip)]
     pub(crate) buffers: StepBuffers,
     #[serde(skip)]
@@ -455,10 +462,13 @@ impl WorldBuilder {
             bonds: BondSet::default(),
             clumps,
             factories,
+            running: false,
+            impact: Default::default(),
             buffers: StepBuffers::default(),
             timers: StageTimers::default(),
         };
         w.last_max_speed = measure::max_speed(&w.particles);
+        w.refresh_impact_limits();
         for (a, b, params) in self.bonds {
             match b {
                 crate::bond::BondEnd::Particle(b) => w.bonds.add(&w.particles, &w.clumps, a, b, params)?,
@@ -484,9 +494,36 @@ impl World {
         self.time
     }
 
-    /// Set the clock (e.g. to the co-simulation start time after settling) [s].
+    /// Set the clock [s] (without changing the phase; see [`World::begin_run`]).
     pub fn set_time(&mut self, t: f64) {
         self.time = t;
+    }
+
+    /// End the settling phase: set the clock to the run's start time `t0` [s] and switch the
+    /// factories over to the run phase (`FactoryPhase::Run`, whose `start_time` is on this
+    /// clock). Refused, naming the factory, when a settling-phase factory has not finished,
+    /// since it would otherwise insert into the running machine or never.
+    pub fn begin_run(&mut self, t0: f64) -> Result<(), DemError> {
+        if !t0.is_finite() {
+            return Err(DemError::param("start time", t0, "must be finite"));
+        }
+        if let Some(f) = self.pending_settling_factory() {
+            let spec = f.spec();
+            return Err(DemError::config(
+                format!("factories.{}.start_time", spec.name),
+                format!(
+                    "the factory (phase \"settling\", start_time {} s) had not finished when the bed's settling \
+                     ended at t = {:.4} s ({} of its bodies placed); raise bed.settle_time, start it earlier, or \
+                     give it phase = \"run\" to insert during the run on the co-simulation clock",
+                    spec.start_time,
+                    self.time,
+                    f.report().placed
+                ),
+            ));
+        }
+        self.time = t0;
+        self.running = true;
+        Ok(())
     }
 
     /// Steps taken so far.

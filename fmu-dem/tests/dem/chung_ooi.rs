@@ -160,3 +160,52 @@ fn test2_sphere_plane_magnesium() {
         (52.1e-6, 7.23e3, 767e-6),
     );
 }
+
+/// The impact-time check (`impact_time.rs`): a soil sphere (r 5 mm, E 5 MPa) falling onto a
+/// steel floor with dt = 0.3 T_R, which the Rayleigh time accepts at any speed. The Hertz time at
+/// the impact speed is the analytic one (the sphere on the floor at v, and two such spheres at
+/// the bound 2v, which is the same time); at 10 m/s the impact takes more than 4 steps and runs,
+/// at 40 m/s fewer, and the run stops before the contact with the pair and the numbers.
+#[test]
+fn time_step_is_checked_against_the_hertz_time_at_the_impact_speed() {
+    let (r, rho) = (0.005, 2500.0);
+    let soil = Material { density: rho, youngs_modulus: 5.0e6, poisson: 0.3 };
+    let steel = Material { density: 7850.0, youngs_modulus: 2.0e11, poisson: 0.3 };
+    let drop = |v: f64| {
+        let mut b = WorldBuilder::new();
+        let id = b.add_material("soil", soil).unwrap();
+        let st = b.add_material("steel", steel).unwrap();
+        let pair = InteractionPair { restitution: 0.5, friction: 0.3, rolling_friction: 0.0 };
+        b.set_interaction(id, id, pair).unwrap();
+        b.set_interaction(id, st, pair).unwrap();
+        b.add_wall(Wall::plane("floor", [0.0; 3], [0.0, 0.0, 1.0], st).unwrap());
+        let mut p = ParticleSpec::at_rest([0.0, 0.0, r + 2e-3], r, id);
+        p.vel = [0.0, 0.0, -v];
+        b.add_particle(p);
+        b.time_step(TimeStep::FractionOfRayleigh(0.3)).gravity([0.0; 3]).max_speed(100.0);
+        b.build().unwrap()
+    };
+    let m = rho * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let nu2 = 1.0 - 0.3 * 0.3;
+    let (_, _, t_wall) = hertz_impact(m, r, 1.0 / (nu2 / 5.0e6 + nu2 / 2.0e11), 10.0);
+    let (_, _, t_pair) = hertz_impact(m / 2.0, r / 2.0, 5.0e6 / (2.0 * nu2), 20.0);
+    let mut w = drop(10.0);
+    let (f, v, t_h, pair) = w.impact_time_fraction().unwrap();
+    println!(
+        "10 m/s: {pair} at {v} m/s: t_H {t_h:.4e} s (analytic: on the floor {t_wall:.4e}, pair {t_pair:.4e}), \
+         dt/t_H {f:.3}, dt {:.4e} s",
+        w.dt()
+    );
+    assert!(pair.contains("soil"), "{pair}");
+    assert!(rel(t_h, t_wall) < 0.002 && rel(t_h, t_pair) < 0.002, "{t_h} vs {t_wall}, {t_pair}");
+    assert!(f < fmu_dem::impact_time::MAX_DT_FRACTION_HERTZ && f > 0.2, "{f}");
+    w.advance(2e-3).unwrap();
+    assert!(w.particles().velocities()[0].z > 0.0, "the sphere did not rebound");
+
+    let mut w = drop(40.0);
+    let e = w.advance(2e-3).unwrap_err();
+    let msg = e.to_string();
+    println!("40 m/s: {msg}");
+    assert!(matches!(e, fmu_dem::DemError::ImpactTimeStep { step: 1, .. }), "{msg}");
+    assert!(msg.contains("soil") && msg.contains("80.000 m/s") && msg.contains("0.25"), "{msg}");
+}

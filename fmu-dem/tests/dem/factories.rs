@@ -422,3 +422,65 @@ fn sphere_factory_of_a_named_material_has_its_density_and_pair_laws() {
     let e = Scenario::from_toml_str(&shaped).unwrap_err().to_string();
     assert!(e.contains("factories.drill.material") && e.contains("[[shapes]]"), "{e}");
 }
+
+/// The small bin of `common.rs` with 120 settled spheres and one factory dropping a 5 mm sphere
+/// from 0.15 m, given its `start_time` and `phase` lines.
+fn phased_factory_toml(timing: &str) -> String {
+    crate::common::small_bed_toml(120)
+        + &format!(
+            r#"
+[[factories]]
+name = "seed_drop"
+region = {{ kind = "box", min = [0.04, 0.04, 0.14], max = [0.06, 0.06, 0.16] }}
+size = {{ kind = "fixed", value = 0.005 }}
+count = 1
+{timing}
+"#
+        )
+}
+
+#[test]
+fn factories_insert_in_their_phase_and_settling_waits_for_them() {
+    // Settling phase (the default), due at 0.6 s: the bed alone settles well before that, but
+    // settling goes on until the sphere has been dropped and has come to rest on the bed.
+    let s = Scenario::from_toml_str(&phased_factory_toml("start_time = 0.6")).unwrap();
+    let mut w = World::new(&s).unwrap();
+    let n0 = w.particles().len();
+    let rep = w.settle(s.bed.settle_time).unwrap();
+    println!("settling with a factory at 0.6 s: {:.3} s, converged {}", rep.time, rep.converged);
+    assert!(rep.converged && rep.time > 0.6 + (2.0f64 * 0.1 / 9.81).sqrt(), "{rep:?}");
+    assert_eq!(w.particles().len(), n0 + 1);
+    let top = w.particles().positions().iter().map(|x| x.z).fold(0.0, f64::max);
+    assert!(top < 0.06, "the dropped sphere is still in the air: z = {top}");
+    w.begin_run(0.0).unwrap();
+    assert_eq!(w.time(), 0.0);
+    w.advance(0.01).unwrap();
+    assert_eq!(w.particles().len(), n0 + 1, "a finished factory inserts again");
+
+    // A settling-phase factory due after the end of settling is refused when the run begins,
+    // naming the factory and the fix; it never inserts into the running machine.
+    let s = Scenario::from_toml_str(&phased_factory_toml("start_time = 2.0")).unwrap();
+    let mut w = World::new(&s).unwrap();
+    let rep = w.settle(s.bed.settle_time).unwrap();
+    assert!(!rep.converged, "settling must not end before the factory's time");
+    let e = w.begin_run(0.0).unwrap_err().to_string();
+    println!("{e}");
+    assert!(e.contains("factories.seed_drop.start_time") && e.contains("phase = \"run\""), "{e}");
+
+    // Run phase: nothing during settling; inserted at 0.05 s of the run's clock (start 1.0 s).
+    let s = Scenario::from_toml_str(&phased_factory_toml("start_time = 1.05\nphase = \"run\"")).unwrap();
+    let mut w = World::new(&s).unwrap();
+    let n0 = w.particles().len();
+    let rep = w.settle(s.bed.settle_time).unwrap();
+    assert!(rep.converged && rep.time < 1.05, "{rep:?}");
+    assert_eq!(w.particles().len(), n0);
+    w.begin_run(1.0).unwrap();
+    w.advance(0.04).unwrap();
+    assert_eq!(w.particles().len(), n0, "inserted before its start time");
+    w.advance(0.02).unwrap();
+    assert_eq!(w.particles().len(), n0 + 1);
+
+    // An unknown phase is refused naming the key.
+    let e = Scenario::from_toml_str(&phased_factory_toml("phase = \"later\"")).unwrap_err().to_string();
+    assert!(e.contains("phase") && e.contains("later"), "{e}");
+}
