@@ -18,6 +18,18 @@
 //! contacts is its own candidate with its own history, told apart by a slot number in the top
 //! `SLOT_BITS` (2) bits of the body index ([`split_body`]), so keys stay (particle, body·slot).
 //!
+//! The skin adapts between its configured value and `skin_max` (default
+//! [`ADAPTIVE_SKIN_FACTOR`] times it): a full rebuild forced by displacement fewer than
+//! [`GROW_BELOW_STEPS`] steps after the previous one widens it by 1.5 (a tiller flinging soil
+//! otherwise rebuilds every step), one more than [`SHRINK_ABOVE_STEPS`] steps after narrows it by
+//! 1/1.25. The rule depends on step counts only, so runs stay deterministic. With particles,
+//! walls and analytic tools the results do not depend on the skin (by the argument above). With
+//! mesh tools they can: the number of contact slots a sphere gets is counted at radius
+//! r + skin, where the patches of a concave place can merge or drop differently than at r (a
+//! double-press run to 0.5 s had 36 step-instances of a sphere with one mesh contact more than
+//! its listed slots, that contact missed until the next listing), so another skin gives other
+//! bits there.
+//!
 //! Contact laws that act across a gap (JKR, down to δc < 0) set `gap` [m]: candidates are then
 //! pairs closer than ri + rj + gap + skin and bodies within r + gap + skin, and the cells grow by
 //! the gap; the rebuild rule is unchanged, so no contact within the gap is missed.
@@ -36,6 +48,14 @@ use crate::Vec3;
 pub(crate) const SLOT_BITS: u32 = 2;
 /// Largest number of walls + tools.
 pub(crate) const MAX_BODIES: usize = (1 << (16 - SLOT_BITS)) - 1;
+
+/// Default largest adaptive skin as a multiple of the configured skin.
+pub const ADAPTIVE_SKIN_FACTOR: f64 = 4.0;
+/// A displacement-forced rebuild sooner than this many steps after the previous one widens the
+/// skin.
+pub const GROW_BELOW_STEPS: u64 = 8;
+/// A displacement-forced rebuild later than this many steps after the previous one narrows it.
+pub const SHRINK_ABOVE_STEPS: u64 = 64;
 
 /// (body index, contact slot) of a candidate's body field.
 #[inline]
@@ -66,8 +86,17 @@ pub struct NeighbourList {
     pub(crate) body_rebuilds: u64,
     /// Largest particle displacement since the build [m].
     pub(crate) max_disp: f64,
-    /// Skin distance [m].
+    /// Skin distance [m] (current; adapts between `skin_min` and `skin_max`).
     pub(crate) skin: f64,
+    /// Configured (smallest) skin [m].
+    #[serde(default)]
+    pub(crate) skin_min: f64,
+    /// Largest adaptive skin [m].
+    #[serde(default)]
+    pub(crate) skin_max: f64,
+    /// Step count at the last full build.
+    #[serde(default)]
+    built_at_step: u64,
     /// Extra reach for contacts acting across a gap (JKR) [m]; 0 otherwise.
     pub(crate) gap: f64,
     pub(crate) valid: bool,
@@ -85,13 +114,36 @@ impl NeighbourList {
     /// Empty, invalid list with the given skin [m].
     #[must_use]
     pub fn new(skin: f64) -> Self {
-        Self { skin, ..Self::default() }
+        Self { skin, skin_min: skin, skin_max: ADAPTIVE_SKIN_FACTOR * skin, ..Self::default() }
     }
 
-    /// Skin distance [m].
+    /// Set the largest adaptive skin [m] (at least the configured skin; equal to it: a fixed
+    /// skin).
+    pub(crate) fn set_skin_max(&mut self, m: f64) {
+        self.skin_max = m.max(self.skin_min);
+    }
+
+    /// Widen or narrow the skin at a full rebuild forced by displacement, from the steps since
+    /// the previous full build (see the module notes).
+    fn adapt_skin(&mut self, step: u64) {
+        let since = step.saturating_sub(self.built_at_step);
+        if since < GROW_BELOW_STEPS {
+            self.skin = (1.5 * self.skin).min(self.skin_max);
+        } else if since > SHRINK_ABOVE_STEPS {
+            self.skin = (self.skin / 1.25).max(self.skin_min);
+        }
+    }
+
+    /// Skin distance now [m].
     #[must_use]
     pub fn skin(&self) -> f64 {
         self.skin
+    }
+
+    /// Configured and largest adaptive skin [m].
+    #[must_use]
+    pub fn skin_range(&self) -> (f64, f64) {
+        (self.skin_min, self.skin_max)
     }
 
     /// Extra contact reach for gap-acting laws (JKR) [m].
@@ -173,13 +225,19 @@ impl NeighbourList {
 
     /// Rebuild candidates from the current positions and carry the history over by key: all of
     /// them, or only the particle–body ones when only tools moved (see the module notes).
-    pub(crate) fn rebuild(&mut self, p: &Particles, walls: &[Wall], tools: &[Tool]) {
+    /// `step`: the world's step count (for the adaptive skin).
+    pub(crate) fn rebuild(&mut self, p: &Particles, walls: &[Wall], tools: &[Tool], step: u64) {
         if !self.needs_full(p, tools) {
             self.list_bodies(p, walls, tools);
             self.bodies_at_build = false;
             self.body_rebuilds += 1;
             return;
         }
+        let by_displacement = self.valid && self.ref_pos.len() == p.len() && self.ref_tool.len() == tools.len();
+        if by_displacement && self.rebuilds > 0 {
+            self.adapt_skin(step);
+        }
+        self.built_at_step = step;
         let reach = self.skin + self.gap;
         let rmax = p.radius.iter().copied().fold(0.0, f64::max);
         self.grid.build(&p.pos, 2.0 * rmax + reach);

@@ -51,6 +51,9 @@
 //! dt_fraction_of_rayleigh = 0.2  # or dt = 2e-5 (s); at most 0.4 T_R
 //! max_speed = 50.0               # m/s, blow-up bound
 //! gravity = 9.81                 # m/s2, along -z
+//! skin = 0.00125                 # m, neighbour-list skin (default 0.25 bed.radius)
+//! skin_max = 0.005               # m, the skin widens up to this when rebuilds come every few
+//!                                # steps (default 4 skin; = skin: fixed); speed only
 //! allow_normal_tension = false
 //! [[tools]]
 //! name = "roller"
@@ -410,6 +413,10 @@ pub struct SimulationSpec {
     /// Neighbour-list skin [m] (default 0.25 × bed.radius).
     #[serde(default)]
     pub skin: Option<f64>,
+    /// Largest adaptive skin [m] (default 4 × skin; equal to skin: fixed). Speed only: the
+    /// results do not depend on the skin.
+    #[serde(default)]
+    pub skin_max: Option<f64>,
     /// Let normal damping pull (EDEM/LIGGGHTS default); `false` limits Fn ≥ 0.
     #[serde(default)]
     pub allow_normal_tension: bool,
@@ -430,6 +437,7 @@ impl Default for SimulationSpec {
             max_speed: default_max_speed(),
             gravity: default_gravity(),
             skin: None,
+            skin_max: None,
             allow_normal_tension: false,
         }
     }
@@ -1014,6 +1022,9 @@ impl Scenario {
         .settle_speed(self.bed.settle_speed);
         if let Some(s) = sim.skin {
             b.skin(s);
+        }
+        if let Some(s) = sim.skin_max {
+            b.skin_max(s);
         }
         if let Some(bs) = &self.bonds {
             for &[a, c] in &bs.pairs {

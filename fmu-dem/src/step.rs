@@ -57,7 +57,7 @@ impl World {
             self.neighbours.configure(gap, true);
         }
         if self.neighbours.needs_rebuild(&self.particles, &self.tools) {
-            self.neighbours.rebuild(&self.particles, &self.walls, &self.tools);
+            self.neighbours.rebuild(&self.particles, &self.walls, &self.tools, self.steps);
         }
         StageTimers::lap(&mut clock, &mut self.timers.neighbours);
 

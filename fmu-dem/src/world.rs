@@ -122,6 +122,7 @@ pub struct WorldBuilder {
     max_speed: f64,
     domain: Aabb,
     skin: Option<f64>,
+    skin_max: Option<f64>,
     allow_tension: bool,
     container: Option<Aabb>,
     settle_speed: f64,
@@ -152,6 +153,7 @@ impl WorldBuilder {
             max_speed: 100.0,
             domain: Aabb::everything(),
             skin: None,
+            skin_max: None,
             allow_tension: false,
             container: None,
             settle_speed: 0.01,
@@ -268,6 +270,12 @@ impl WorldBuilder {
     /// Removal domain.
     pub fn domain(&mut self, d: Aabb) -> &mut Self {
         self.domain = d;
+        self
+    }
+
+    /// Largest adaptive neighbour-list skin [m] (default 4 × the skin; equal to it: fixed).
+    pub fn skin_max(&mut self, s: f64) -> &mut Self {
+        self.skin_max = Some(s);
         self
     }
 
@@ -437,6 +445,12 @@ impl WorldBuilder {
         // largest effective radius (R* = r for a wall; −δc grows with R*).
         let rmax = particles.radius.iter().copied().fold(0.0, f64::max);
         let mut neighbours = NeighbourList::new(skin);
+        if let Some(m) = self.skin_max {
+            if !(m.is_finite() && m >= skin) {
+                return Err(DemError::param("skin_max", m, format!("must be finite and >= the skin ({skin} m)")));
+            }
+            neighbours.set_skin_max(m);
+        }
         neighbours.configure(self.materials.max_gap(rmax), !self.materials.all_plain());
         let mut w = World {
             particles,

@@ -96,6 +96,36 @@ fn rebuild_schedule_does_not_change_results() {
     assert_eq!(loads_bits(&a), loads_bits(&b));
 }
 
+/// The adaptive skin (neighbour.rs): a falling bed rebuilds every few steps at the narrow skin,
+/// so the skin widens (up to skin_max), cutting the rebuilds, and the results are those of the
+/// fixed skin, bit for bit.
+#[test]
+fn adaptive_skin_widens_under_fast_motion_and_keeps_the_bits() {
+    let base = small_bed_toml(300);
+    let fixed = base.replace("max_speed = 20.0", "max_speed = 20.0\nskin = 0.0002\nskin_max = 0.0002");
+    let adaptive = base.replace("max_speed = 20.0", "max_speed = 20.0\nskin = 0.0002\nskin_max = 0.004");
+    let mut a = falling_bed_with_roller(&fixed);
+    let mut b = falling_bed_with_roller(&adaptive);
+    a.advance(0.08).unwrap();
+    b.advance(0.08).unwrap();
+    let (ra, rb) = (a.neighbours().rebuilds(), b.neighbours().rebuilds());
+    println!(
+        "rebuilds over {} steps: fixed 0.2 mm skin {ra}, adaptive {rb} (skin now {:.2} mm, range {:?})",
+        a.steps(),
+        1e3 * b.neighbours().skin(),
+        b.neighbours().skin_range()
+    );
+    assert!(ra > 2 * rb, "{ra} vs {rb}");
+    assert!(b.neighbours().skin() > 0.0002 && b.neighbours().skin() <= 0.004);
+    assert_eq!(a.neighbours().skin(), 0.0002);
+    assert!(state_bits(&a) == state_bits(&b), "the adaptive skin changed the results");
+    assert_eq!(loads_bits(&a), loads_bits(&b));
+    // A largest skin below the skin is refused.
+    let bad = base.replace("max_speed = 20.0", "max_speed = 20.0\nskin = 0.002\nskin_max = 0.001");
+    let e = World::new(&Scenario::from_toml_str(&bad).unwrap()).err().map(|e| e.to_string());
+    assert!(e.as_deref().is_some_and(|e| e.contains("skin_max")), "{e:?}");
+}
+
 #[test]
 fn contact_pass_with_and_without_avx2_bit_identical() {
     // Rolling friction on, so the lane kernel's rolling branch runs too.
