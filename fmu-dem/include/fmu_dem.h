@@ -34,6 +34,22 @@
 #define MAX_DT_FRACTION_HERTZ 0.25
 
 /**
+ * Default largest adaptive skin as a multiple of the configured skin.
+ */
+#define ADAPTIVE_SKIN_FACTOR 4.0
+
+/**
+ * A displacement-forced rebuild sooner than this many steps after the previous one widens the
+ * skin.
+ */
+#define GROW_BELOW_STEPS 8
+
+/**
+ * A displacement-forced rebuild later than this many steps after the previous one narrows it.
+ */
+#define SHRINK_ABOVE_STEPS 64
+
+/**
  * Accepted deviation of an input quaternion's norm from 1.
  */
 #define QUAT_NORM_TOL 1e-6
