@@ -52,8 +52,7 @@
 //! max_speed = 50.0               # m/s, blow-up bound
 //! gravity = 9.81                 # m/s2, along -z
 //! skin = 0.00125                 # m, neighbour-list skin (default 0.25 bed.radius)
-//! skin_max = 0.005               # m, the skin widens up to this when rebuilds come every few
-//!                                # steps (default 4 skin; = skin: fixed); speed only
+//! skin_max = 0.005               # m, adaptive skin cap (default 4 skin; = skin: fixed)
 //! allow_normal_tension = false
 //! [[tools]]
 //! name = "roller"
