@@ -89,7 +89,8 @@ impl World {
         self.particles.push(id, s, density);
         self.next_id += 1;
         self.neighbours.invalidate();
-        self.refresh_impact_limits();
+        let m = self.particles.mass[self.particles.len() - 1];
+        self.note_impact_body(s.material.0, s.radius, m);
         Ok(id)
     }
 
@@ -100,10 +101,12 @@ impl World {
             .shapes()
             .get(c.shape as usize)
             .ok_or_else(|| DemError::config("clump.shape", format!("unknown shape index {}", c.shape)))?;
-        self.check_new_radius(sh.min_radius() * c.scale, sh.material, "clump.scale")?;
+        let (material, r) = (sh.material, sh.min_radius() * c.scale);
+        self.check_new_radius(r, material, "clump.scale")?;
         self.clumps.push(&mut self.particles, c, &mut self.next_id)?;
         self.neighbours.invalidate();
-        self.refresh_impact_limits();
+        let m = self.clumps.mass_of(self.clumps.len() - 1);
+        self.note_impact_body(material, r, m);
         Ok(())
     }
 }

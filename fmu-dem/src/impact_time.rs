@@ -47,6 +47,10 @@ pub(crate) struct PairLimit {
 /// The precomputed limits of a world (see the module doc).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(crate) struct ImpactLimits {
+    /// Per particle material: the smallest sphere radius [m] and the lightest body mass [kg]
+    /// (infinite for a material no particle has or can get).
+    pub r_min: Vec<f64>,
+    pub m_min: Vec<f64>,
     /// Every particle material pair that can meet.
     pub particles: Vec<PairLimit>,
     /// Per body (walls, then tools): every particle material that can meet it.
@@ -66,8 +70,9 @@ fn lowest(l: &[PairLimit]) -> f64 {
 }
 
 impl World {
-    /// Recompute the impact limits from the particles present and the factories (after the world
-    /// is built or a body is inserted from outside).
+    /// Compute the impact limits from the particles present and the bodies the factories can
+    /// create (when the world is built, or after bodies were added without
+    /// [`World::note_impact_body`]).
     pub(crate) fn refresh_impact_limits(&mut self) {
         let nmat = self.materials.len();
         let (mut r_min, mut m_min) = (vec![f64::INFINITY; nmat], vec![f64::INFINITY; nmat]);
@@ -83,6 +88,30 @@ impl World {
             r_min[a as usize] = r_min[a as usize].min(r);
             m_min[a as usize] = m_min[a as usize].min(m);
         }
+        self.impact.r_min = r_min;
+        self.impact.m_min = m_min;
+        self.update_pair_limits();
+    }
+
+    /// A body of material `a`, smallest sphere radius `r` [m] and mass `m` [kg] was inserted:
+    /// the pair limits are recomputed only if it is smaller or lighter than that material's
+    /// bodies so far (a factory's bodies never are: they were counted when the world was built).
+    pub(crate) fn note_impact_body(&mut self, a: u16, r: f64, m: f64) {
+        let a = a as usize;
+        if a >= self.impact.r_min.len() {
+            return self.refresh_impact_limits();
+        }
+        let imp = &mut self.impact;
+        if r < imp.r_min[a] || m < imp.m_min[a] {
+            imp.r_min[a] = imp.r_min[a].min(r);
+            imp.m_min[a] = imp.m_min[a].min(m);
+            self.update_pair_limits();
+        }
+    }
+
+    /// The pair limits from the per-material minima (materials × (materials + bodies) pairs).
+    fn update_pair_limits(&mut self) {
+        let (r_min, m_min) = (&self.impact.r_min, &self.impact.m_min);
         let dt = self.config.dt;
         let limit = |a: usize, b: usize, c: f64| PairLimit {
             a: a as u16,
@@ -90,7 +119,7 @@ impl World {
             coeff: c,
             v_crit: (MAX_DT_FRACTION_HERTZ * c / dt).powi(5),
         };
-        let present: Vec<usize> = (0..nmat).filter(|&a| r_min[a].is_finite()).collect();
+        let present: Vec<usize> = (0..r_min.len()).filter(|&a| r_min[a].is_finite()).collect();
         let mut particles = Vec::new();
         for (k, &a) in present.iter().enumerate() {
             for &b in &present[k..] {
@@ -116,12 +145,10 @@ impl World {
                     .collect()
             })
             .collect();
-        self.impact = ImpactLimits {
-            particles_min: lowest(&particles),
-            bodies_min: bodies.iter().map(|l| lowest(l)).collect(),
-            particles,
-            bodies,
-        };
+        self.impact.particles_min = lowest(&particles);
+        self.impact.bodies_min = bodies.iter().map(|l| lowest(l)).collect();
+        self.impact.particles = particles;
+        self.impact.bodies = bodies;
     }
 
     /// Largest surface speed of body `k` (walls, then tools) [m/s]: walls are at rest, a tool
@@ -184,9 +211,10 @@ impl World {
     }
 
     /// After a step: refuse a dt above [`MAX_DT_FRACTION_HERTZ`] of a pair's Hertz time at the
-    /// current impact speeds (`dt`: the step just taken, for the time reported). The fast path bounds every pair by the largest particle speed of
-    /// all materials against the precomputed critical speeds; only when that bound is passed
-    /// are the materials' own speeds looked at.
+    /// current impact speeds (`dt`: the step just taken, for the time reported). The fast path
+    /// bounds every pair by the largest particle speed of all materials against the
+    /// precomputed critical speeds; only when that bound is passed are the materials' own
+    /// speeds looked at.
     pub(crate) fn check_impact_time(&self, dt: f64) -> Result<(), crate::error::DemError> {
         let vp = self.last_max_speed;
         let imp = &self.impact;
