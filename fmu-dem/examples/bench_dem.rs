@@ -7,7 +7,8 @@
 //! The case: monodisperse spheres r = 5 mm, ρ = 2500 kg/m³, E = 5 MPa, ν = 0.3, restitution 0.5,
 //! friction 0.5 (particle–particle and particle–wall), no rolling friction, Hertz–Mindlin with
 //! tangential history, gravity, dt = 1e-5 s, in a square open-top box with plane walls, the bed
-//! settled at rest first (at a coarser step, once, cached in `--cache`), timed over S steps after
+//! settled at rest first (at a coarser step, once, cached in `--cache`; loaded in cell order,
+//! `grid::cell_order`, as the engine stores a loaded bed), timed over S steps after
 //! a warm-up of max(100, S/10) steps. `--mesh` adds a disc tool (diameter 0.2 m, 6 mm thick,
 //! axis along y, an STL triangle mesh of 256 faces that both codes read, cutting 0.08 m deep,
 //! starting a quarter of the box side in; the spheres its volume overlaps are taken out of the
@@ -193,7 +194,10 @@ fn read_bed(file: &Path, n: usize) -> Result<Vec<[f64; 3]>, String> {
     if out.len() != n {
         return Err(format!("{}: holds {} spheres, expected {n}", file.display(), out.len()));
     }
-    Ok(out)
+    // In cell order, as the engine stores a loaded bed (`BedData::in_cell_order`); LIGGGHTS gets
+    // the same order in its data file (and sorts its atoms by bins itself).
+    let at: Vec<fmu_dem::Vec3> = out.iter().map(|p| fmu_dem::Vec3::from(*p)).collect();
+    Ok(fmu_dem::grid::cell_order(&at, 2.0 * RADIUS + SKIN).into_iter().map(|i| out[i]).collect())
 }
 
 /// Resident-set figures of this process [bytes]: (current, peak).

@@ -15,6 +15,7 @@ use sha2::{Digest, Sha256};
 
 use crate::clump::ShapeSphere;
 use crate::error::DemError;
+use crate::grid::cell_order;
 use crate::particles::NO_CLUMP;
 use crate::world::World;
 
@@ -70,6 +71,24 @@ impl BedData {
     #[must_use]
     pub const fn format_version() -> u32 {
         FORMAT_VERSION
+    }
+
+    /// The free spheres and the clumps (by centre of mass), each in cell order
+    /// ([`cell_order`](crate::grid::cell_order), cells of twice the largest sphere radius): the
+    /// order to add them to a world in, so that the contact pass finds neighbours near each other
+    /// in memory. A bed's particles get their ids from this order.
+    #[must_use]
+    pub fn in_cell_order(&self) -> (Vec<&SavedSphere>, Vec<&SavedClump>) {
+        let member_max = |c: &SavedClump| {
+            let sh = self.shapes.iter().find(|(n, _)| *n == c.shape).map_or(&[][..], |(_, s)| &s[..]);
+            sh.iter().fold(0.0f64, |m, s| m.max(s.radius)) * c.scale
+        };
+        let r_max = self.spheres.iter().map(|s| s.radius).chain(self.clumps.iter().map(member_max)).fold(0.0, f64::max);
+        let cell = 2.0 * r_max;
+        let pos = |p: &[f64; 3]| crate::Vec3::from(*p);
+        let spheres = cell_order(&self.spheres.iter().map(|s| pos(&s.pos)).collect::<Vec<_>>(), cell);
+        let clumps = cell_order(&self.clumps.iter().map(|c| pos(&c.pos)).collect::<Vec<_>>(), cell);
+        (spheres.into_iter().map(|i| &self.spheres[i]).collect(), clumps.into_iter().map(|i| &self.clumps[i]).collect())
     }
 
     /// The bed of `world`: every free sphere and clump.

@@ -2,7 +2,7 @@
 //! with a counting sort (stable, so each cell lists ascending indices), candidate pairs i < j from
 //! the 27 surrounding cells, emitted in ascending (i, j) order. The search over i runs in parallel
 //! in fixed chunks whose outputs are concatenated in order, so the list is the same for any
-//! thread count.
+//! thread count. [`cell_order`] gives the same binning as a storage order for particles.
 
 use rayon::prelude::*;
 
@@ -154,6 +154,18 @@ impl CellGrid {
     }
 }
 
+/// The order of `pos` by the cells of a grid of edge at least `min_cell` [m]: cells by z, then
+/// y, then x (x fastest), and within a cell by index (a stable counting sort). Particles stored
+/// in this order lie in memory near the particles of their own and the surrounding cells, which
+/// a contact pass reads together (the binning LAMMPS's atom sort uses); the order depends only on
+/// the positions, so it is deterministic.
+#[must_use]
+pub fn cell_order(pos: &[Vec3], min_cell: f64) -> Vec<usize> {
+    let mut g = CellGrid::new();
+    g.build(pos, min_cell);
+    g.sorted.iter().map(|&i| i as usize).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -183,5 +195,42 @@ mod tests {
         }
         assert_eq!(out, brute);
         assert!(!out.is_empty());
+    }
+
+    #[test]
+    fn cell_order_is_a_permutation_by_z_then_y_then_x_cells_stable_within_a_cell() {
+        let mut rng = SplitMix64::new(11);
+        let n = 500;
+        let pos: Vec<Vec3> = (0..n)
+            .map(|_| Vec3::new(rng.uniform_in(0.0, 0.1), rng.uniform_in(0.0, 0.1), rng.uniform_in(0.0, 0.1)))
+            .collect();
+        let cell = 0.02;
+        let order = cell_order(&pos, cell);
+        let mut seen = order.clone();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..n).collect::<Vec<_>>());
+        // The grid starts at the lowest coordinate; 0.1 m over 0.02 m cells: 6 per axis at most.
+        let lo = pos.iter().fold(Vec3::repeat(f64::INFINITY), |a, p| a.inf(p));
+        let key = |i: usize| {
+            let c = (pos[i] - lo) / cell;
+            (c.z as usize, c.y as usize, c.x as usize, i)
+        };
+        assert!(order.windows(2).all(|w| key(w[0]) < key(w[1])), "not ascending by (z, y, x, index)");
+        // A particle's cell neighbours are near it in the order: the largest index distance of
+        // a pair closer than a cell is well below n.
+        let at: Vec<usize> = {
+            let mut a = vec![0; n];
+            for (k, &i) in order.iter().enumerate() {
+                a[i] = k;
+            }
+            a
+        };
+        let far = (0..n)
+            .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+            .filter(|&(i, j)| (pos[i] - pos[j]).norm() < cell)
+            .map(|(i, j)| at[i].abs_diff(at[j]))
+            .max()
+            .unwrap();
+        assert!(far < n / 2, "{far}");
     }
 }

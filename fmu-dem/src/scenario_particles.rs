@@ -299,7 +299,10 @@ pub(crate) fn add_to_builder(
                 }
             }
         }
-        for sp in &data.spheres {
+        // In cell order, so a contact pass reads neighbours near each other in memory
+        // (`grid::cell_order`); the bed's particles have no ids a scenario refers to.
+        let (spheres, clumps) = data.in_cell_order();
+        for sp in spheres {
             b.add_particle(ParticleSpec {
                 pos: sp.pos,
                 vel: sp.vel,
@@ -308,7 +311,7 @@ pub(crate) fn add_to_builder(
                 material: soil,
             });
         }
-        for c in &data.clumps {
+        for c in clumps {
             let shape = b.shape_index(&c.shape).expect("added above");
             b.add_clump(ClumpPlacement { shape, scale: c.scale, pos: c.pos, quat: c.quat, vel: c.vel, omega: c.omega });
         }

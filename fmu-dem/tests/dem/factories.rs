@@ -264,9 +264,21 @@ surface_z = 0.5
     let toml3 = bed_toml(&format!("[bed]\nradius = 0.005\nfile = \"{}\"\n", path.display()));
     let w3 = World::new(&Scenario::from_toml_str(&toml3).unwrap()).unwrap();
     assert_eq!(w3.particle_count(), w.particle_count());
-    for (a, b) in w3.particles().positions().iter().zip(w.particles().positions()) {
+    // The same particles, stored in cell order (`BedData::in_cell_order`): compare them sorted.
+    let sorted = |w: &World| {
+        let mut v = w.particles().positions().to_vec();
+        v.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)).then(a.z.total_cmp(&b.z)));
+        v
+    };
+    for (a, b) in sorted(&w3).iter().zip(&sorted(&w)) {
         assert!((a - b).norm() < 1e-12);
     }
+    let p3 = w3.particles();
+    let free: Vec<_> = (0..p3.len()).filter(|&i| p3.clumps()[i] == u32::MAX).map(|i| p3.positions()[i]).collect();
+    let (in_order, _) = data.in_cell_order();
+    assert_eq!(free.len(), in_order.len());
+    assert!(free.iter().zip(&in_order).all(|(a, b)| a.x == b.pos[0] && a.y == b.pos[1] && a.z == b.pos[2]));
+    assert!(in_order.iter().zip(&data.spheres).any(|(a, b)| a.pos != b.pos), "the saved order is already cell order");
     assert!((w3.total_mass() - w.total_mass()).abs() < 1e-12 * w.total_mass());
 
     // Corruptions.
