@@ -563,6 +563,39 @@ impl ClumpSet {
         self.retain(p, &keep_clump, &keep)
     }
 
+    /// Store the clumps in the order `order` (clump k is the old clump `order[k]`) and renumber
+    /// the members' clump indices; `first` must then be set by [`Self::index_members`].
+    pub(crate) fn permute(&mut self, p: &mut Particles, order: &[usize]) {
+        use crate::particles::take;
+        take(&mut self.shape, order);
+        take(&mut self.scale, order);
+        take(&mut self.pos, order);
+        take(&mut self.vel, order);
+        take(&mut self.quat, order);
+        take(&mut self.ang_mom, order);
+        let mut new_index = vec![NO_CLUMP; order.len()];
+        for (k, &c) in order.iter().enumerate() {
+            new_index[c] = k as u32;
+        }
+        for c in p.clump.iter_mut() {
+            if *c != NO_CLUMP {
+                *c = new_index[*c as usize];
+            }
+        }
+    }
+
+    /// Set each clump's first member index from the particles' clump indices.
+    pub(crate) fn index_members(&mut self, p: &Particles) {
+        self.first = vec![0; self.len()];
+        let mut seen = vec![false; self.len()];
+        for (i, &c) in p.clump.iter().enumerate() {
+            if c != NO_CLUMP && !seen[c as usize] {
+                seen[c as usize] = true;
+                self.first[c as usize] = i as u32;
+            }
+        }
+    }
+
     /// Keep the particles with `keep[i]` and the clumps with `keep_clump[c]` (a clump's members
     /// must share its flag); renumbers clumps and members' first indices.
     pub(crate) fn retain(&mut self, p: &mut Particles, keep_clump: &[bool], keep: &[bool]) -> usize {
@@ -592,14 +625,7 @@ impl ClumpSet {
                 *c = new_index[*c as usize];
             }
         }
-        self.first = vec![0; w];
-        let mut seen = vec![false; w];
-        for (i, &c) in p.clump.iter().enumerate() {
-            if c != NO_CLUMP && !seen[c as usize] {
-                seen[c as usize] = true;
-                self.first[c as usize] = i as u32;
-            }
-        }
+        self.index_members(p);
         gone
     }
 }

@@ -20,7 +20,8 @@
 //!
 //! At fmi2ExitInitializationMode the world is built from the scenario with the parameters set
 //! so far, the bed is settled (limit `bed.settle_time`) with the tools at their scenario poses,
-//! and the clock is set to the experiment's start time.
+//! stored in cell order if `simulation.cell_order` (`reorder.rs`), and the clock is set to the
+//! experiment's start time.
 
 use std::path::{Path, PathBuf};
 
@@ -342,6 +343,11 @@ impl Unit for DemUnit {
             None => w.settle(self.scenario.bed.settle_time),
         }
         .map_err(unit_err)?;
+        // The settled bed in cell order if asked (`reorder.rs`), before straw bonds name
+        // particles and the measurements pick theirs.
+        if self.scenario.simulation.cell_order {
+            w.store_in_cell_order();
+        }
         w.lay_scenario_straw(&self.scenario).map_err(unit_err)?;
         w.begin_run(self.start_time).map_err(unit_err)?;
         let mut rec = Recorder::new(&self.scenario.measure, &w).map_err(unit_err)?;

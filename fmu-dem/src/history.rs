@@ -112,6 +112,30 @@ impl ContactHistory {
         self.rolling.resize(n, Vec3::zeros());
     }
 
+    /// Give every entry the key `rekey(key)` returns, with its spring displacement and rolling
+    /// spring torque negated where the flag is set (the pair's two particles swap roles:
+    /// i becomes the one with the larger id), and sort the entries by the new keys.
+    pub(crate) fn rekey(&mut self, rekey: impl Fn(u64) -> (u64, bool)) {
+        let mut order: Vec<(u64, bool, usize)> = self
+            .keys
+            .iter()
+            .enumerate()
+            .map(|(k, &key)| {
+                let (new, flip) = rekey(key);
+                (new, flip, k)
+            })
+            .collect();
+        order.sort_unstable_by_key(|e| e.0);
+        debug_assert!(order.windows(2).all(|w| w[0].0 < w[1].0), "keys not unique");
+        let sign = |flip: bool, v: Vec3| if flip { -v } else { v };
+        self.keys = order.iter().map(|e| e.0).collect();
+        self.spring = order.iter().map(|e| sign(e.1, self.spring[e.2])).collect();
+        if self.extended {
+            self.normal = order.iter().map(|e| self.normal[e.2]).collect();
+            self.rolling = order.iter().map(|e| sign(e.1, self.rolling[e.2])).collect();
+        }
+    }
+
     /// Replace the key set by `new_keys` (sorted ascending), carrying over the values of every
     /// key present in both (linear merge) and starting the others at zero. `scratch` is reused.
     pub(crate) fn remap(&mut self, new_keys: &[u64], scratch: &mut RemapScratch) {

@@ -67,6 +67,7 @@ pub mod mesh;
 pub mod moisture;
 pub mod neighbour;
 pub mod particles;
+pub mod reorder;
 pub mod repose;
 pub mod rng;
 pub mod scenario;

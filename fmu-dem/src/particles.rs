@@ -34,6 +34,11 @@ impl ParticleSpec {
     }
 }
 
+/// Re-store `v` in the order `order` (entry k becomes the old entry `order[k]`).
+pub(crate) fn take<T: Copy>(v: &mut Vec<T>, order: &[usize]) {
+    *v = order.iter().map(|&i| v[i]).collect();
+}
+
 /// Spherical particles, structure-of-arrays. Storage order is ascending id (removal is stable),
 /// which keeps every id-keyed list sortable by index.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -166,6 +171,21 @@ impl Particles {
     pub(crate) fn remove_outside(&mut self, domain: &Aabb) -> usize {
         let keep: Vec<bool> = self.pos.iter().map(|x| domain.contains(x)).collect();
         self.retain(&keep)
+    }
+
+    /// Store the particles in the order `order` (storage k gets the particle at `order[k]`, a
+    /// permutation), with the ids `ids` (storage k gets `ids[k]`).
+    pub(crate) fn permute(&mut self, order: &[usize], ids: Vec<u32>) {
+        debug_assert!(order.len() == self.len() && ids.len() == self.len());
+        self.id = ids;
+        take(&mut self.pos, order);
+        take(&mut self.vel, order);
+        take(&mut self.omega, order);
+        take(&mut self.radius, order);
+        take(&mut self.mass, order);
+        take(&mut self.inertia, order);
+        take(&mut self.material, order);
+        take(&mut self.clump, order);
     }
 
     /// Keep, in order, the particles with `keep[i]`; returns how many were removed.

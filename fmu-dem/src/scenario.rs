@@ -53,6 +53,7 @@
 //! gravity = 9.81                 # m/s2, along -z
 //! skin = 0.00125                 # m, neighbour-list skin (default 0.25 bed.radius)
 //! skin_max = 0.005               # m, adaptive skin cap (default 4 skin; = skin: fixed)
+//! cell_order = false             # store the settled bed in cell order before the run
 //! allow_normal_tension = false
 //! [[tools]]
 //! name = "roller"
@@ -413,9 +414,15 @@ pub struct SimulationSpec {
     #[serde(default)]
     pub skin: Option<f64>,
     /// Largest adaptive skin [m] (default 4 × skin; equal to skin: fixed). Speed only: the
-    /// results do not depend on the skin.
+    /// results do not depend on the skin, but with mesh tools their bits can (`neighbour.rs`).
     #[serde(default)]
     pub skin_max: Option<f64>,
+    /// Store the settled bed in cell order before the run (`reorder.rs`; the FMU, not with
+    /// bonds): faster contact passes. It renumbers the particles and changes the order of the
+    /// force sums, so a run is a replicate in bits of one without it, not the same run. Off by
+    /// default: the examples' figures and their reduced tests were made without it.
+    #[serde(default)]
+    pub cell_order: bool,
     /// Let normal damping pull (EDEM/LIGGGHTS default); `false` limits Fn ≥ 0.
     #[serde(default)]
     pub allow_normal_tension: bool,
@@ -437,6 +444,7 @@ impl Default for SimulationSpec {
             gravity: default_gravity(),
             skin: None,
             skin_max: None,
+            cell_order: false,
             allow_normal_tension: false,
         }
     }

@@ -2,7 +2,8 @@
 //! (`measure.snapshot_every` steps or `measure.snapshot_interval` seconds; numbered `.vtp` files
 //! whose binary blocks hold the world's particles, and a `.pvd` collection with the snapshot
 //! times; the series rolls back with the unit's state; an unwritable folder named), and particle-factory parameters `NAME.factory.KEY`
-//! (count, size, region) applied when the world is built at initialization.
+//! (count, size, region) applied when the world is built at initialization, and the scenario's
+//! `simulation.cell_order` (the settled bed stored in cell order before the run).
 
 use fmu_core::Unit;
 use fmu_dem::fmu::DemUnit;
@@ -164,4 +165,34 @@ count = 10
     u.set_real(vr(&u, "pour.factory.mass"), 7.5 * m).unwrap();
     assert_eq!(u.get_real(vr(&u, "pour.factory.count")).unwrap(), 0.0);
     assert_eq!(u.scenario().factories[0].count, None);
+}
+
+#[test]
+fn cell_order_stores_the_settled_bed_in_cell_order_before_the_run() {
+    let world_of = |cell_order: bool| {
+        let dir = tempfile::tempdir().unwrap();
+        scenario(dir.path(), "");
+        if cell_order {
+            let path = dir.path().join("scenario.toml");
+            let text = std::fs::read_to_string(&path).unwrap();
+            std::fs::write(&path, text.replacen("[simulation]\n", "[simulation]\ncell_order = true\n", 1)).unwrap();
+        }
+        let mut u = DemUnit::load(dir.path()).unwrap();
+        u.setup(0.0, Some(0.02)).unwrap();
+        u.initialize().unwrap();
+        let w = u.world().unwrap().clone();
+        u.do_step(0.0, 0.01).unwrap();
+        w
+    };
+    let (plain, ordered) = (world_of(false), world_of(true));
+    let key = |w: &fmu_dem::World| {
+        let mut v: Vec<[u64; 3]> =
+            w.particles().positions().iter().map(|x| [x.x.to_bits(), x.y.to_bits(), x.z.to_bits()]).collect();
+        v.sort_unstable();
+        v
+    };
+    assert_eq!(key(&plain), key(&ordered), "the same settled bed");
+    assert!(ordered.particles().ids().windows(2).all(|w| w[0] < w[1]));
+    assert!(!ordered.clone().store_in_cell_order(), "not in cell order");
+    assert!(plain.clone().store_in_cell_order(), "the settled bed was in cell order already: nothing tested");
 }
