@@ -74,7 +74,7 @@ impl BedData {
     }
 
     /// The free spheres and the clumps (by centre of mass), each in cell order
-    /// ([`cell_order`](crate::grid::cell_order), cells of twice the largest sphere radius): the
+    /// ([`cell_order`], cells of twice the largest sphere radius): the
     /// order to add them to a world in, so that the contact pass finds neighbours near each other
     /// in memory. A bed's particles get their ids from this order.
     #[must_use]

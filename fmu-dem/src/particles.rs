@@ -69,7 +69,7 @@ impl Particles {
         self.id.is_empty()
     }
 
-    /// Permanent ids (ascending).
+    /// Ids (ascending; permanent, except that [`World::store_in_cell_order`](crate::World::store_in_cell_order) gives them out again in its new order).
     #[must_use]
     pub fn ids(&self) -> &[u32] {
         &self.id
