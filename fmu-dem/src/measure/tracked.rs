@@ -128,15 +128,15 @@ pub fn local_surface_at(p: &Particles, xy: [f64; 2], column: f64) -> Option<f64>
         .reduce(f64::max)
 }
 
-/// Particles a bed particle needs in its column within [`SUPPORT_SPAN`] of its own diameter
+/// Particles a bed particle needs in its column within `SUPPORT_SPAN` (2) of its own diameter
 /// below its top, for [`bed_surface_at`].
 const SUPPORT_COUNT: usize = 3;
 /// Depth below a particle's top, in its diameters, searched for support.
 const SUPPORT_SPAN: f64 = 2.0;
 
 /// Height of the bed's surface in the vertical column of radius `column` [m] around `xy` [m]:
-/// the highest particle top with at least [`SUPPORT_COUNT`] other particles of the column whose
-/// tops lie within [`SUPPORT_SPAN`] of its diameter below it, so that particles thrown into the
+/// the highest particle top with at least `SUPPORT_COUNT` (3) other particles of the column whose
+/// tops lie within `SUPPORT_SPAN` (2) of its diameter below it, so that particles thrown into the
 /// air or lying loose far above the bed (a tool's spray) do not count as the surface. A particle
 /// resting on the bed counts. `None` without particles in the column; the highest top when no
 /// particle has that support.
