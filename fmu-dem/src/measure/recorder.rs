@@ -440,7 +440,7 @@ impl Recorder {
         }
         let mut depths = Vec::with_capacity(self.tracked.len());
         for t in &self.tracked {
-            let now = t.now(world.particles(), self.column);
+            let now = t.now(world.particles(), self.column, world.footprint());
             v.extend(now.pos);
             v.extend(now.disp);
             v.push(now.depth);
@@ -530,7 +530,7 @@ impl Recorder {
         if !self.tracked.is_empty() {
             let mut s = String::from("name,id,x0,y0,z0,depth0,x,y,z,dx,dy,dz,depth\n");
             for t in &self.tracked {
-                let n = t.now(world.particles(), self.column);
+                let n = t.now(world.particles(), self.column, world.footprint());
                 let _ = writeln!(
                     s,
                     "{},{},{},{},{},{},{},{},{},{},{},{},{}",

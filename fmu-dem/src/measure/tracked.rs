@@ -3,7 +3,10 @@
 //! the soil), its position, its displacement from the start (x: horizontal along travel, y:
 //! lateral, z: vertical) and its depth below the local soil surface, d = surface − z, where the
 //! surface is the highest particle top (z + r) among the other particles (not the members of
-//! its own clump) within a horizontal radius `column` of it (default 4 mean radii).
+//! its own clump) within a horizontal radius `column` of it (default 4 mean radii). A particle
+//! outside the bed's footprint (thrown over the bin's side, still inside the removal margin) has
+//! no depth: NaN, as a removed one, so a seed sliding down the outside of the bin is not counted
+//! as buried.
 
 use serde::{Deserialize, Serialize};
 
@@ -85,23 +88,26 @@ impl Tracked {
         Some(Self { name: name.into(), id, initial: p.pos[i].into(), initial_depth: depth })
     }
 
-    /// Its state now.
+    /// Its state now; `footprint` `[xmin, ymin, xmax, ymax]` [m] is the bed's (the depth is
+    /// NaN outside it).
     #[must_use]
-    pub fn now(&self, p: &Particles, column: f64) -> TrackedNow {
+    pub fn now(&self, p: &Particles, column: f64, footprint: [f64; 4]) -> TrackedNow {
         let Ok(i) = p.id.binary_search(&self.id) else {
             return TrackedNow { pos: [f64::NAN; 3], disp: [f64::NAN; 3], depth: f64::NAN };
         };
         let x = p.pos[i];
         let d = x - Vec3::from(self.initial);
-        TrackedNow { pos: x.into(), disp: d.into(), depth: local_surface(p, i, column).map_or(0.0, |s| s - x.z) }
+        let inside = (footprint[0]..=footprint[2]).contains(&x.x) && (footprint[1]..=footprint[3]).contains(&x.y);
+        let depth = if inside { local_surface(p, i, column).map_or(0.0, |s| s - x.z) } else { f64::NAN };
+        TrackedNow { pos: x.into(), disp: d.into(), depth }
     }
 }
 
 /// Seeding depth over the tracked particles (seed 001 §2.5: B̄ = Σ Bᵢ / N, qualified rate
 /// Q = n / N with n the particles whose depth lies in `band` = [lo, hi] [m], the agronomic
 /// 25 ± 5 mm): (mean depth [m], sample standard deviation [m], Q [%]). A particle that left the
-/// domain (NaN depth) counts in N, never in n, and is left out of the mean and deviation; with
-/// no finite depth the mean and deviation are NaN.
+/// domain or the bed's footprint (NaN depth) counts in N, never in n, and is left out of the
+/// mean and deviation; with no finite depth the mean and deviation are NaN.
 #[must_use]
 pub fn depth_summary(depths: &[f64], band: [f64; 2]) -> (f64, f64, f64) {
     let finite: Vec<f64> = depths.iter().copied().filter(|d| d.is_finite()).collect();
@@ -161,6 +167,28 @@ mod tests {
     use super::*;
     use crate::material::MaterialId;
     use crate::particles::ParticleSpec;
+
+    #[test]
+    fn a_tracked_particle_outside_the_footprint_has_no_depth() {
+        // A row of spheres in a bin 0..0.1 m; the seed sits under them, then outside the bin's
+        // side (y = 0.105 m, beside the wall), as when thrown over it.
+        let r = 0.002;
+        let mut p = Particles::default();
+        for k in 0..5 {
+            p.push(k, &ParticleSpec::at_rest([0.09 + 0.002 * k as f64, 0.098, 0.02], r, MaterialId(0)), 2500.0);
+        }
+        p.push(9, &ParticleSpec::at_rest([0.094, 0.098, 0.01], r, MaterialId(0)), 2500.0);
+        let bin = [0.0, 0.0, 0.1, 0.1];
+        let t = Tracked::start(&p, "seed", 9, 0.008).unwrap();
+        let inside = t.now(&p, 0.008, bin);
+        assert!((inside.depth - (0.022 - 0.01)).abs() < 1e-12, "{}", inside.depth);
+        p.pos[5].y = 0.105;
+        let outside = t.now(&p, 0.008, bin);
+        assert!(outside.depth.is_nan(), "{}", outside.depth);
+        assert_eq!(outside.pos, [0.094, 0.105, 0.01], "the position is still reported");
+        let (m, _, q) = depth_summary(&[inside.depth, outside.depth], [0.0, 0.05]);
+        assert_eq!((m, q), (inside.depth, 50.0), "counted in N, not in the mean");
+    }
 
     #[test]
     fn bed_surface_ignores_particles_in_the_air_above_the_bed() {
