@@ -13,16 +13,20 @@
 #             roller working (depth and qualified rate with it, covering mass in the same run:
 #             the zones are columns over the furrow that the roller's compaction leaves, see README).
 # One centre point each (the paper has 5 and 5: our runs are deterministic, replicates repeat
-# the same bits). system-sweep.toml is system.toml with the stop of the slowest speed (3.45 s).
+# the same bits). Each run stops when the machine has travelled 1.35 m after 0.27 s of ramp and
+# settling (--stop-travel, as effects.toml's [stop]): 3.51 s at 1.5 km/h, 1.35 s at 4.5 km/h,
+# 0.92 s at 7.5 km/h. SERIES="field ccd" runs only those series (default: ccd bbd field).
 # table.py also writes OUT_DIR/compare-{ccd,bbd,field}.csv, and the charts of them go to
 # OUT_DIR/plots/*.png (see README.md). SKIP_SWEEP=1 redraws the tables and plots from an
 # existing OUT_DIR.
 set -e
 EX=examples/double-press
-SYS=$EX/system-sweep.toml
+SYS=$EX/system.toml
 OUT=${1:-out/double-press-sweep}
 JOBS=${2:-1}
 SEEDSIM=${SEEDSIM:-target/release/seedsim}
+SERIES=${SERIES:-ccd bbd field}
+STOP="--stop-travel mbd.travel.speed:1.35:0.27"
 KMH=0.2777777777777778
 RESP="--response B=last(dem.tracked.depth_mean) --response Q=last(dem.tracked.qualified)
  --response M=last(dem.zones.mass_mean) --response CV=last(dem.zones.mass_cv)"
@@ -32,18 +36,24 @@ V15=$(python3 -c "print(1.5*$KMH)"); V75=$(python3 -c "print(7.5*$KMH)")
 N250=$(python3 -c "import math; print(250*math.pi/30)"); N350=$(python3 -c "import math; print(350*math.pi/30)")
 N353=$(python3 -c "import math; print(353*math.pi/30)")
 if [ "${SKIP_SWEEP:-0}" = 0 ]; then
+for S in $SERIES; do case $S in
+ccd)
 $SEEDSIM sweep "$SYS" --design ccd --alpha 1.414 --centre-points 1 \
   --factor dem.groover.shape.protrusion_height=0.0275:0.0325 --factor mbd.travel.speed=$V238:$V662 \
   --set mbd.lift.scale=0 --set mbd.depth.scale=0.005 --set mbd.spin.speed=$N350 \
-  $RESP --out "$OUT/ccd" --jobs "$JOBS" --quiet
+  $STOP $RESP --out "$OUT/ccd" --jobs "$JOBS" --quiet ;;
+bbd)
 $SEEDSIM sweep "$SYS" --design bbd --centre-points 1 \
   --factor mbd.depth.scale=-0.01:0.01 --factor mbd.spin.speed=$N250:$N350 --factor mbd.travel.speed=$V15:$V75 \
   --set mbd.lift.scale=0.2 --set dem.groover.shape.protrusion_height=0.029 \
-  $RESP --out "$OUT/bbd" --jobs "$JOBS" --quiet
+  $STOP $RESP --out "$OUT/bbd" --jobs "$JOBS" --quiet ;;
+field)
 $SEEDSIM sweep "$SYS" --design single --levels 5 --factor mbd.travel.speed=$V15:$V75 \
   --set mbd.lift.scale=0 --set mbd.depth.scale=0.005 --set mbd.spin.speed=$N353 \
   --set dem.groover.shape.protrusion_height=0.029 \
-  $RESP --out "$OUT/field" --jobs "$JOBS" --quiet
+  $STOP $RESP --out "$OUT/field" --jobs "$JOBS" --quiet ;;
+*) echo "sweep.sh: unknown series '$S' (ccd, bbd or field)" >&2; exit 2 ;;
+esac; done
 fi
 python3 $EX/table.py "$OUT"
 # Charts: ours beside the paper's (Tables 6 and 9) and the field's (Table 12).

@@ -84,6 +84,10 @@ def get(o, k):
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "out/double-press-sweep"
     ccd, bbd, field = (ours_rows(out, n) for n in ("ccd", "bbd", "field"))
+    missing = [n for n, rows in (("ccd", ccd), ("bbd", bbd), ("field", field)) if not rows]
+    if missing:
+        print(f"(no results yet for: {', '.join(missing)}: no {out}/<series>/results.csv or no complete run; "
+              "their rows show '-')\n")
 
     print("## Table 6 (CCD): seeding depth B [mm], ours beside seed 001's")
     print("| run | H [mm] | V [km/h] | paper B | ours B | diff | ours Q [%] |")
@@ -142,11 +146,12 @@ def main():
           + [(find(ccd, H=26.5, V=4.5), find(ccd, H=33.5, V=4.5), "at V 4.5 km/h, H 26.5 -> 33.5 mm")], "B")
     trend("B rises with V", [(find(ccd, H=h, V=2.38), find(ccd, H=h, V=6.62), f"at H {h} mm, V 2.38 -> 6.62 km/h") for h in (27.5, 32.5)]
           + [(find(ccd, H=30, V=1.5), find(ccd, H=30, V=7.5), "at H 30 mm, V 1.5 -> 7.5 km/h")], "B")
-    for name, rows in (("BBD", bbd), ("field series", field)):
+    # The BBD's runs at each V: its V = 1.5 and 7.5 km/h runs each pair L or N at +-1 with the
+    # other at its centre (four runs per level), so the mean over all runs at a level balances L and N.
+    for name, rows in (("BBD (mean over its runs at each V)", bbd), ("field series", field)):
         by_v = {}
         for r in rows:
-            if name == "field series" or (near(r["L"], 50, 0.5) and near(r["N"], 300, 2) or near(r["V"], 4.5, 0.05)):
-                by_v.setdefault(round(r["V"], 2), []).append(r)
+            by_v.setdefault(round(r["V"], 2), []).append(r)
         vs = sorted(by_v)
         if len(vs) >= 3:
             mean = lambda k, v: sum(r[k] for r in by_v[v]) / len(by_v[v])

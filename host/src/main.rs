@@ -5,7 +5,7 @@
 //! seedsim run <EXAMPLE_DIR | system.toml | .ssd | .ssp> --out DIR [--set comp.param=value]... [--algorithm jacobi|gauss-seidel|iterative] [--extrapolation constant|linear] [--step H] [--stop T] [--isolate] [--quiet]
 //! seedsim info <FMU>
 //! seedsim validate <FMU | EXAMPLE_DIR | system.toml>
-//! seedsim sweep <EXAMPLE_DIR | system.toml> --design ccd|bbd|full|single|lhs --factor comp.param=low:high... [--response NAME=FUNC(SIGNAL[, T0, T1])]... --out DIR [--jobs J] [--quiet] [--plan-only]
+//! seedsim sweep <EXAMPLE_DIR | system.toml> --design ccd|bbd|full|single|lhs --factor comp.param=low:high... [--response NAME=FUNC(SIGNAL[, T0, T1])]... [--stop-travel COMP.PARAM:DISTANCE:TIME] --out DIR [--jobs J] [--quiet] [--plan-only]
 //! seedsim plot <RUN_DIR> [--signals a,b,...]
 //! seedsim plot --csv FILE --x COL --y COL[,COL...] [--group COL[,COL...]] [--kind line|points] --out FILE.png
 //! seedsim diagnose <MACHINE> --measured F.csv [--holdout EXPR] --out DIR | diagnose [MACHINE] --benchmark --campaigns K --out DIR
@@ -194,6 +194,9 @@ struct SweepArgs {
     /// A response: NAME=FUNC(SIGNAL[, T0, T1]) with FUNC mean, min, max, absmax, first, last, rms, std, range or integral (repeatable).
     #[arg(long = "response", value_name = "NAME=EXPR")]
     responses: Vec<host::sweep::Response>,
+    /// Each run's stop by travel instead of the system file's: TIME [s] + DISTANCE [m] / the run's value of COMP.PARAM [m/s] (a --factor or a --set), e.g. mbd.travel.speed:1.35:0.27; response windows must lie inside each run's stop.
+    #[arg(long = "stop-travel", value_name = "COMP.PARAM:DISTANCE:TIME")]
+    stop_travel: Option<host::sweep::StopTravel>,
     /// Output folder.
     #[arg(long)]
     out: PathBuf,
@@ -377,6 +380,7 @@ fn sweep(a: SweepArgs) -> Result<ExitCode> {
         seed_parameter: a.seed_param,
         set: a.set,
         responses: a.responses,
+        stop_travel: a.stop_travel,
         out: a.out,
         pack: PackOptions { quiet: a.quiet, ..PackOptions::default() },
     };

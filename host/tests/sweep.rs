@@ -543,6 +543,54 @@ fn a_planned_sweep_runs_spec_by_spec_as_a_scheduler_would() {
     assert_eq!(results(&out)["y"], [1.25, 3.25, 2.25, 6.25]);
 }
 
+#[test]
+fn stop_travel_gives_each_run_its_own_stop() {
+    let dir = tempfile::tempdir().unwrap();
+    let ex = example(dir.path(), "");
+    let out = dir.path().join("sweep");
+    let sweep = |out: &Path, extra: &[&str]| {
+        let mut a = vec!["sweep", ex.to_str().unwrap(), "--design", "full", "--factor", "g.u=1:2", "--set", "g.k=2"];
+        a.extend_from_slice(extra);
+        a.extend_from_slice(&["--out", out.to_str().unwrap(), "--quiet"]);
+        seedsim(&a, &[])
+    };
+    // Stop = 0.5 s + 1 m / u: 1.5 s at u = 1, 1 s at u = 2 (the system file's is 1 s).
+    let o = sweep(&out, &["--stop-travel", "g.u:1:0.5", "--response", "y=last(g.y)"]);
+    let (stdout, stderr) = text(&o);
+    assert!(o.status.success() && stdout.contains("2 complete, 0 left out"), "{stdout}\n{stderr}");
+    for (run, stop) in [("001", 1.5), ("002", 1.0)] {
+        assert_eq!(json(&out.join(format!("runs/{run}/spec.json")))["stop"], stop, "run {run}");
+        assert_eq!(json(&out.join(format!("runs/{run}/complete.json")))["end_time"], stop, "run {run}");
+    }
+    assert_eq!(json(&out.join("sweep.json"))["stop_travel"], "g.u:1:0.5");
+    let refused = |out: &Path, extra: &[&str], expect: &str| {
+        let o = sweep(out, extra);
+        let (stdout, stderr) = text(&o);
+        assert!(!o.status.success() && stderr.contains(expect), "{extra:?}:\n{stdout}\n{stderr}");
+    };
+    refused(
+        &out,
+        &["--stop-travel", "g.u:1:0.25", "--response", "y=last(g.y)"],
+        "written by a different sweep (other stop (1.5 s by --stop-travel then, 1.25 s by --stop-travel now))",
+    );
+    refused(&out, &["--response", "y=last(g.y)"], "other stop (1.5 s by --stop-travel then, the system file's now)");
+    let other = dir.path().join("other");
+    refused(
+        &other,
+        &["--stop-travel", "g.p:1:0.5"],
+        "--stop-travel g.p:1:0.5: g.p is neither a --factor nor a --set of this sweep (factors: g.u)",
+    );
+    refused(&other, &["--stop-travel", "g.u:1"], "--stop-travel 'g.u:1': not three ':'-separated parts");
+    // The window fits run 1's stop (1.5 s) but not run 2's (1 s).
+    refused(
+        &other,
+        &["--stop-travel", "g.u:1:0.5", "--response", "m=mean(g.y, 0, 1.2)"],
+        "run 2 (its stop 1 s by --stop-travel): the window [0, 1.2] s is not inside the experiment's [0, 1] s",
+    );
+    // A --set speed counts too; one that makes no sense names the run and the number.
+    refused(&other, &["--set", "g.p=-1", "--stop-travel", "g.p:1:0.5"], "run 1 has g.p = -1, not a finite speed > 0");
+}
+
 /// The targets of the Markdown links `](target)` in a text.
 fn links(md: &str) -> Vec<String> {
     md.split("](").skip(1).map(|rest| rest.split(')').next().unwrap().to_owned()).collect()

@@ -453,7 +453,7 @@ impl Catalog {
         let k = self.conditions.iter().position(|c| c.name == st.condition)?;
         let [lo, _] = self.conditions[k].range;
         let c = point.conditions[k].max(lo);
-        Some(st.time + st.distance / (st.gain * c))
+        Some(crate::sweep::travel_stop(st.time, st.distance, st.gain * c))
     }
 
     /// The condition names, in order.

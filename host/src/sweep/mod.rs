@@ -190,6 +190,79 @@ impl FromStr for FactorSpec {
     }
 }
 
+/// The stop time \[s\] of a run that travels `distance` \[m\] at `speed` \[m/s\] after `time` \[s\]
+/// (ramp and settling): `time + distance / speed`. Used by `seedsim sweep --stop-travel` and the
+/// diagnosis' `[stop]`.
+pub fn travel_stop(time: f64, distance: f64, speed: f64) -> f64 {
+    time + distance / speed
+}
+
+/// One `--stop-travel COMP.PARAM:DISTANCE:TIME`: each run stops at [`travel_stop`] of its value
+/// of the speed parameter `COMP.PARAM` \[m/s\] (a factor or a `--set` of the sweep).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StopTravel {
+    /// The speed parameter, `component.parameter`.
+    pub parameter: String,
+    /// The distance each run travels \[m\] (> 0).
+    pub distance: f64,
+    /// The time besides the travel \[s\] (>= 0).
+    pub time: f64,
+}
+
+impl fmt::Display for StopTravel {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}:{}", self.parameter, self.distance, self.time)
+    }
+}
+
+impl FromStr for StopTravel {
+    type Err = SweepError;
+
+    fn from_str(s: &str) -> Result<Self, SweepError> {
+        let bad = |problem: String| SweepError::Arguments(format!("--stop-travel '{s}': {problem}"));
+        let form = "expected component.parameter:distance:time, e.g. mbd.travel.speed:1.35:0.27";
+        let mut parts = s.rsplitn(3, ':');
+        let (time, distance, parameter) = match (parts.next(), parts.next(), parts.next()) {
+            (Some(t), Some(d), Some(p)) => (t.trim(), d.trim(), p.trim()),
+            _ => return Err(bad(format!("not three ':'-separated parts; {form}"))),
+        };
+        if !matches!(parameter.split_once('.'), Some((c, p)) if !c.is_empty() && !p.is_empty()) {
+            return Err(bad(format!("'{parameter}' is not component.parameter; {form}")));
+        }
+        let num = |t: &str| t.parse::<f64>().ok().filter(|v| v.is_finite());
+        let distance = num(distance)
+            .filter(|&d| d > 0.0)
+            .ok_or_else(|| bad(format!("the distance '{distance}' is not a finite number > 0 [m]")))?;
+        let time = num(time)
+            .filter(|&t| t >= 0.0)
+            .ok_or_else(|| bad(format!("the time '{time}' is not a finite number >= 0 [s]")))?;
+        Ok(Self { parameter: parameter.to_owned(), distance, time })
+    }
+}
+
+impl StopTravel {
+    /// The stop \[s\] of run `run` with parameter values `parameters`, after the experiment's
+    /// `start` \[s\]; an error naming the run and the numbers when its speed is not a finite
+    /// number > 0 or the stop is not after the start.
+    fn stop_of(&self, run: usize, parameters: &BTreeMap<String, f64>, start: f64) -> Result<f64, SweepError> {
+        let speed = parameters[&self.parameter];
+        if !(speed.is_finite() && speed > 0.0) {
+            return Err(SweepError::Arguments(format!(
+                "--stop-travel {self}: run {run} has {} = {speed}, not a finite speed > 0 [m/s]",
+                self.parameter
+            )));
+        }
+        let stop = travel_stop(self.time, self.distance, speed);
+        if !(stop > start) {
+            return Err(SweepError::Arguments(format!(
+                "--stop-travel {self}: run {run} would stop at {stop} s ({} s + {} m / {speed} m/s), not after the experiment's start {start} s",
+                self.time, self.distance
+            )));
+        }
+        Ok(stop)
+    }
+}
+
 /// The designs `--design` names.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
@@ -259,6 +332,8 @@ pub struct SweepConfig {
     pub set: Vec<Override>,
     /// The responses.
     pub responses: Vec<Response>,
+    /// Each run's stop by its travel (else the system file's stop).
+    pub stop_travel: Option<StopTravel>,
     /// The output folder.
     pub out: PathBuf,
     /// How the units are packed.
@@ -273,6 +348,7 @@ pub struct Sweep {
     design_name: String,
     factors: Vec<FactorSpec>,
     responses: Vec<Response>,
+    stop_travel: Option<StopTravel>,
     specs: Vec<RunSpec>,
     out: PathBuf,
 }
@@ -287,6 +363,8 @@ struct SweepRecord<'a> {
     centre_points: usize,
     coded_runs: &'a [Vec<f64>],
     responses: Vec<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stop_travel: Option<String>,
     runs: usize,
 }
 
@@ -440,9 +518,22 @@ impl Sweep {
             }
             None => None,
         };
+        if let Some(st) = &config.stop_travel {
+            let swept = config.factors.iter().any(|f| f.name() == st.parameter)
+                || config.set.iter().any(|o| format!("{}.{}", o.component, o.parameter) == st.parameter);
+            if !swept {
+                return Err(SweepError::Arguments(format!(
+                    "--stop-travel {st}: {} is neither a --factor nor a --set of this sweep (factors: {})",
+                    st.parameter,
+                    config.factors.iter().map(FactorSpec::name).collect::<Vec<_>>().join(", ")
+                )));
+            }
+        }
         let mut signals: Vec<String> = Vec::new();
         for r in &config.responses {
-            r.check_window(runnable.experiment.start, runnable.experiment.stop)?;
+            if config.stop_travel.is_none() {
+                r.check_window(runnable.experiment.start, runnable.experiment.stop)?;
+            }
             let v = crate::system::VarRef::parse(&r.signal).expect("a parsed response names component.variable");
             let md = md_of(&v.component).ok_or_else(|| ResponseError {
                 text: r.text.clone(),
@@ -493,6 +584,20 @@ impl Sweep {
             if let Some(p) = &seed_target {
                 parameters.insert(p.clone(), seed as f64);
             }
+            let start = runnable.experiment.start;
+            let stop = match &config.stop_travel {
+                Some(st) => {
+                    let stop = st.stop_of(run, &parameters, start)?;
+                    for r in &config.responses {
+                        r.check_window(start, stop).map_err(|e| ResponseError {
+                            text: e.text,
+                            problem: format!("run {run} (its stop {stop} s by --stop-travel): {}", e.problem),
+                        })?;
+                    }
+                    Some(stop)
+                }
+                None => None,
+            };
             specs.push(RunSpec {
                 format: spec::SPEC_FORMAT.into(),
                 run,
@@ -502,7 +607,7 @@ impl Sweep {
                 seed,
                 inputs: inputs.clone(),
                 out: out.join(RUNS_DIR).join(format!("{run:0width$}")),
-                stop: None,
+                stop,
             });
         }
         // The parameters and signals against the model descriptions, as a run would check them,
@@ -512,6 +617,7 @@ impl Sweep {
         if let Some(first) = specs.first() {
             let mut sys = runnable.clone();
             sys.apply_overrides(&first.overrides()?)?;
+            sys.experiment.stop = first.stop.unwrap_or(sys.experiment.stop);
             sys.output.signals.extend(signals.iter().cloned());
             sys.validate()?;
             sys.check_against(&mds)?;
@@ -530,6 +636,15 @@ impl Sweep {
                             Some(o) if o.parameters != s.parameters => "other parameter values".to_owned(),
                             Some(o) if o.system != s.system => format!("system {}", o.system.display()),
                             Some(o) if o.signals != s.signals => "other recorded signals (other responses)".to_owned(),
+                            Some(o) if o.stop != s.stop => {
+                                let show = |t: Option<f64>| {
+                                    t.map_or_else(
+                                        || "the system file's".to_owned(),
+                                        |t| format!("{t} s by --stop-travel"),
+                                    )
+                                };
+                                format!("other stop ({} then, {} now)", show(o.stop), show(s.stop))
+                            }
                             Some(_) => "another seed or run number".to_owned(),
                         };
                         return Err(SweepError::Mismatch { path, what });
@@ -560,6 +675,7 @@ impl Sweep {
             design_name,
             factors: config.factors.clone(),
             responses: config.responses.clone(),
+            stop_travel: config.stop_travel.clone(),
             specs,
             out,
         };
@@ -576,6 +692,7 @@ impl Sweep {
             centre_points: self.design.centre_points(),
             coded_runs: self.design.coded_runs(),
             responses: self.responses.iter().map(ToString::to_string).collect(),
+            stop_travel: self.stop_travel.as_ref().map(ToString::to_string),
             runs: self.specs.len(),
         };
         let mut text = serde_json::to_string_pretty(&record).expect("the sweep record serializes to JSON");
@@ -682,6 +799,37 @@ mod tests {
     }
 
     #[test]
+    fn stop_travel_parses_and_names_its_problems() {
+        let st: StopTravel = "mbd.travel.speed:1.35:0.27".parse().unwrap();
+        assert_eq!(st, StopTravel { parameter: "mbd.travel.speed".into(), distance: 1.35, time: 0.27 });
+        assert_eq!(st.to_string(), "mbd.travel.speed:1.35:0.27");
+        assert_eq!(travel_stop(0.27, 1.35, 1.25), 0.27 + 1.35 / 1.25);
+        for (text, expect) in [
+            ("mbd.travel.speed:1.35", "not three"),
+            ("speed:1.35:0.27", "'speed' is not component.parameter"),
+            ("mbd.v:0:0.27", "the distance '0' is not a finite number > 0"),
+            ("mbd.v:x:0.27", "the distance 'x'"),
+            ("mbd.v:1:-0.1", "the time '-0.1' is not a finite number >= 0"),
+            ("mbd.v:1:inf", "the time 'inf'"),
+        ] {
+            let e = text.parse::<StopTravel>().unwrap_err().to_string();
+            assert!(e.contains(&format!("--stop-travel '{text}'")) && e.contains(expect), "{text}: {e}");
+        }
+        let p = |v: f64| BTreeMap::from([("mbd.v".to_owned(), v)]);
+        let st: StopTravel = "mbd.v:1:0.5".parse().unwrap();
+        assert_eq!(st.stop_of(3, &p(2.0), 0.0).unwrap(), 1.0);
+        for (v, start, expect) in [
+            (0.0, 0.0, "run 3 has mbd.v = 0, not a finite speed > 0"),
+            (-1.0, 0.0, "run 3 has mbd.v = -1"),
+            (f64::NAN, 0.0, "run 3 has mbd.v = NaN"),
+            (2.0, 1.0, "run 3 would stop at 1 s (0.5 s + 1 m / 2 m/s), not after the experiment's start 1 s"),
+        ] {
+            let e = st.stop_of(3, &p(v), start).unwrap_err().to_string();
+            assert!(e.contains("--stop-travel mbd.v:1:0.5") && e.contains(expect), "{v}: {e}");
+        }
+    }
+
+    #[test]
     fn designs_and_their_options() {
         let config = |design, factors: &[&str]| SweepConfig {
             system: "s.toml".into(),
@@ -695,6 +843,7 @@ mod tests {
             seed_parameter: None,
             set: vec![],
             responses: vec![],
+            stop_travel: None,
             out: "o".into(),
             pack: PackOptions::default(),
         };
