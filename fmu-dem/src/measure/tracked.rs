@@ -3,7 +3,8 @@
 //! the soil), its position, its displacement from the start (x: horizontal along travel, y:
 //! lateral, z: vertical) and its depth below the local soil surface, d = surface − z, where the
 //! surface is the highest particle top (z + r) among the other particles (not the members of
-//! its own clump) within a horizontal radius `column` of it (default 4 mean radii). A particle
+//! its own clump) within a horizontal radius `column` of it (default 4 mean radii) that has
+//! support below it (`bed_surface_at`: soil thrown into the air above a seed does not bury it). A particle
 //! outside the bed's footprint (thrown over the bin's side, still inside the removal margin) has
 //! no depth: NaN, as a removed one, so a seed sliding down the outside of the bin is not counted
 //! as buried.
@@ -56,18 +57,15 @@ pub fn nearest_where(p: &Particles, x: [f64; 3], keep: impl Fn(usize) -> bool) -
         .map(|t| t.1)
 }
 
-/// Local surface height over storage index `i` [m], excluding `i` itself and the other members
-/// of its clump (None: no neighbours).
+/// Local surface height over storage index `i` [m]: the bed's surface ([`bed_surface_at`]'s
+/// rule: a top counts when it has support below it, so soil in the air over the particle does not
+/// make it deeper) in the column of radius `column` around it, without `i` itself and the other
+/// members of its clump (None: no neighbours).
 #[must_use]
 pub fn local_surface(p: &Particles, i: usize, column: f64) -> Option<f64> {
     let x = p.pos[i];
-    let c2 = column * column;
     let own = p.clump[i];
-    (0..p.len())
-        .filter(|&k| k != i && (own == NO_CLUMP || p.clump[k] != own))
-        .filter(|&k| (p.pos[k].x - x.x).powi(2) + (p.pos[k].y - x.y).powi(2) <= c2)
-        .map(|k| p.pos[k].z + p.radius[k])
-        .reduce(f64::max)
+    supported_top(p, [x.x, x.y], column, |k| k != i && (own == NO_CLUMP || p.clump[k] != own))
 }
 
 /// Default column radius: 4 mean radii [m].
@@ -148,9 +146,14 @@ const SUPPORT_SPAN: f64 = 2.0;
 /// particle has that support.
 #[must_use]
 pub fn bed_surface_at(p: &Particles, xy: [f64; 2], column: f64) -> Option<f64> {
+    supported_top(p, xy, column, |_| true)
+}
+
+/// [`bed_surface_at`] over the particles `k` with `keep(k)`.
+fn supported_top(p: &Particles, xy: [f64; 2], column: f64, keep: impl Fn(usize) -> bool) -> Option<f64> {
     let c2 = column * column;
     let mut tops: Vec<(f64, f64)> = (0..p.len())
-        .filter(|&k| (p.pos[k].x - xy[0]).powi(2) + (p.pos[k].y - xy[1]).powi(2) <= c2)
+        .filter(|&k| keep(k) && (p.pos[k].x - xy[0]).powi(2) + (p.pos[k].y - xy[1]).powi(2) <= c2)
         .map(|k| (p.pos[k].z + p.radius[k], 2.0 * p.radius[k]))
         .collect();
     tops.sort_by(|a, b| b.0.total_cmp(&a.0));
@@ -219,6 +222,31 @@ mod tests {
         add(&mut q, 0.0, 0.0, 0.17);
         assert_eq!(bed_surface_at(&q, [0.0, 0.0], 0.01), Some(0.17 + r));
         assert_eq!(bed_surface_at(&q, [1.0, 1.0], 0.01), None);
+    }
+
+    #[test]
+    fn soil_in_the_air_over_a_tracked_seed_does_not_bury_it() {
+        // The 3-layer bed of 4 mm spheres (tops at 0.026 m), a seed at z = 0.012 m under it and a
+        // clod thrown 0.1 m above the seed: its depth is 0.014 m below the bed, not 0.09 m.
+        let r = 0.002;
+        let mut p = Particles::default();
+        let mut id = 0;
+        for layer in 0..3 {
+            for i in -3..=3 {
+                for j in -3..=3 {
+                    let x = [0.004 * f64::from(i), 0.004 * f64::from(j), 0.016 + 0.004 * f64::from(layer)];
+                    p.push(id, &ParticleSpec::at_rest(x, r, MaterialId(0)), 2500.0);
+                    id += 1;
+                }
+            }
+        }
+        p.push(id, &ParticleSpec::at_rest([0.0, 0.0, 0.012], r, MaterialId(0)), 2500.0);
+        let seed = id;
+        p.push(id + 1, &ParticleSpec::at_rest([0.001, 0.0, 0.10], r, MaterialId(0)), 2500.0);
+        let t = Tracked::start(&p, "seed", seed, 0.01).unwrap();
+        assert!((t.initial_depth - 0.014).abs() < 1e-12, "{}", t.initial_depth);
+        let now = t.now(&p, 0.01, [-1.0, -1.0, 1.0, 1.0]);
+        assert!((now.depth - 0.014).abs() < 1e-12, "{}", now.depth);
     }
 
     #[test]
