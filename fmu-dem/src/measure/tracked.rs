@@ -132,15 +132,17 @@ pub fn local_surface_at(p: &Particles, xy: [f64; 2], column: f64) -> Option<f64>
         .reduce(f64::max)
 }
 
-/// Particles a bed particle needs in its column within `SUPPORT_SPAN` (2) of its own diameter
-/// below its top, for [`bed_surface_at`].
+/// Particles a bed particle needs within `SUPPORT_SPAN` (2) of its own diameter below its top,
+/// in its column widened to at least `SUPPORT_SPAN` of the largest diameter, for
+/// [`bed_surface_at`].
 const SUPPORT_COUNT: usize = 3;
 /// Depth below a particle's top, in its diameters, searched for support.
 const SUPPORT_SPAN: f64 = 2.0;
 
 /// Height of the bed's surface in the vertical column of radius `column` [m] around `xy` [m]:
-/// the highest particle top with at least `SUPPORT_COUNT` (3) other particles of the column whose
-/// tops lie within `SUPPORT_SPAN` (2) of its diameter below it, so that particles thrown into the
+/// the highest particle top of the column with at least `SUPPORT_COUNT` (3) other particles whose
+/// tops lie within `SUPPORT_SPAN` (2) of its diameter below it (counted in the column widened to
+/// at least 2 of the largest diameters), so that particles thrown into the
 /// air or lying loose far above the bed (a tool's spray) do not count as the surface. A particle
 /// resting on the bed counts. `None` without particles in the column; the highest top when no
 /// particle has that support.
@@ -149,17 +151,26 @@ pub fn bed_surface_at(p: &Particles, xy: [f64; 2], column: f64) -> Option<f64> {
     supported_top(p, xy, column, |_| true)
 }
 
-/// [`bed_surface_at`] over the particles `k` with `keep(k)`.
+/// [`bed_surface_at`] over the particles `k` with `keep(k)`. The candidate tops are those of
+/// the column; their support is counted in a column at least [`SUPPORT_SPAN`] of the largest
+/// diameter wide, so that a narrow column (a probe's, or 1.5 radii around a seed) holding too few
+/// particles to support its own top does not read the surface below the true one.
 fn supported_top(p: &Particles, xy: [f64; 2], column: f64, keep: impl Fn(usize) -> bool) -> Option<f64> {
-    let c2 = column * column;
-    let mut tops: Vec<(f64, f64)> = (0..p.len())
-        .filter(|&k| keep(k) && (p.pos[k].x - xy[0]).powi(2) + (p.pos[k].y - xy[1]).powi(2) <= c2)
-        .map(|k| (p.pos[k].z + p.radius[k], 2.0 * p.radius[k]))
+    let r_max = p.radius.iter().copied().fold(0.0, f64::max);
+    let reach = column.max(SUPPORT_SPAN * 2.0 * r_max);
+    let (c2, reach2) = (column * column, reach * reach);
+    // (top [m], diameter [m], in the column)
+    let mut tops: Vec<(f64, f64, bool)> = (0..p.len())
+        .filter(|&k| keep(k))
+        .filter_map(|k| {
+            let h2 = (p.pos[k].x - xy[0]).powi(2) + (p.pos[k].y - xy[1]).powi(2);
+            (h2 <= reach2).then(|| (p.pos[k].z + p.radius[k], 2.0 * p.radius[k], h2 <= c2))
+        })
         .collect();
     tops.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let highest = tops.first()?.0;
-    let supported = (0..tops.len()).find(|&k| {
-        let (top, d) = tops[k];
+    let highest = tops.iter().find(|t| t.2)?.0;
+    let supported = (0..tops.len()).filter(|&k| tops[k].2).find(|&k| {
+        let (top, d, _) = tops[k];
         tops[k + 1..].iter().take_while(|t| t.0 >= top - SUPPORT_SPAN * d).count() >= SUPPORT_COUNT
     });
     Some(supported.map_or(highest, |k| tops[k].0))
@@ -247,6 +258,33 @@ mod tests {
         assert!((t.initial_depth - 0.014).abs() < 1e-12, "{}", t.initial_depth);
         let now = t.now(&p, 0.01, [-1.0, -1.0, 1.0, 1.0]);
         assert!((now.depth - 0.014).abs() < 1e-12, "{}", now.depth);
+    }
+
+    #[test]
+    fn a_narrow_column_counts_support_around_it() {
+        // Three layers of 4 mm spheres (tops at 0.026 m), one sphere resting on the middle
+        // (top 0.030 m) and two packed deep in the middle column (tops 0.016 m). A column of
+        // 1 mm holds the resting sphere and the stack under it only: counted in that column alone
+        // the first top with 3 others within two diameters below would be 0.022 m, a layer
+        // under the surface; counted around it, the resting sphere is supported.
+        let r = 0.002;
+        let mut p = Particles::default();
+        let mut id = 0;
+        let mut add = |p: &mut Particles, x: f64, y: f64, z: f64| {
+            p.push(id, &ParticleSpec::at_rest([x, y, z], r, MaterialId(0)), 2500.0);
+            id += 1;
+        };
+        for layer in 0..3 {
+            for i in -3..=3 {
+                for j in -3..=3 {
+                    add(&mut p, 0.004 * f64::from(i), 0.004 * f64::from(j), 0.016 + 0.004 * f64::from(layer));
+                }
+            }
+        }
+        add(&mut p, 0.0, 0.0, 0.028);
+        add(&mut p, 0.0005, 0.0, 0.014);
+        add(&mut p, -0.0005, 0.0, 0.014);
+        assert_eq!(bed_surface_at(&p, [0.0, 0.0], 0.001), Some(0.028 + r));
     }
 
     #[test]
