@@ -182,6 +182,30 @@ mod tests {
     use crate::material::MaterialId;
     use crate::particles::ParticleSpec;
 
+    /// Radius of the test beds' spheres [m].
+    const R: f64 = 0.002;
+
+    /// A sphere of radius [`R`] at rest at `x`, with the next id.
+    fn add(p: &mut Particles, x: [f64; 3]) -> u32 {
+        let id = p.len() as u32;
+        p.push(id, &ParticleSpec::at_rest(x, R, MaterialId(0)), 2500.0);
+        id
+    }
+
+    /// Three layers of 7 × 7 spheres of 4 mm on a 4 mm grid, centres z = 0.016–0.024 m (tops at
+    /// 0.026 m).
+    fn layered_bed() -> Particles {
+        let mut p = Particles::default();
+        for layer in 0..3 {
+            for i in -3..=3 {
+                for j in -3..=3 {
+                    add(&mut p, [0.004 * f64::from(i), 0.004 * f64::from(j), 0.016 + 0.004 * f64::from(layer)]);
+                }
+            }
+        }
+        p
+    }
+
     #[test]
     fn a_tracked_particle_outside_the_footprint_has_no_depth() {
         // A row of spheres in a bin 0..0.1 m; the seed sits under them, then outside the bin's
@@ -206,54 +230,29 @@ mod tests {
 
     #[test]
     fn bed_surface_ignores_particles_in_the_air_above_the_bed() {
-        // A bed of 3 layers of 4 mm spheres up to z = 0.024 m (top 0.026 m), one sphere resting
-        // on it, and two thrown 0.08 and 0.15 m above it.
-        let r = 0.002;
-        let mut p = Particles::default();
-        let mut id = 0;
-        let mut add = |p: &mut Particles, x: f64, y: f64, z: f64| {
-            p.push(id, &ParticleSpec::at_rest([x, y, z], r, MaterialId(0)), 2500.0);
-            id += 1;
-        };
-        for layer in 0..3 {
-            for i in -3..=3 {
-                for j in -3..=3 {
-                    add(&mut p, 0.004 * i as f64, 0.004 * j as f64, 0.016 + 0.004 * layer as f64);
-                }
-            }
-        }
-        add(&mut p, 0.001, 0.0, 0.028);
-        add(&mut p, 0.0, 0.001, 0.10);
-        add(&mut p, -0.001, 0.0, 0.17);
+        // The layered bed, one sphere resting on it, and two thrown 0.08 and 0.15 m above it.
+        let r = R;
+        let mut p = layered_bed();
+        add(&mut p, [0.001, 0.0, 0.028]);
+        add(&mut p, [0.0, 0.001, 0.10]);
+        add(&mut p, [-0.001, 0.0, 0.17]);
         assert_eq!(local_surface_at(&p, [0.0, 0.0], 0.01), Some(0.17 + r));
         assert_eq!(bed_surface_at(&p, [0.0, 0.0], 0.01), Some(0.028 + r));
         // Only the flying spheres in a column: the highest top.
         let mut q = Particles::default();
-        add(&mut q, 0.0, 0.0, 0.10);
-        add(&mut q, 0.0, 0.0, 0.17);
+        add(&mut q, [0.0, 0.0, 0.10]);
+        add(&mut q, [0.0, 0.0, 0.17]);
         assert_eq!(bed_surface_at(&q, [0.0, 0.0], 0.01), Some(0.17 + r));
         assert_eq!(bed_surface_at(&q, [1.0, 1.0], 0.01), None);
     }
 
     #[test]
     fn soil_in_the_air_over_a_tracked_seed_does_not_bury_it() {
-        // The 3-layer bed of 4 mm spheres (tops at 0.026 m), a seed at z = 0.012 m under it and a
-        // clod thrown 0.1 m above the seed: its depth is 0.014 m below the bed, not 0.09 m.
-        let r = 0.002;
-        let mut p = Particles::default();
-        let mut id = 0;
-        for layer in 0..3 {
-            for i in -3..=3 {
-                for j in -3..=3 {
-                    let x = [0.004 * f64::from(i), 0.004 * f64::from(j), 0.016 + 0.004 * f64::from(layer)];
-                    p.push(id, &ParticleSpec::at_rest(x, r, MaterialId(0)), 2500.0);
-                    id += 1;
-                }
-            }
-        }
-        p.push(id, &ParticleSpec::at_rest([0.0, 0.0, 0.012], r, MaterialId(0)), 2500.0);
-        let seed = id;
-        p.push(id + 1, &ParticleSpec::at_rest([0.001, 0.0, 0.10], r, MaterialId(0)), 2500.0);
+        // The layered bed, a seed at z = 0.012 m under it and a clod thrown 0.1 m above the
+        // seed: its depth is 0.014 m below the bed, not 0.09 m.
+        let mut p = layered_bed();
+        let seed = add(&mut p, [0.0, 0.0, 0.012]);
+        add(&mut p, [0.001, 0.0, 0.10]);
         let t = Tracked::start(&p, "seed", seed, 0.01).unwrap();
         assert!((t.initial_depth - 0.014).abs() < 1e-12, "{}", t.initial_depth);
         let now = t.now(&p, 0.01, [-1.0, -1.0, 1.0, 1.0]);
@@ -262,29 +261,16 @@ mod tests {
 
     #[test]
     fn a_narrow_column_counts_support_around_it() {
-        // Three layers of 4 mm spheres (tops at 0.026 m), one sphere resting on the middle
-        // (top 0.030 m) and two packed deep in the middle column (tops 0.016 m). A column of
-        // 1 mm holds the resting sphere and the stack under it only: counted in that column alone
-        // the first top with 3 others within two diameters below would be 0.022 m, a layer
-        // under the surface; counted around it, the resting sphere is supported.
-        let r = 0.002;
-        let mut p = Particles::default();
-        let mut id = 0;
-        let mut add = |p: &mut Particles, x: f64, y: f64, z: f64| {
-            p.push(id, &ParticleSpec::at_rest([x, y, z], r, MaterialId(0)), 2500.0);
-            id += 1;
-        };
-        for layer in 0..3 {
-            for i in -3..=3 {
-                for j in -3..=3 {
-                    add(&mut p, 0.004 * f64::from(i), 0.004 * f64::from(j), 0.016 + 0.004 * f64::from(layer));
-                }
-            }
-        }
-        add(&mut p, 0.0, 0.0, 0.028);
-        add(&mut p, 0.0005, 0.0, 0.014);
-        add(&mut p, -0.0005, 0.0, 0.014);
-        assert_eq!(bed_surface_at(&p, [0.0, 0.0], 0.001), Some(0.028 + r));
+        // The layered bed, one sphere resting on its middle (top 0.030 m) and two packed deep in
+        // the middle column (tops 0.016 m). A column of 1 mm holds the resting sphere and the
+        // stack under it only: counted in that column alone the first top with 3 others within
+        // two diameters below would be 0.022 m, a layer under the surface; counted around it,
+        // the resting sphere is supported.
+        let mut p = layered_bed();
+        add(&mut p, [0.0, 0.0, 0.028]);
+        add(&mut p, [0.0005, 0.0, 0.014]);
+        add(&mut p, [-0.0005, 0.0, 0.014]);
+        assert_eq!(bed_surface_at(&p, [0.0, 0.0], 0.001), Some(0.028 + R));
     }
 
     #[test]
