@@ -99,7 +99,12 @@ pub enum DemError {
         vel: [f64; 3],
     },
     /// A particle moves faster than the configured bound (blow-up detection).
-    #[error("step {step} (t = {time} s): particle id {particle} speed {speed:.4} m/s exceeds max_speed = {limit} m/s (blow-up? reduce dt or check overlaps)")]
+    #[error(
+        "step {step} (t = {time} s): particle id {particle} speed {speed:.4} m/s exceeds max_speed = {limit} m/s \
+         at x = [{:.4}, {:.4}, {:.4}] m (radius {radius:.4} m; touching {touching}) \
+         (blow-up? reduce dt or check overlaps)",
+        pos[0], pos[1], pos[2]
+    )]
     SpeedLimit {
         /// Step counter.
         step: u64,
@@ -111,6 +116,13 @@ pub enum DemError {
         speed: f64,
         /// The configured bound [m/s].
         limit: f64,
+        /// Its position [m].
+        pos: [f64; 3],
+        /// Its radius [m].
+        radius: f64,
+        /// The bodies it touched in the step's contact pass (with the number of contacts with
+        /// each) and the number of particles it overlaps, in words.
+        touching: String,
     },
     /// A tool index does not exist.
     #[error("unknown tool index {index} (the world has {count} tools)")]

@@ -182,6 +182,51 @@ impl World {
         Ok(())
     }
 
+    /// What storage index `i` touched, in words: the bodies it had contacts with in the step's
+    /// contact pass (walls, then tools, by name, with the number of contacts where more than
+    /// one), then the number of particles it overlaps at its new position.
+    fn contacts_of(&self, i: usize) -> String {
+        let nl = &self.neighbours;
+        let mut bodies: Vec<(usize, usize)> = Vec::new();
+        for (k, &(pi, b)) in nl.bodies.iter().enumerate() {
+            if pi as usize == i && self.buffers.body_out.get(k).is_some_and(|o| o.touching) {
+                let (b, _) = crate::neighbour::split_body(b);
+                match bodies.iter_mut().find(|e| e.0 == b) {
+                    Some(e) => e.1 += 1,
+                    None => bodies.push((b, 1)),
+                }
+            }
+        }
+        let nw = self.walls.len();
+        let mut words: Vec<String> = bodies
+            .iter()
+            .map(|&(b, n)| {
+                let name = if b < nw {
+                    format!("wall {}", self.walls[b].name)
+                } else {
+                    format!("tool {}", self.tools[b - nw].name)
+                };
+                if n > 1 {
+                    format!("{name} ({n} contacts)")
+                } else {
+                    name
+                }
+            })
+            .collect();
+        let p = &self.particles;
+        let near = nl
+            .pairs
+            .iter()
+            .filter(|&&[a, b]| a as usize == i || b as usize == i)
+            .filter(|&&[a, b]| {
+                let (a, b) = (a as usize, b as usize);
+                (p.pos[a] - p.pos[b]).norm() < p.radius[a] + p.radius[b]
+            })
+            .count();
+        words.push(if near == 1 { "1 particle".into() } else { format!("{near} particles") });
+        words.join(", ")
+    }
+
     /// The error for the first (lowest id) particle that is non-finite or too fast.
     fn blow_up_error(&self, dt: f64) -> DemError {
         let p = &self.particles;
@@ -194,7 +239,16 @@ impl World {
             }
             let s = v.norm();
             if s > vmax {
-                return DemError::SpeedLimit { step: self.steps, time, particle: p.id[i], speed: s, limit: vmax };
+                return DemError::SpeedLimit {
+                    step: self.steps,
+                    time,
+                    particle: p.id[i],
+                    speed: s,
+                    limit: vmax,
+                    pos: x.into(),
+                    radius: p.radius[i],
+                    touching: self.contacts_of(i),
+                };
             }
         }
         DemError::NonFinite { step: self.steps, time, particle: u32::MAX, pos: [f64::NAN; 3], vel: [f64::NAN; 3] }

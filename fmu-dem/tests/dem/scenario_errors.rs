@@ -111,6 +111,27 @@ fn blow_up_is_detected_with_step_and_particle() {
     let msg = e.to_string();
     assert!(matches!(e, DemError::SpeedLimit { particle: 0, .. }), "{msg}");
     assert!(msg.contains("step") && msg.contains("particle id 0"), "{msg}");
+    // Where it is and what it touches: a free ball in the air, nothing.
+    assert!(
+        msg.contains("at x = [0.0000, 0.0000, -0.0") && msg.contains("radius 0.0050 m; touching 0 particles"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn a_blow_up_names_the_bodies_and_particles_the_particle_touches() {
+    // Two balls pressed 40 % into each other on a floor, with a low speed bound: the first to
+    // exceed it names the floor and the other ball.
+    let mut b = WorldBuilder::new();
+    let m = b.add_material("soil", Material { density: 2500.0, youngs_modulus: 5e6, poisson: 0.3 }).unwrap();
+    b.set_interaction(m, m, InteractionPair { restitution: 0.5, friction: 0.5, rolling_friction: 0.0 }).unwrap();
+    b.add_particle(ParticleSpec::at_rest([0.0, 0.0, 0.0049], 0.005, m));
+    b.add_particle(ParticleSpec::at_rest([0.006, 0.0, 0.0049], 0.005, m));
+    b.add_wall(fmu_dem::Wall::plane("floor", [0.0, 0.0, 0.0], [0.0, 0.0, 1.0], m).unwrap());
+    b.max_speed(0.5).domain(fmu_dem::Aabb::new([-1.0; 3], [1.0; 3])).time_step(TimeStep::Absolute(1e-6));
+    let mut w = b.build().unwrap();
+    let msg = w.advance(1e-3).unwrap_err().to_string();
+    assert!(msg.contains("touching wall floor, 1 particle)"), "{msg}");
 }
 
 #[test]
