@@ -220,7 +220,7 @@ impl World {
             .filter(|&&[a, b]| a as usize == i || b as usize == i)
             .filter(|&&[a, b]| {
                 let (a, b) = (a as usize, b as usize);
-                (p.pos[a] - p.pos[b]).norm() < p.radius[a] + p.radius[b]
+                crate::contact::contact_sphere_sphere(&p.pos[a], p.radius[a], &p.pos[b], p.radius[b]).is_some()
             })
             .count();
         words.push(if near == 1 { "1 particle".into() } else { format!("{near} particles") });

@@ -231,18 +231,17 @@ mod tests {
     #[test]
     fn bed_surface_ignores_particles_in_the_air_above_the_bed() {
         // The layered bed, one sphere resting on it, and two thrown 0.08 and 0.15 m above it.
-        let r = R;
         let mut p = layered_bed();
         add(&mut p, [0.001, 0.0, 0.028]);
         add(&mut p, [0.0, 0.001, 0.10]);
         add(&mut p, [-0.001, 0.0, 0.17]);
-        assert_eq!(local_surface_at(&p, [0.0, 0.0], 0.01), Some(0.17 + r));
-        assert_eq!(bed_surface_at(&p, [0.0, 0.0], 0.01), Some(0.028 + r));
+        assert_eq!(local_surface_at(&p, [0.0, 0.0], 0.01), Some(0.17 + R));
+        assert_eq!(bed_surface_at(&p, [0.0, 0.0], 0.01), Some(0.028 + R));
         // Only the flying spheres in a column: the highest top.
         let mut q = Particles::default();
         add(&mut q, [0.0, 0.0, 0.10]);
         add(&mut q, [0.0, 0.0, 0.17]);
-        assert_eq!(bed_surface_at(&q, [0.0, 0.0], 0.01), Some(0.17 + r));
+        assert_eq!(bed_surface_at(&q, [0.0, 0.0], 0.01), Some(0.17 + R));
         assert_eq!(bed_surface_at(&q, [1.0, 1.0], 0.01), None);
     }
 

@@ -1,7 +1,7 @@
 //! Scenario parsing and validation errors name the field; parameter overrides; time-step
 //! refusal; blow-up detection; removal of particles leaving the domain; advance bookkeeping.
 
-use fmu_dem::{DemError, InteractionPair, Material, ParticleSpec, Scenario, TimeStep, World, WorldBuilder};
+use fmu_dem::{DemError, InteractionPair, Material, MaterialId, ParticleSpec, Scenario, TimeStep, World, WorldBuilder};
 
 use crate::common::small_bed_toml;
 
@@ -92,10 +92,16 @@ fn too_large_time_step_is_refused_with_numbers() {
     assert!(w.rayleigh_time() > 5e-4 && w.rayleigh_time() < 6.2e-4, "{}", w.rayleigh_time());
 }
 
-fn one_ball(vel: [f64; 3], max_speed: f64) -> World {
+/// A builder with one soil material (E 5 MPa, e 0.5, μ 0.5) and that material.
+fn soil_builder() -> (WorldBuilder, MaterialId) {
     let mut b = WorldBuilder::new();
     let m = b.add_material("soil", Material { density: 2500.0, youngs_modulus: 5e6, poisson: 0.3 }).unwrap();
     b.set_interaction(m, m, InteractionPair { restitution: 0.5, friction: 0.5, rolling_friction: 0.0 }).unwrap();
+    (b, m)
+}
+
+fn one_ball(vel: [f64; 3], max_speed: f64) -> World {
+    let (mut b, m) = soil_builder();
     let mut p = ParticleSpec::at_rest([0.0, 0.0, 0.0], 0.005, m);
     p.vel = vel;
     b.add_particle(p);
@@ -122,9 +128,7 @@ fn blow_up_is_detected_with_step_and_particle() {
 fn a_blow_up_names_the_bodies_and_particles_the_particle_touches() {
     // Two balls pressed 40 % into each other on a floor, with a low speed bound: the first to
     // exceed it names the floor and the other ball.
-    let mut b = WorldBuilder::new();
-    let m = b.add_material("soil", Material { density: 2500.0, youngs_modulus: 5e6, poisson: 0.3 }).unwrap();
-    b.set_interaction(m, m, InteractionPair { restitution: 0.5, friction: 0.5, rolling_friction: 0.0 }).unwrap();
+    let (mut b, m) = soil_builder();
     b.add_particle(ParticleSpec::at_rest([0.0, 0.0, 0.0049], 0.005, m));
     b.add_particle(ParticleSpec::at_rest([0.006, 0.0, 0.0049], 0.005, m));
     b.add_wall(fmu_dem::Wall::plane("floor", [0.0, 0.0, 0.0], [0.0, 0.0, 1.0], m).unwrap());

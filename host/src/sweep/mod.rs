@@ -803,7 +803,8 @@ mod tests {
         let st: StopTravel = "mbd.travel.speed:1.35:0.27".parse().unwrap();
         assert_eq!(st, StopTravel { parameter: "mbd.travel.speed".into(), distance: 1.35, time: 0.27 });
         assert_eq!(st.to_string(), "mbd.travel.speed:1.35:0.27");
-        assert_eq!(travel_stop(0.27, 1.35, 1.25), 0.27 + 1.35 / 1.25);
+        // 0.27 s + 1.35 m at 1.25 m/s (1.08 s) = 1.35 s.
+        assert!((travel_stop(0.27, 1.35, 1.25) - 1.35).abs() < 1e-12);
         for (text, expect) in [
             ("mbd.travel.speed:1.35", "not three"),
             ("speed:1.35:0.27", "'speed' is not component.parameter"),
