@@ -65,8 +65,8 @@ fn last(run: &Run, name: &str) -> f64 {
 
 fn run(packed: &System, h: f64, v_kmh: f64) -> Measures {
     let mut s = packed.clone();
-    // The rear roller starts 0.75 m behind the groover, 0.85 m behind the measured row's end
-    // (x 0.60 m) when its radius is counted: 1.35 m of travel after the 0.1 s ramp's half.
+    // The rear roller's back edge starts 1.34 m behind the measured row's end (x 0.60 m): it has
+    // passed the row after 1.35 m of travel (counted from the 0.1 s ramp's half) and 0.05 s more.
     s.experiment.stop = 0.15 + 1.35 / (v_kmh * KMH) + 0.05;
     let dem = s.components.iter_mut().find(|c| c.name == "dem").expect("dem component");
     dem.parameters.insert("groover.shape.protrusion_height".to_owned(), h);
