@@ -58,13 +58,14 @@ pub struct SurfaceLineSpec {
     pub end: [f64; 2],
     /// Number of points (≥ 2).
     pub points: u32,
-    /// Horizontal search radius of the highest particle top [m] (default 2 mean radii).
+    /// Horizontal radius of the column whose supported top is the surface [m] (default 2 mean
+    /// radii; the support under it is counted at least 2 largest diameters around).
     #[serde(default)]
     pub column: Option<f64>,
 }
 
 /// Surface heights on a grid `[measure.surface_grid]`: cell centres of an nx × ny grid over
-/// `region`, each the highest particle top within half the larger cell edge.
+/// `region`, each the supported top (`tracked::bed_surface_at`) within half the larger cell edge.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SurfaceGridSpec {
@@ -464,38 +465,34 @@ impl Recorder {
         v
     }
 
-    /// Surface heights along the configured line: (x, y, z) [m]; z is NaN where no particle is.
+    /// Surface heights along the configured line: (x, y, z) [m], z the bed's supported surface
+    /// (`tracked::bed_surface_at`: soil in the air does not count); NaN where no particle is.
     #[must_use]
     pub fn surface_line(&self, world: &World) -> Vec<[f64; 3]> {
         let Some(s) = &self.spec.surface_line else { return Vec::new() };
         let p = world.particles();
         let col = s.column.unwrap_or(0.5 * tracked::default_column(p));
-        (0..s.points)
+        let points: Vec<[f64; 2]> = (0..s.points)
             .map(|k| {
                 let f = f64::from(k) / f64::from(s.points - 1);
-                let xy = [s.start[0] + f * (s.end[0] - s.start[0]), s.start[1] + f * (s.end[1] - s.start[1])];
-                [xy[0], xy[1], tracked::local_surface_at(p, xy, col).unwrap_or(f64::NAN)]
+                [s.start[0] + f * (s.end[0] - s.start[0]), s.start[1] + f * (s.end[1] - s.start[1])]
             })
-            .collect()
+            .collect();
+        with_surface(p, &points, col)
     }
 
     /// Surface heights at the cell centres of the configured grid: (x, y, z) [m], row by row
-    /// (x fastest); z is NaN where no particle is.
+    /// (x fastest); z as for [`Self::surface_line`].
     #[must_use]
     pub fn surface_grid(&self, world: &World) -> Vec<[f64; 3]> {
         let Some(g) = &self.spec.surface_grid else { return Vec::new() };
         let r = g.region;
         let (dx, dy) = ((r[2] - r[0]) / f64::from(g.nx), (r[3] - r[1]) / f64::from(g.ny));
         let col = 0.5 * dx.max(dy);
-        let p = world.particles();
-        let mut out = Vec::with_capacity((g.nx * g.ny) as usize);
-        for j in 0..g.ny {
-            for i in 0..g.nx {
-                let xy = [r[0] + (f64::from(i) + 0.5) * dx, r[1] + (f64::from(j) + 0.5) * dy];
-                out.push([xy[0], xy[1], tracked::local_surface_at(p, xy, col).unwrap_or(f64::NAN)]);
-            }
-        }
-        out
+        let points: Vec<[f64; 2]> = (0..g.ny)
+            .flat_map(|j| (0..g.nx).map(move |i| [r[0] + (f64::from(i) + 0.5) * dx, r[1] + (f64::from(j) + 0.5) * dy]))
+            .collect();
+        with_surface(world.particles(), &points, col)
     }
 
     /// Whether the CSV files were written.
@@ -590,4 +587,10 @@ impl Recorder {
         self.written = true;
         Ok(Some(dir))
     }
+}
+
+/// `(x, y, bed surface)` [m] at each point, NaN where no particle is.
+fn with_surface(p: &crate::particles::Particles, points: &[[f64; 2]], column: f64) -> Vec<[f64; 3]> {
+    let z = tracked::bed_surfaces_at(p, points, column);
+    points.iter().zip(z).map(|(xy, z)| [xy[0], xy[1], z.unwrap_or(f64::NAN)]).collect()
 }

@@ -65,7 +65,7 @@ pub fn nearest_where(p: &Particles, x: [f64; 3], keep: impl Fn(usize) -> bool) -
 pub fn local_surface(p: &Particles, i: usize, column: f64) -> Option<f64> {
     let x = p.pos[i];
     let own = p.clump[i];
-    supported_top(p, [x.x, x.y], column, |k| k != i && (own == NO_CLUMP || p.clump[k] != own))
+    supported_top(p, [x.x, x.y], column, largest_radius(p), |k| k != i && (own == NO_CLUMP || p.clump[k] != own))
 }
 
 /// Default column radius: 4 mean radii [m].
@@ -148,15 +148,27 @@ const SUPPORT_SPAN: f64 = 2.0;
 /// particle has that support.
 #[must_use]
 pub fn bed_surface_at(p: &Particles, xy: [f64; 2], column: f64) -> Option<f64> {
-    supported_top(p, xy, column, |_| true)
+    supported_top(p, xy, column, largest_radius(p), |_| true)
+}
+
+/// [`bed_surface_at`] at each of `points` [m] (the largest radius found once for all).
+#[must_use]
+pub fn bed_surfaces_at(p: &Particles, points: &[[f64; 2]], column: f64) -> Vec<Option<f64>> {
+    let r_max = largest_radius(p);
+    points.iter().map(|&xy| supported_top(p, xy, column, r_max, |_| true)).collect()
+}
+
+/// Largest particle radius [m] (0 without particles).
+fn largest_radius(p: &Particles) -> f64 {
+    p.radius.iter().copied().fold(0.0, f64::max)
 }
 
 /// [`bed_surface_at`] over the particles `k` with `keep(k)`. The candidate tops are those of
 /// the column; their support is counted in a column at least [`SUPPORT_SPAN`] of the largest
 /// diameter wide, so that a narrow column (a probe's, or 1.5 radii around a seed) holding too few
 /// particles to support its own top does not read the surface below the true one.
-fn supported_top(p: &Particles, xy: [f64; 2], column: f64, keep: impl Fn(usize) -> bool) -> Option<f64> {
-    let r_max = p.radius.iter().copied().fold(0.0, f64::max);
+/// `r_max` is the largest particle radius [m].
+fn supported_top(p: &Particles, xy: [f64; 2], column: f64, r_max: f64, keep: impl Fn(usize) -> bool) -> Option<f64> {
     let reach = column.max(SUPPORT_SPAN * 2.0 * r_max);
     let (c2, reach2) = (column * column, reach * reach);
     // (top [m], diameter [m], in the column)

@@ -323,3 +323,52 @@ fn penetrometer_holds_the_machine_tools_still_in_its_copy() {
     assert_eq!(bits(&a), bits(&b));
     assert!(a.curves[0].resistance.iter().any(|&q| q > 0.0), "the probe must feel the bed");
 }
+
+#[test]
+fn surface_line_and_grid_read_the_bed_not_the_soil_in_the_air() {
+    // Three layers of 9 × 9 spheres of radius 4 mm on an 8 mm grid (tops at z = 0.036 m) and a
+    // clod 0.1 m over the middle: a surface point under the clod reads the bed's top, as do the
+    // others; the highest top there would be the clod's 0.124 m.
+    let r = 0.004;
+    let mut specs = Vec::new();
+    for layer in 0..3 {
+        for i in 0..9 {
+            for j in 0..9 {
+                let x = [0.008 * f64::from(i), 0.008 * f64::from(j), 0.016 + 0.008 * f64::from(layer)];
+                specs.push(ParticleSpec::at_rest(x, r, fmu_dem::MaterialId(0)));
+            }
+        }
+    }
+    specs.push(ParticleSpec::at_rest([0.032, 0.032, 0.12], r, fmu_dem::MaterialId(0)));
+    let w = loose(&specs, [0.0; 3]);
+    let spec = MeasureSpec {
+        surface_line: Some(fmu_dem::measure::recorder::SurfaceLineSpec {
+            start: [0.016, 0.032],
+            end: [0.048, 0.032],
+            points: 3,
+            column: Some(0.003),
+        }),
+        surface_grid: Some(fmu_dem::measure::recorder::SurfaceGridSpec {
+            region: [0.0, 0.0, 0.064, 0.064],
+            nx: 2,
+            ny: 1,
+        }),
+        ..MeasureSpec::default()
+    };
+    let rec = Recorder::new(&spec, &w).unwrap();
+    let line = rec.surface_line(&w);
+    assert_eq!(line.iter().map(|p| p[0]).collect::<Vec<_>>(), [0.016, 0.032, 0.048]);
+    for p in &line {
+        assert!((p[2] - 0.036).abs() < 1e-12, "line point {p:?}");
+    }
+    let grid = rec.surface_grid(&w);
+    // Cells of 32 × 64 mm: both columns (radius 32 mm) hold the clod.
+    assert_eq!(grid.len(), 2);
+    for p in &grid {
+        assert!((p[2] - 0.036).abs() < 1e-12, "grid cell {p:?}");
+    }
+    assert!(
+        (fmu_dem::measure::tracked::local_surface_at(w.particles(), [0.032, 0.032], 0.003).unwrap() - 0.124).abs()
+            < 1e-12
+    );
+}
