@@ -18,7 +18,7 @@ use crate::contact::composed::RollingCoeffs;
 use crate::contact::hertz_mindlin_lanes::{hertz_mindlin_lanes, PairSource};
 use crate::contact::rolling_cdt::rolling_torque_cdt;
 use crate::contact::rolling_epsd::{rolling_torque_epsd, EpsdInput};
-use crate::contact::{composed_force, contact_sphere_sphere, ContactKinematics, HertzMindlin};
+use crate::contact::{composed_force, contact_sphere_sphere, ContactGeometry, ContactKinematics, HertzMindlin};
 use crate::gather::{Block, LaneKernel, LoadLanes, PairGather, PairLoad, PartnerLoad};
 use crate::history::ContactHistory;
 use crate::lanes::{F, LANES, M, V};
@@ -130,7 +130,31 @@ impl<'s> LaneKernel<&'s mut [Vec3]> for HertzLanes<'_> {
     }
 }
 
-/// Evaluate all particle–body candidates (walls are bodies 0..walls.len(), then tools).
+/// Contact of body candidate `q` (`bodies[q]`, walls first, then tools) with its sphere, at
+/// centre `c` and radius `r` [m], and whether the sphere has more contacts with that tool now
+/// than slots listed: true only at the candidate of its last listed slot (`neighbour.rs`: the
+/// list is then extended within the step).
+fn candidate_contact(
+    walls: &[Wall],
+    tools: &[Tool],
+    bodies: &[(u32, u16)],
+    q: usize,
+    c: &Vec3,
+    r: f64,
+) -> (Option<ContactGeometry>, bool) {
+    let (i, raw) = bodies[q];
+    let (b, slot) = split_body(raw);
+    if b < walls.len() {
+        return (walls[b].contact(c, r), false);
+    }
+    let (g, n) = tools[b - walls.len()].contact_slot_counted(c, r, slot);
+    let more_listed = bodies.get(q + 1).is_some_and(|&(j, next)| j == i && split_body(next) == (b, slot + 1));
+    (g, n > slot + 1 && !more_listed)
+}
+
+/// Evaluate the particle–body candidates (walls are bodies 0..walls.len(), then tools): all of
+/// them, or those with `only[q]`. Returns whether a sphere had more mesh contacts than listed
+/// slots ([`candidate_contact`]).
 pub(crate) fn body_forces(
     ctx: &ContactCtx<'_>,
     walls: &[Wall],
@@ -138,51 +162,53 @@ pub(crate) fn body_forces(
     bodies: &[(u32, u16)],
     spring: &mut [Vec3],
     out: &mut [BodyOut],
-) {
+    only: Option<&[bool]>,
+) -> bool {
     let p = ctx.particles;
     let nw = walls.len();
-    bodies.par_iter().zip(spring.par_iter_mut()).zip(out.par_iter_mut()).with_min_len(MIN_LEN).for_each(
-        |((&(i, b), s), o)| {
-            let i = i as usize;
-            let (b, slot) = split_body(b);
-            let (c, r) = (p.pos[i], p.radius[i]);
-            let (geom, body_vel, ref_point, mat) = if b < nw {
-                let w = &walls[b];
-                (w.contact(&c, r), None, w.point, w.material)
-            } else {
-                let t = &tools[b - nw];
-                (t.contact_slot(&c, r, slot), Some(t), t.pos_vec(), t.material)
-            };
-            let Some(g) = geom else {
-                *s = Vec3::zeros();
-                o.touching = false;
-                return;
-            };
-            let li = g.point - c;
-            let vi = p.vel[i] + p.omega[i].cross(&li);
-            let vb = body_vel.map_or(Vec3::zeros(), |t| t.point_velocity(&g.point));
-            let k = ContactKinematics {
-                normal: g.normal,
-                overlap: g.overlap,
-                rel_vel: vi - vb,
-                r_eff: r,
-                m_eff: p.mass[i],
-            };
-            let co = ctx.materials.pair(p.material[i], mat.0);
-            let f = ctx.model.force(&k, co, s, ctx.dt);
-            let mut torque = li.cross(&f.force);
-            if co.rolling_friction > 0.0 {
-                // EDEM (since 2018) does not pass rolling-friction torque to geometry; nor do we.
-                torque += ctx.model.rolling_torque(co, f.normal_force, li.norm(), &p.omega[i]);
-            }
-            *o = BodyOut {
-                force: f.force,
-                torque,
-                body_torque: (g.point - ref_point).cross(&(-f.force)),
-                touching: true,
-            };
-        },
-    );
+    let eval = |q: usize, s: &mut Vec3, o: &mut BodyOut| -> bool {
+        if only.is_some_and(|m| !m[q]) {
+            return false;
+        }
+        let (i, b) = bodies[q];
+        let i = i as usize;
+        let (b, _) = split_body(b);
+        let (c, r) = (p.pos[i], p.radius[i]);
+        let (geom, missed) = candidate_contact(walls, tools, bodies, q, &c, r);
+        let (body_vel, ref_point, mat) = if b < nw {
+            let w = &walls[b];
+            (None, w.point, w.material)
+        } else {
+            let t = &tools[b - nw];
+            (Some(t), t.pos_vec(), t.material)
+        };
+        let Some(g) = geom else {
+            *s = Vec3::zeros();
+            o.touching = false;
+            return missed;
+        };
+        let li = g.point - c;
+        let vi = p.vel[i] + p.omega[i].cross(&li);
+        let vb = body_vel.map_or(Vec3::zeros(), |t| t.point_velocity(&g.point));
+        let k =
+            ContactKinematics { normal: g.normal, overlap: g.overlap, rel_vel: vi - vb, r_eff: r, m_eff: p.mass[i] };
+        let co = ctx.materials.pair(p.material[i], mat.0);
+        let f = ctx.model.force(&k, co, s, ctx.dt);
+        let mut torque = li.cross(&f.force);
+        if co.rolling_friction > 0.0 {
+            // EDEM (since 2018) does not pass rolling-friction torque to geometry; nor do we.
+            torque += ctx.model.rolling_torque(co, f.normal_force, li.norm(), &p.omega[i]);
+        }
+        *o = BodyOut { force: f.force, torque, body_torque: (g.point - ref_point).cross(&(-f.force)), touching: true };
+        missed
+    };
+    (0..bodies.len())
+        .into_par_iter()
+        .zip(spring.par_iter_mut())
+        .zip(out.par_iter_mut())
+        .with_min_len(MIN_LEN)
+        .map(|((q, s), o)| eval(q, s, o))
+        .reduce(|| false, |a, b| a | b)
 }
 
 /// Composed kernel for all particle pairs (any contact laws); uses the extended history.
@@ -274,7 +300,8 @@ pub(crate) fn pair_forces_composed(
     gather.evaluate(pairs, skip, state, partner, force, torque, &eval)
 }
 
-/// Composed kernel for all particle–body candidates (walls first, then tools).
+/// Composed kernel for the particle–body candidates (walls first, then tools): all, or those
+/// with `only[q]`. Returns as [`body_forces`].
 pub(crate) fn body_forces_composed(
     ctx: &ContactCtx<'_>,
     walls: &[Wall],
@@ -282,87 +309,84 @@ pub(crate) fn body_forces_composed(
     bodies: &[(u32, u16)],
     hist: &mut ContactHistory,
     out: &mut [BodyOut],
-) {
+    only: Option<&[bool]>,
+) -> bool {
     let p = ctx.particles;
     let nw = walls.len();
     let allow_tension = ctx.model.allow_tension;
     debug_assert!(hist.normal.len() == bodies.len() && hist.rolling.len() == bodies.len());
-    bodies
-        .par_iter()
+    let eval = |q: usize, s: &mut Vec3, hn: &mut f64, hr: &mut Vec3, o: &mut BodyOut| -> bool {
+        if only.is_some_and(|m| !m[q]) {
+            return false;
+        }
+        let i = bodies[q].0 as usize;
+        let (b, _) = split_body(bodies[q].1);
+        let (c, r) = (p.pos[i], p.radius[i]);
+        let (mat, ref_point, tool) = if b < nw {
+            let w = &walls[b];
+            (w.material, w.point, None)
+        } else {
+            let t = &tools[b - nw];
+            (t.material, t.pos_vec(), Some(t))
+        };
+        let model = ctx.materials.model(p.material[i], mat.0);
+        let g = if model.has_gap() { ctx.gap } else { 0.0 };
+        let (geom, missed) = candidate_contact(walls, tools, bodies, q, &c, r + g);
+        let geom = geom.map(|mut gc| {
+            gc.overlap -= g;
+            gc
+        });
+        let reset = |s: &mut Vec3, hn: &mut f64, hr: &mut Vec3, o: &mut BodyOut| {
+            *s = Vec3::zeros();
+            *hn = 0.0;
+            *hr = Vec3::zeros();
+            o.touching = false;
+            missed
+        };
+        let Some(gc) = geom else { return reset(s, hn, hr, o) };
+        let li = gc.point - c;
+        let vi = p.vel[i] + p.omega[i].cross(&li);
+        let vb = tool.map_or(Vec3::zeros(), |t| t.point_velocity(&gc.point));
+        let k =
+            ContactKinematics { normal: gc.normal, overlap: gc.overlap, rel_vel: vi - vb, r_eff: r, m_eff: p.mass[i] };
+        let co = &model.coeffs;
+        let Some(f) = composed_force(model, allow_tension, &k, s, hn, ctx.dt) else {
+            return reset(s, hn, hr, o);
+        };
+        let mut torque = li.cross(&f.force);
+        // EDEM (since 2018) does not pass rolling-friction torque to geometry; nor do we.
+        match model.rolling {
+            RollingCoeffs::Cdt => {
+                if co.rolling_friction > 0.0 {
+                    torque += rolling_torque_cdt(co.rolling_friction, f.support, li.norm(), &p.omega[i]);
+                }
+            }
+            RollingCoeffs::Epsd(damping) => {
+                let omega_b = tool.map_or(Vec3::zeros(), |t| Vec3::from(t.angular_velocity()));
+                let input = EpsdInput {
+                    normal: gc.normal,
+                    omega_rel: p.omega[i] - omega_b,
+                    kn: f.kn,
+                    mu_r: co.rolling_friction,
+                    r_roll: r,
+                    inertia: p.inertia[i] + p.mass[i] * r * r,
+                    damping,
+                    normal_force: f.support,
+                    dt: ctx.dt,
+                };
+                torque += rolling_torque_epsd(hr, &input);
+            }
+        }
+        *o = BodyOut { force: f.force, torque, body_torque: (gc.point - ref_point).cross(&(-f.force)), touching: true };
+        missed
+    };
+    (0..bodies.len())
+        .into_par_iter()
         .zip(hist.spring.par_iter_mut())
         .zip(hist.normal.par_iter_mut())
         .zip(hist.rolling.par_iter_mut())
         .zip(out.par_iter_mut())
         .with_min_len(MIN_LEN)
-        .for_each(|((((&(i, b), s), hn), hr), o)| {
-            let i = i as usize;
-            let (b, slot) = split_body(b);
-            let (c, r) = (p.pos[i], p.radius[i]);
-            let (mat, ref_point, tool) = if b < nw {
-                let w = &walls[b];
-                (w.material, w.point, None)
-            } else {
-                let t = &tools[b - nw];
-                (t.material, t.pos_vec(), Some(t))
-            };
-            let model = ctx.materials.model(p.material[i], mat.0);
-            let g = if model.has_gap() { ctx.gap } else { 0.0 };
-            let geom = match tool {
-                None => walls[b].contact(&c, r + g),
-                Some(t) => t.contact_slot(&c, r + g, slot),
-            }
-            .map(|mut gc| {
-                gc.overlap -= g;
-                gc
-            });
-            let reset = |s: &mut Vec3, hn: &mut f64, hr: &mut Vec3, o: &mut BodyOut| {
-                *s = Vec3::zeros();
-                *hn = 0.0;
-                *hr = Vec3::zeros();
-                o.touching = false;
-            };
-            let Some(gc) = geom else { return reset(s, hn, hr, o) };
-            let li = gc.point - c;
-            let vi = p.vel[i] + p.omega[i].cross(&li);
-            let vb = tool.map_or(Vec3::zeros(), |t| t.point_velocity(&gc.point));
-            let k = ContactKinematics {
-                normal: gc.normal,
-                overlap: gc.overlap,
-                rel_vel: vi - vb,
-                r_eff: r,
-                m_eff: p.mass[i],
-            };
-            let co = &model.coeffs;
-            let Some(f) = composed_force(model, allow_tension, &k, s, hn, ctx.dt) else { return reset(s, hn, hr, o) };
-            let mut torque = li.cross(&f.force);
-            // EDEM (since 2018) does not pass rolling-friction torque to geometry; nor do we.
-            match model.rolling {
-                RollingCoeffs::Cdt => {
-                    if co.rolling_friction > 0.0 {
-                        torque += rolling_torque_cdt(co.rolling_friction, f.support, li.norm(), &p.omega[i]);
-                    }
-                }
-                RollingCoeffs::Epsd(damping) => {
-                    let omega_b = tool.map_or(Vec3::zeros(), |t| Vec3::from(t.angular_velocity()));
-                    let input = EpsdInput {
-                        normal: gc.normal,
-                        omega_rel: p.omega[i] - omega_b,
-                        kn: f.kn,
-                        mu_r: co.rolling_friction,
-                        r_roll: r,
-                        inertia: p.inertia[i] + p.mass[i] * r * r,
-                        damping,
-                        normal_force: f.support,
-                        dt: ctx.dt,
-                    };
-                    torque += rolling_torque_epsd(hr, &input);
-                }
-            }
-            *o = BodyOut {
-                force: f.force,
-                torque,
-                body_torque: (gc.point - ref_point).cross(&(-f.force)),
-                touching: true,
-            };
-        });
+        .map(|((((q, s), hn), hr), o)| eval(q, s, hn, hr, o))
+        .reduce(|| false, |a, b| a | b)
 }

@@ -51,6 +51,14 @@ pub(crate) struct RemapScratch {
 /// Marks a new key in the remap index.
 const NEW: u32 = u32::MAX;
 
+impl RemapScratch {
+    /// For each key of the last [`ContactHistory::remap`], its index among the keys before it
+    /// (None: a new key).
+    pub(crate) fn previous(&self) -> impl Iterator<Item = Option<usize>> + '_ {
+        self.map.iter().map(|&o| (o != NEW).then_some(o as usize))
+    }
+}
+
 fn gather<T: Copy>(old: &mut Vec<T>, map: &[u32], zero: T, scratch: &mut Vec<T>) {
     scratch.clear();
     scratch.extend(map.iter().map(|&o| if o == NEW { zero } else { old[o as usize] }));

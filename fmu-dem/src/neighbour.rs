@@ -25,10 +25,16 @@
 //! 1/1.25. The rule depends on step counts only, so runs stay deterministic. With particles,
 //! walls and analytic tools the results do not depend on the skin (by the argument above). With
 //! mesh tools they can: the number of contact slots a sphere gets is counted at radius
-//! r + skin, where the patches of a concave place can merge or drop differently than at r (a
-//! double-press run to 0.5 s had 36 step-instances of a sphere with one mesh contact more than
-//! its listed slots, that contact missed until the next listing), so another skin gives other
-//! bits there.
+//! r + skin at the listing, and a sphere moving over a concave place can gain a contact between
+//! listings: a face whose closest point lay on an edge shared with a nearer face (not a local
+//! minimum of the distance, so not a contact) gets its own interior minimum once the sphere has
+//! moved past the edge's plane, already overlapping. The evaluation then finds more contacts
+//! than listed slots at the sphere's last slot, and the step lists the particle–body candidates
+//! again at once ([`NeighbourList::relist_bodies_now`]; the count is monotone in the radius, so
+//! the count at r + skin now covers the contacts at r) and evaluates the new candidates in the
+//! same step: no contact is missed. The slots of a sphere are numbered by its contacts'
+//! normals, so a new contact can take the slot (and history) an existing one had; a list rebuilt
+//! every step does the same, so the results still do not depend on the schedule (tested).
 //!
 //! Contact laws that act across a gap (JKR, down to δc < 0) set `gap` [m]: candidates are then
 //! pairs closer than ri + rj + gap + skin and bodies within r + gap + skin, and the cells grow by
@@ -84,6 +90,9 @@ pub struct NeighbourList {
     bodies_at_build: bool,
     /// Number of particle–body listings without a full rebuild.
     pub(crate) body_rebuilds: u64,
+    /// Of those, listings within a step because a sphere had more mesh contacts than slots.
+    #[serde(default)]
+    pub(crate) slot_relists: u64,
     /// Largest particle displacement since the build [m].
     pub(crate) max_disp: f64,
     /// Skin distance [m] (current; adapts between `skin_min` and `skin_max`).
@@ -199,6 +208,24 @@ impl NeighbourList {
     #[must_use]
     pub fn body_rebuilds(&self) -> u64 {
         self.body_rebuilds
+    }
+
+    /// Number of particle–body listings made within a step because a sphere had more mesh
+    /// contacts than listed slots (module notes); counted in [`Self::body_rebuilds`] too.
+    #[must_use]
+    pub fn slot_relists(&self) -> u64 {
+        self.slot_relists
+    }
+
+    /// List the particle–body candidates again now, within a step whose evaluation found a
+    /// sphere with more mesh contacts than listed slots. Returns, for each candidate of the new
+    /// list, its index in the old one (None: new, to be evaluated in this step).
+    pub(crate) fn relist_bodies_now(&mut self, p: &Particles, walls: &[Wall], tools: &[Tool]) -> Vec<Option<usize>> {
+        self.list_bodies(p, walls, tools);
+        self.bodies_at_build = false;
+        self.body_rebuilds += 1;
+        self.slot_relists += 1;
+        self.scratch.previous().collect()
     }
 
     /// Must the whole list (grid, pairs, bodies) be rebuilt?

@@ -89,11 +89,11 @@ impl World {
         let (g, skip) = (&buf.gather, &buf.bonded[..]);
         let (walls, tools, bodies) = (&self.walls, &self.tools, &nl.bodies);
         // The pair and the body contacts write disjoint buffers: one parallel call for both.
-        let (touching, ()) = if plain {
+        let (touching, missed) = if plain {
             let (spring, body_spring) = (&mut nl.pair_hist.spring, &mut nl.body_hist.spring);
             rayon::join(
                 || pair_forces(&ctx, &nl.pairs, g, skip, spring, &mut buf.partner, &mut buf.force, &mut buf.torque),
-                || body_forces(&ctx, walls, tools, bodies, body_spring, &mut buf.body_out),
+                || body_forces(&ctx, walls, tools, bodies, body_spring, &mut buf.body_out, None),
             )
         } else {
             let body_hist = &mut nl.body_hist;
@@ -110,10 +110,25 @@ impl World {
                         &mut buf.torque,
                     )
                 },
-                || body_forces_composed(&ctx, walls, tools, bodies, body_hist, &mut buf.body_out),
+                || body_forces_composed(&ctx, walls, tools, bodies, body_hist, &mut buf.body_out, None),
             )
         };
         buf.touching_pairs = touching;
+        if missed {
+            // A sphere has more mesh contacts than listed slots (neighbour.rs): list the bodies
+            // again and evaluate the new candidates in this step.
+            let previous = nl.relist_bodies_now(&self.particles, walls, tools);
+            let old = std::mem::take(&mut buf.body_out);
+            buf.body_out = previous.iter().map(|o| o.map_or(BodyOut::default(), |o| old[o])).collect();
+            let fresh: Vec<bool> = previous.iter().map(Option::is_none).collect();
+            let (bodies, out) = (&nl.bodies, &mut buf.body_out);
+            let again = if plain {
+                body_forces(&ctx, walls, tools, bodies, &mut nl.body_hist.spring, out, Some(&fresh))
+            } else {
+                body_forces_composed(&ctx, walls, tools, bodies, &mut nl.body_hist, out, Some(&fresh))
+            };
+            debug_assert!(!again, "the relisted slots cover the contacts now");
+        }
         StageTimers::lap(&mut clock, &mut self.timers.contacts);
 
         // (3) Accumulate in a fixed order: the partner sides of the pairs.

@@ -436,19 +436,31 @@ impl Tool {
     #[inline]
     #[must_use]
     pub fn contact_slot(&self, c: &Vec3, r: f64, slot: usize) -> Option<ContactGeometry> {
+        self.contact_slot_counted(c, r, slot).0
+    }
+
+    /// [`Tool::contact_slot`], and the number of contacts the sphere has with the body now (0 or
+    /// 1 for an analytic shape; up to `MAX_MESH_CONTACTS` for a mesh).
+    #[inline]
+    #[must_use]
+    pub fn contact_slot_counted(&self, c: &Vec3, r: f64, slot: usize) -> (Option<ContactGeometry>, usize) {
+        let one = |g: Option<ContactGeometry>| {
+            let n = usize::from(g.is_some());
+            (g.filter(|_| slot == 0), n)
+        };
         match (&self.shape, &self.mesh) {
             (_, Some(m)) => {
                 let mut out = [crate::contact::sphere_mesh::EMPTY_CONTACT; MAX_MESH_CONTACTS];
                 let n = contacts_sphere_mesh(c, r, &self.pos, &self.rot, &m.shape, &mut out);
-                (slot < n).then(|| out[slot].geom)
+                ((slot < n).then(|| out[slot].geom), n)
             }
-            (ToolShape::Box { half_extents }, None) if slot == 0 => {
-                contact_sphere_box(c, r, &self.pos, &self.rot, &Vec3::from(*half_extents))
+            (ToolShape::Box { half_extents }, None) => {
+                one(contact_sphere_box(c, r, &self.pos, &self.rot, &Vec3::from(*half_extents)))
             }
-            (ToolShape::Cylinder { radius, half_length }, None) if slot == 0 => {
-                contact_sphere_cylinder(c, r, &self.pos, &self.rot, *radius, *half_length)
+            (ToolShape::Cylinder { radius, half_length }, None) => {
+                one(contact_sphere_cylinder(c, r, &self.pos, &self.rot, *radius, *half_length))
             }
-            _ => None,
+            _ => (None, 0),
         }
     }
 

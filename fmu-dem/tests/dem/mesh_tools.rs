@@ -340,3 +340,54 @@ position = [0.05, 0.05, 0.19]
     let fz = u.get_real(vr(&u, "block.force.z")).unwrap();
     assert!(fz > 0.0, "{fz}");
 }
+
+/// A valley of two triangles 10° up from a crease along y at the origin (faces x < 0 and x > 0).
+fn valley(alpha: f64, l: f64) -> TriMesh {
+    let (c, s) = (alpha.cos(), alpha.sin());
+    let v = vec![[0.0, -l, 0.0], [0.0, l, 0.0], [-l * c, 0.0, l * s], [l * c, 0.0, l * s]];
+    TriMesh::new(v, vec![[0, 1, 2], [1, 0, 3]], "valley").unwrap()
+}
+
+#[test]
+fn a_mesh_contact_that_appears_between_listings_is_not_missed() {
+    // A heavy sphere (r = 5 mm, no gravity) slides at 0.5 m/s along −x, centre 4.9 mm over the
+    // crease of a 10° valley, touching the x > 0 face. The x < 0 face's closest point lies on
+    // the crease (not a local minimum of the distance, so not a contact) until the centre is
+    // within z·tan 10° = 0.864 mm of the crease; then that face's interior point is one, at once
+    // 0.024 mm deep. A list of 6 mm skin, made with one contact slot, must not miss it: the
+    // tool's loads equal those of a list rebuilt every step (skin 0), bit for bit.
+    let dir = tempfile::tempdir().unwrap();
+    write_stl(dir.path(), "valley.stl", &valley(10f64.to_radians(), 0.1));
+    let run = |skin: f64| {
+        let mut b = WorldBuilder::new();
+        let heavy = b.add_material("heavy", Material { density: 1.0e6, ..SOIL }).unwrap();
+        let steel = b.add_material("steel", STEEL).unwrap();
+        let pair = InteractionPair { restitution: 0.5, friction: 0.4, rolling_friction: 0.0 };
+        b.set_interaction(heavy, steel, pair).unwrap();
+        b.set_interaction(heavy, heavy, pair).unwrap();
+        let shape = ToolShape::Mesh { file: "valley.stl".into(), scale: 1.0 };
+        b.add_tool(Tool::new_in(dir.path(), "valley", shape, steel, [0.0; 3], [1.0, 0.0, 0.0, 0.0]).unwrap());
+        let mut p = ParticleSpec::at_rest([0.003, 0.0, 0.0049], 0.005, heavy);
+        p.vel = [-0.5, 0.0, 0.0];
+        b.add_particle(p);
+        b.gravity([0.0; 3]).time_step(TimeStep::Absolute(1e-6)).skin(skin).skin_max(skin.max(1e-12));
+        let mut w = b.build().unwrap();
+        let mut loads = Vec::new();
+        let mut most = 0;
+        for _ in 0..5000 {
+            w.advance(1e-6).unwrap();
+            loads.push(w.tool_force(0).unwrap().force_inst.map(f64::to_bits));
+            most = most.max(w.contact_count().1);
+        }
+        (loads, most, w.neighbours().rebuilds(), w.particles().positions()[0], w.neighbours().slot_relists())
+    };
+    let every = run(0.0);
+    let rare = run(0.006);
+    println!("rebuilds {} / {}; most contacts {} / {}; end at {:?}", every.2, rare.2, every.1, rare.1, rare.3);
+    assert_eq!(every.1, 2, "the sphere must touch both faces");
+    assert!(rare.2 < 10, "the 6 mm list is rebuilt rarely: {}", rare.2);
+    assert_eq!(rare.4, 1, "the second face's contact is listed within the step it appears in");
+    assert!(rare.3.x < 0.0008, "the sphere must reach the second face: {:?}", rare.3);
+    let first = every.0.iter().zip(&rare.0).position(|(a, b)| a != b);
+    assert_eq!(first, None, "the loads differ from step {first:?} on");
+}
