@@ -66,10 +66,10 @@ fn last(run: &Run, name: &str) -> f64 {
 fn run(packed: &System, h: f64, v_kmh: f64) -> Measures {
     let mut s = packed.clone();
     // The rear roller's back edge starts 1.34 m behind the measured row's end (x 0.60 m): it has
-    // passed the row after 1.35 m of travel (counted from the 0.1 s ramp's half) and 0.02 s more,
-    // when the grooving roller's front is still 79 mm or more short of the bin's end wall
-    // (examples/double-press/sweep.sh's stop).
-    s.experiment.stop = 0.12 + 1.35 / (v_kmh * KMH);
+    // passed the row after 1.35 m of travel (counted from the 0.1 s ramp's half); 0.1 s more lets
+    // thrown seeds land (0.02 s left one in the air at 7.5 km/h), and the grooving roller's front
+    // is then still 63 mm or more short of the bin's end wall (examples/double-press/sweep.sh's stop).
+    s.experiment.stop = 0.2 + 1.35 / (v_kmh * KMH);
     let dem = s.components.iter_mut().find(|c| c.name == "dem").expect("dem component");
     dem.parameters.insert("groover.shape.protrusion_height".to_owned(), h);
     let mbd = s.components.iter_mut().find(|c| c.name == "mbd").expect("mbd component");

@@ -13,9 +13,10 @@
 #             roller working (depth and qualified rate with it, covering mass in the same run:
 #             the zones are columns over the furrow that the roller's compaction leaves, see README).
 # One centre point each (the paper has 5 and 5: our runs are deterministic, replicates repeat
-# the same bits). Each run stops at 0.12 s + 1.35 m / V (--stop-travel, as effects.toml's [stop]:
-# the rear roller has passed the measured row, the grooving roller not yet reached the bin's end):
-# 3.36 s at 1.5 km/h, 1.2 s at 4.5 km/h, 0.77 s at 7.5 km/h. SERIES="field ccd" runs only those series (default: ccd bbd field).
+# the same bits). Each run stops at 0.2 s + 1.35 m / V (--stop-travel, as effects.toml's [stop]:
+# the rear roller passed the measured row 0.1 s before, so thrown seeds and soil have landed, and
+# the grooving roller has not reached the bin's end): 3.44 s at 1.5 km/h, 1.28 s at 4.5 km/h,
+# 0.85 s at 7.5 km/h. SERIES="field ccd" runs only those series (default: ccd bbd field).
 # table.py also writes OUT_DIR/compare-{ccd,bbd,field}.csv, and the charts of them go to
 # OUT_DIR/plots/*.png (see README.md). SKIP_SWEEP=1 redraws the tables and plots from an
 # existing OUT_DIR.
@@ -26,7 +27,7 @@ OUT=${1:-out/double-press-sweep}
 JOBS=${2:-1}
 SEEDSIM=${SEEDSIM:-target/release/seedsim}
 SERIES=${SERIES:-ccd bbd field}
-STOP="--stop-travel mbd.travel.speed:1.35:0.12"
+STOP="--stop-travel mbd.travel.speed:1.35:0.2"
 KMH=0.2777777777777778
 RESP="--response B=last(dem.tracked.depth_mean) --response Q=last(dem.tracked.qualified)
  --response M=last(dem.zones.mass_mean) --response CV=last(dem.zones.mass_cv)"
