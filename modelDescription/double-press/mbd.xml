@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="fmu-mbd multibody dynamics" guid="{8223f3a3-e960-49f5-fdfc-93b452f62432}" description="Rigid multibody dynamics (joints, drivers, spring-dampers; generalized-alpha index-3) with coupled bodies taking external loads" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="fmu-mbd multibody dynamics" guid="{80dd0ffe-9234-8b22-0fb9-22e39085ad14}" description="Rigid multibody dynamics (joints, drivers, spring-dampers; generalized-alpha index-3) with coupled bodies taking external loads" generationTool="seedsim fmu-core 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fmu_mbd" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="J">
@@ -127,7 +127,7 @@
       <Real unit="N.s/m" start="50" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="cushion.free_length" valueReference="27" description="free length of spring-damper cushion" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.19500002372411882" min="0"/>
+      <Real unit="m" start="0.2052207333106348" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="cushion.preload" valueReference="28" description="preload of spring-damper cushion (positive = tension)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" start="0"/>
