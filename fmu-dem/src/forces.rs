@@ -22,7 +22,7 @@ use crate::contact::{composed_force, contact_sphere_sphere, ContactGeometry, Con
 use crate::gather::{Block, LaneKernel, LoadLanes, PairGather, PairLoad, PartnerLoad};
 use crate::history::ContactHistory;
 use crate::lanes::{F, LANES, M, V};
-use crate::material::{MaterialTable, PairCoeffs};
+use crate::material::{MaterialId, MaterialTable, PairCoeffs};
 use crate::neighbour::split_body;
 use crate::particles::Particles;
 use crate::tool::Tool;
@@ -130,6 +130,15 @@ impl<'s> LaneKernel<&'s mut [Vec3]> for HertzLanes<'_> {
     }
 }
 
+/// Material, reference point [m] (of the body torque) and, for a tool, the tool of body `b`
+/// (walls first, then tools).
+fn body_of<'t>(walls: &[Wall], tools: &'t [Tool], b: usize) -> (MaterialId, Vec3, Option<&'t Tool>) {
+    match b.checked_sub(walls.len()) {
+        None => (walls[b].material, walls[b].point, None),
+        Some(k) => (tools[k].material, tools[k].pos_vec(), Some(&tools[k])),
+    }
+}
+
 /// Contact of body candidate `q` (`bodies[q]`, walls first, then tools) with its sphere, at
 /// centre `c` and radius `r` [m], and whether the sphere has more contacts with that tool now
 /// than slots listed: true only at the candidate of its last listed slot (`neighbour.rs`: the
@@ -165,7 +174,6 @@ pub(crate) fn body_forces(
     only: Option<&[bool]>,
 ) -> bool {
     let p = ctx.particles;
-    let nw = walls.len();
     let eval = |q: usize, s: &mut Vec3, o: &mut BodyOut| -> bool {
         if only.is_some_and(|m| !m[q]) {
             return false;
@@ -175,13 +183,7 @@ pub(crate) fn body_forces(
         let (b, _) = split_body(b);
         let (c, r) = (p.pos[i], p.radius[i]);
         let (geom, missed) = candidate_contact(walls, tools, bodies, q, &c, r);
-        let (body_vel, ref_point, mat) = if b < nw {
-            let w = &walls[b];
-            (None, w.point, w.material)
-        } else {
-            let t = &tools[b - nw];
-            (Some(t), t.pos_vec(), t.material)
-        };
+        let (mat, ref_point, body_vel) = body_of(walls, tools, b);
         let Some(g) = geom else {
             *s = Vec3::zeros();
             o.touching = false;
@@ -312,7 +314,6 @@ pub(crate) fn body_forces_composed(
     only: Option<&[bool]>,
 ) -> bool {
     let p = ctx.particles;
-    let nw = walls.len();
     let allow_tension = ctx.model.allow_tension;
     debug_assert!(hist.normal.len() == bodies.len() && hist.rolling.len() == bodies.len());
     let eval = |q: usize, s: &mut Vec3, hn: &mut f64, hr: &mut Vec3, o: &mut BodyOut| -> bool {
@@ -322,13 +323,7 @@ pub(crate) fn body_forces_composed(
         let i = bodies[q].0 as usize;
         let (b, _) = split_body(bodies[q].1);
         let (c, r) = (p.pos[i], p.radius[i]);
-        let (mat, ref_point, tool) = if b < nw {
-            let w = &walls[b];
-            (w.material, w.point, None)
-        } else {
-            let t = &tools[b - nw];
-            (t.material, t.pos_vec(), Some(t))
-        };
+        let (mat, ref_point, tool) = body_of(walls, tools, b);
         let model = ctx.materials.model(p.material[i], mat.0);
         let g = if model.has_gap() { ctx.gap } else { 0.0 };
         let (geom, missed) = candidate_contact(walls, tools, bodies, q, &c, r + g);
